@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(fivelink LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# Debian bookworm packages only (scripts/bootstrap.sh installs them).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(mujoco REQUIRED)
+find_package(fmt REQUIRED)
+find_package(GTest REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(benchmark REQUIRED)
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+find_library(LODEPNG_LIBRARY lodepng REQUIRED)
+find_package(Threads REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+add_compile_definitions(FIVELINK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Layers (see README "Layout"): model <- gait <- controllers; engine, render
+# <- harness <- apps. Only src/engine and src/render include MuJoCo.
+foreach(dir src/model src/gait controllers src/engine src/render src/harness apps)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+if(EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,2 @@
+file(GLOB MODEL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+fivelink_add_test(model_tests SOURCES ${MODEL_TEST_SOURCES} LIBS fivelink_model)
