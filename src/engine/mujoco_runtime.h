@@ -1,0 +1,71 @@
+#pragma once
+/// MuJoCo process set-up and model loading (MuJoCo 2.2.2).
+///
+/// ensureMujocoRuntime() runs once per process (idempotent, thread-safe):
+///  - checks mj_version() == 222 (the header and library this code was
+///    written and tested against; a mismatch throws std::runtime_error);
+///  - installs mju_user_error, which throws MujocoError instead of exiting the
+///    process, and mju_user_warning, which records the text (thread-local,
+///    see lastMujocoWarning()) instead of printing it.
+/// Note: a throw out of mju_user_error unwinds through MuJoCo's C frames; the
+/// mjData it came from may be half-updated, so reset or discard it.
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include <mujoco/mujoco.h>
+
+namespace fivelink::engine {
+
+/// An error raised by MuJoCo itself (mju_error), with MuJoCo's text.
+class MujocoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+void ensureMujocoRuntime();
+
+/// Text of the last mju_warning on this thread ("" if none), and a counter of
+/// all mju_warning calls in the process.
+std::string lastMujocoWarning();
+long mujocoWarningCount();
+
+struct ModelDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+struct DataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
+using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
+using DataPtr = std::unique_ptr<mjData, DataDeleter>;
+
+/// Load and compile an MJCF file. Throws std::runtime_error
+/// "cannot load MJCF '<path>': <MuJoCo's error text>" on any failure
+/// (missing file, XML syntax, compile error).
+ModelPtr loadModel(const std::string& path);
+
+/// Deep copy of a compiled model (mj_copyModel).
+ModelPtr copyModel(const mjModel* m);
+
+/// FIVELINK_SOURCE_DIR/models/<params_name>_<contact>.xml, with params_name in
+/// {dehghani, muwu2004} and contact in {rigid, soft}; throws
+/// std::invalid_argument naming the bad value and the allowed ones.
+std::string plantPath(const std::string& params_name, const std::string& contact);
+
+/// Divergence / numerical warnings counted in mjData::warning (MuJoCo sets
+/// them in mj_checkPos/Vel/Acc, which also reset the data on bad values).
+struct WarningReport {
+  int badqpos = 0, badqvel = 0, badqacc = 0, inertia = 0, contactfull = 0, cnstrfull = 0,
+      vgeomfull = 0;
+  bool any() const {
+    return badqpos || badqvel || badqacc || inertia || contactfull || cnstrfull || vgeomfull;
+  }
+  bool diverged() const { return badqpos || badqvel || badqacc; }
+  std::string describe() const;  ///< e.g. "BADQACC x3 (t = 1.234 s)", "" if none
+  double time_first = 0.0;       ///< d->warning[].lastinfo not used; sim time of the check
+};
+WarningReport readWarnings(const mjData* d);
+/// Zero the counters in d->warning.
+void clearWarnings(mjData* d);
+
+}  // namespace fivelink::engine

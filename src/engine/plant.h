@@ -1,0 +1,180 @@
+#pragma once
+/// The MuJoCo plant of the planar five-link biped: one compiled model plus one
+/// mjData (RAII), and every map between MuJoCo and the analytic model.
+///
+/// Frames: MuJoCo world x forward, z up; analytic (x, y) = MuJoCo (x, z).
+/// MJCF conventions (models/*.xml header comment): root_x, root_z, root_pitch
+/// on the torso (hip frame), then per leg <p>_hip, <p>_knee [, <p>_ankle], all
+/// hinges about +y (turning +z toward +x, the sense of θ), angle = child −
+/// parent, 0 = leg straight down. For stance leg s and swing leg w:
+///   θ3 = root_pitch,  θ2 = θ3 + s_hip,  θ1 = θ2 + s_knee,
+///   θ4 = θ3 + w_hip + π,  θ5 = θ4 + w_knee,
+///   p_W_hip = p_W_base + l1 (sin θ1, cos θ1) + l2 (sin θ2, cos θ2).
+/// Link lengths are read from the compiled mjModel (body and site offsets), so
+/// the maps follow the MJCF geometry; tests check them against the params.
+///
+/// Hot path (setState/state, setJointTorques, footContacts, step) allocates
+/// nothing: fixed-size Eigen only, ids resolved in the constructor.
+#include <array>
+#include <string>
+
+#include <mujoco/mujoco.h>
+
+#include "engine/mujoco_runtime.h"
+#include "model/params.h"
+#include "model/types.h"
+
+namespace fivelink::engine {
+
+/// Physical links of the plant (the bodies that carry the parameter set).
+enum class Link : int { kTorso = 0, kLeftThigh, kLeftShank, kRightThigh, kRightShank };
+
+/// Contact state of one foot, summed over all its contact geoms (the sphere
+/// for dehghani, heel + toe for muwu2004) against the ground and the steps.
+struct FootContact {
+  model::Vec2 force_W = model::Vec2::Zero();  ///< force ON the foot FROM the ground, world (x, z), N
+  int num_contacts = 0;                       ///< active MuJoCo contacts on this foot
+  double min_distance = 0.0;                  ///< most negative contact dist (penetration < 0), m
+  bool inContact() const { return num_contacts > 0; }
+  double normalForce() const { return force_W.y(); }  ///< vertical component, N (flat ground)
+};
+
+/// Softness of every contact geom (feet, links, ground, steps), MuJoCo format.
+struct ContactSoftness {
+  std::array<double, 2> solref{};  ///< direct (−k, −b) or (timeconst, dampratio)
+  std::array<double, 5> solimp{};  ///< (dmin, dmax, width, midpoint, power)
+};
+
+class Plant {
+ public:
+  /// Load `mjcf_path` (MuJoCo's error text on failure) and bind the names of
+  /// the MJCF convention. Throws std::runtime_error naming the file and the
+  /// missing joint/site/actuator. The state is reset to keyframe "stand" if
+  /// present. `name` is informational (e.g. "dehghani/rigid").
+  explicit Plant(const std::string& mjcf_path, std::string name = "");
+  /// Build from models/<params_name>_<contact>.xml (see plantPath()).
+  static Plant fromNamed(const std::string& params_name, const std::string& contact);
+
+  Plant(const Plant& other);             ///< deep copy: mj_copyModel + mj_copyData
+  Plant& operator=(const Plant&) = delete;
+  Plant(Plant&&) noexcept = default;
+  Plant& operator=(Plant&&) noexcept = default;
+  ~Plant() = default;
+
+  const std::string& name() const { return name_; }
+  const std::string& path() const { return path_; }
+  const mjModel* model() const { return m_.get(); }
+  const mjData* data() const { return d_.get(); }
+  /// Direct access for engine-level code (renderer, custom contact). After
+  /// editing the model call mj_setConst(model, data) if inertias changed.
+  mjModel* mutableModel() { return m_.get(); }
+  mjData* mutableData() { return d_.get(); }
+
+  bool hasAnkles() const { return ankle_qpos_[0] >= 0; }  ///< muwu2004 feet
+  double timestep() const { return m_->opt.timestep; }
+  double time() const { return d_->time; }
+  /// Link lengths from the MJCF: thigh = |shank body offset|, shank = |foot-tip site offset|.
+  double thighLength(model::Leg leg) const { return l_thigh_[static_cast<int>(leg)]; }
+  double shankLength(model::Leg leg) const { return l_shank_[static_cast<int>(leg)]; }
+  double totalMass() const;  ///< sum of body_mass (includes muwu feet), kg
+
+  // ---- state map --------------------------------------------------------------
+  /// Write the analytic floating state (base = the stance leg's foot tip) into
+  /// qpos/qvel and run mj_forward. Ankles (muwu2004): both feet are set flat
+  /// (foot world pitch 0) with zero world pitch rate.
+  void setState(const model::FloatingState& s);
+  /// Read qpos/qvel as the analytic state with `stance`'s foot tip as the base.
+  model::FloatingState state(model::Leg stance) const;
+  /// Reset to keyframe "stand" (or qpos0), zero ctrl, time 0, warnings cleared.
+  void reset();
+
+  // ---- actuation -------------------------------------------------------------
+  /// Joint torques in the order of model::jointTorqueMap() for `stance`:
+  /// (stance ankle, stance knee, stance hip, swing hip, swing knee), N·m,
+  /// written to ctrl (gear 1, no ctrlrange, so no clipping). Without ankles
+  /// (dehghani) tau_joint(0) must be 0 (seed 002 is underactuated; a non-zero
+  /// value throws std::invalid_argument). With ankles the swing ankle gets the
+  /// foot-levelling PD τ = −kp ψ − kd ψ̇ (ψ = swing foot world pitch), which
+  /// the massless-foot analytic model does not have (see setSwingAnkleGains).
+  void setJointTorques(model::Leg stance, const model::Vec5& tau_joint);
+  /// Swing-foot levelling gains (muwu2004 only). Default kp = 5 N·m/rad,
+  /// kd = 0.1 N·m·s/rad: ω = 150 rad/s, overdamped, kd·dt/I < 0.25 at 0.5 ms.
+  void setSwingAnkleGains(double kp, double kd);
+  /// Raw ctrl of actuator `<joint>_motor` (e.g. "l_knee"); -1 if absent.
+  int actuatorId(const std::string& joint) const;
+  void setCtrl(int actuator_id, double value) { d_->ctrl[actuator_id] = value; }
+  void zeroCtrl();
+
+  // ---- stepping -------------------------------------------------------------
+  void step(int n = 1);     ///< mj_step n times
+  void forward();           ///< mj_forward
+  /// Warning counters since the last reset()/clearWarnings() (BADQACC etc.).
+  WarningReport warnings() const { return readWarnings(d_.get()); }
+  /// Throws std::runtime_error "<name>: MuJoCo diverged: ..." if any counter is set.
+  void throwIfWarnings() const;
+
+  // ---- feet and contacts ----------------------------------------------------------
+  model::Vec2 footPosition(model::Leg leg) const;   ///< foot-tip site, world (x, z), m
+  model::Vec2 footVelocity(model::Leg leg) const;   ///< foot-tip site, world (x, z), m/s
+  model::Vec2 hipPosition() const;                  ///< (qpos root_x, root_z), m
+  /// Contact forces per foot (index = Leg), from mj_contactForce rotated out of
+  /// the contact frame, sign = force on the foot from the ground.
+  std::array<FootContact, 2> footContacts() const;
+  /// True if any geom other than a foot contact geom touches the ground or a
+  /// step (fall detection); `geom_id` receives the first such geom.
+  bool nonFootGroundContact(int* geom_id = nullptr) const;
+  /// Radius of the foot contact spheres (m): ground height of a standing foot tip.
+  double footRadius() const { return foot_radius_; }
+
+  // ---- runtime edits ----------------------------------------------------------
+  /// Number of step boxes in the MJCF (step0..stepN-1; 4 in models/*.xml).
+  int numSteps() const { return num_steps_; }
+  /// Enable step k as a box whose top face is at height `height` (m) from
+  /// x_start to x_start + length (m), spanning y. Edits geom_pos/size/rbound/
+  /// contype/conaffinity/rgba of the disabled box in the MJCF (2.2 cannot add
+  /// geoms). Throws std::out_of_range / std::invalid_argument on a bad index
+  /// or non-positive length/height.
+  void setStep(int k, double x_start, double length, double height);
+  void disableStep(int k);
+  /// Softness of every contact geom (feet, links, ground, steps).
+  void setContactSoftness(const ContactSoftness& s);
+  ContactSoftness contactSoftness() const;  ///< of the left foot geom
+  /// Friction coefficient (sliding) of every geom.
+  void setFriction(double mu);
+  /// Scale a link: mass × mass_factor, inertia × inertia_factor, COM offset
+  /// along the link × com_factor (from the same reference point as in
+  /// params.h: torso from hip, thigh from knee, shank from the foot tip).
+  /// Factors must be finite and > 0. Calls mj_setConst.
+  void scaleLink(Link link, double mass_factor, double inertia_factor, double com_factor);
+  /// Disable/enable all contacts (opt.disableflags mjDSBL_CONTACT).
+  void setContactsEnabled(bool enabled);
+
+  /// Body id of a link (for renderers / tests).
+  int bodyId(Link link) const { return link_body_[static_cast<int>(link)]; }
+
+ private:
+  void bind();
+  bool isFootGeom(int g, int* leg) const;
+  bool isGroundGeom(int g) const;
+
+  std::string name_, path_;
+  ModelPtr m_;
+  DataPtr d_;
+  int key_stand_ = -1;
+  // qpos/qvel addresses (planar hinges/slides: qpos adr == dof adr here)
+  int q_x_ = -1, q_z_ = -1, q_pitch_ = -1;
+  std::array<int, 2> hip_qpos_{-1, -1}, knee_qpos_{-1, -1}, ankle_qpos_{-1, -1};
+  std::array<int, 2> hip_dof_{-1, -1}, knee_dof_{-1, -1}, ankle_dof_{-1, -1};
+  std::array<int, 2> hip_act_{-1, -1}, knee_act_{-1, -1}, ankle_act_{-1, -1};
+  std::array<int, 2> foot_site_{-1, -1};
+  std::array<double, 2> l_thigh_{}, l_shank_{};
+  std::array<int, 5> link_body_{};
+  std::array<std::array<int, 2>, 2> foot_geoms_{{{-1, -1}, {-1, -1}}};  ///< per leg up to 2
+  int ground_geom_ = -1;
+  std::array<int, 8> step_geoms_{};
+  int num_steps_ = 0;
+  double foot_radius_ = 0.0;
+  double ankle_kp_ = 5.0, ankle_kd_ = 0.1;
+};
+
+}  // namespace fivelink::engine
