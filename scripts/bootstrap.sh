@@ -6,7 +6,7 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 PACKAGES=(
   build-essential cmake pkg-config
-  libmujoco-dev libeigen3-dev libgtest-dev libgmock-dev libosmesa6-dev libfmt-dev
+  libmujoco-dev libqhull-dev libeigen3-dev libgtest-dev libgmock-dev libosmesa6-dev libfmt-dev
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev liblodepng-dev libnlopt-cxx-dev
   libbenchmark-dev python3 python3-matplotlib python3-numpy
 )
