@@ -92,8 +92,8 @@ class Plant {
   /// Joint torques in the order of model::jointTorqueMap() for `stance`:
   /// (stance ankle, stance knee, stance hip, swing hip, swing knee), N·m,
   /// written to ctrl (gear 1, no ctrlrange, so no clipping). Without ankles
-  /// (dehghani) tau_joint(0) must be 0 (seed 002 is underactuated; a non-zero
-  /// value throws std::invalid_argument). With ankles the swing ankle gets the
+  /// (dehghani) |tau_joint(0)| must be <= 1e-9 (seed 002 is underactuated;
+  /// a larger value throws std::invalid_argument). With ankles the swing ankle gets the
   /// foot-levelling PD τ = −kp ψ − kd ψ̇ (ψ = swing foot world pitch), which
   /// the massless-foot analytic model does not have (see setSwingAnkleGains).
   void setJointTorques(model::Leg stance, const model::Vec5& tau_joint);

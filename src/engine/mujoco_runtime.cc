@@ -1,0 +1,120 @@
+#include "engine/mujoco_runtime.h"
+
+#include <atomic>
+#include <filesystem>
+#include <mutex>
+
+#include <fmt/format.h>
+
+namespace fivelink::engine {
+namespace {
+
+thread_local std::string t_last_warning;
+std::atomic<long> g_warning_count{0};
+
+// mju_user_error must not return (MuJoCo would then call exit); throwing is
+// the only way out. The C frames in between hold no resources we own.
+void throwingError(const char* msg) { throw MujocoError(std::string("MuJoCo error: ") + msg); }
+void recordingWarning(const char* msg) {
+  t_last_warning = msg;
+  g_warning_count.fetch_add(1);
+}
+
+}  // namespace
+
+void ensureMujocoRuntime() {
+  static std::once_flag once;
+  static std::string version_error;
+  std::call_once(once, [] {
+    // Header and library must both be 2.2.2: the MJCF attributes (nconmax,
+    // njmax in <size>), the mjData::warning layout and mj_contactForce's frame
+    // convention used here are those of 2.2.
+    if (mj_version() != 222 || mjVERSION_HEADER != 222) {
+      version_error = fmt::format(
+          "MuJoCo version mismatch: library {} / header {}, fivelink requires 222 (2.2.2)",
+          mj_version(), mjVERSION_HEADER);
+      return;
+    }
+    mju_user_error = throwingError;
+    mju_user_warning = recordingWarning;
+  });
+  if (!version_error.empty()) throw std::runtime_error(version_error);
+}
+
+std::string lastMujocoWarning() { return t_last_warning; }
+long mujocoWarningCount() { return g_warning_count.load(); }
+
+ModelPtr loadModel(const std::string& path) {
+  ensureMujocoRuntime();
+  if (!std::filesystem::is_regular_file(path)) {
+    throw std::runtime_error(fmt::format("cannot load MJCF '{}': file not found", path));
+  }
+  char error[1000] = "";
+  mjModel* m = nullptr;
+  try {
+    m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
+  } catch (const MujocoError& e) {
+    throw std::runtime_error(fmt::format("cannot load MJCF '{}': {}", path, e.what()));
+  }
+  if (!m) {
+    throw std::runtime_error(fmt::format("cannot load MJCF '{}': {}", path,
+                                         error[0] ? error : "unknown MuJoCo error"));
+  }
+  return ModelPtr(m);
+}
+
+ModelPtr copyModel(const mjModel* m) {
+  ensureMujocoRuntime();
+  mjModel* out = mj_copyModel(nullptr, m);
+  if (!out) throw std::runtime_error("mj_copyModel failed");
+  return ModelPtr(out);
+}
+
+std::string plantPath(const std::string& params_name, const std::string& contact) {
+  if (params_name != "dehghani" && params_name != "muwu2004") {
+    throw std::invalid_argument(fmt::format(
+        "unknown plant parameter set '{}' (allowed: dehghani, muwu2004)", params_name));
+  }
+  if (contact != "rigid" && contact != "soft") {
+    throw std::invalid_argument(
+        fmt::format("unknown contact model '{}' (allowed: rigid, soft)", contact));
+  }
+  return fmt::format("{}/models/{}_{}.xml", FIVELINK_SOURCE_DIR, params_name, contact);
+}
+
+WarningReport readWarnings(const mjData* d) {
+  WarningReport r;
+  r.badqpos = d->warning[mjWARN_BADQPOS].number;
+  r.badqvel = d->warning[mjWARN_BADQVEL].number;
+  r.badqacc = d->warning[mjWARN_BADQACC].number;
+  r.inertia = d->warning[mjWARN_INERTIA].number;
+  r.contactfull = d->warning[mjWARN_CONTACTFULL].number;
+  r.cnstrfull = d->warning[mjWARN_CNSTRFULL].number;
+  r.vgeomfull = d->warning[mjWARN_VGEOMFULL].number;
+  r.time_first = d->time;
+  return r;
+}
+
+std::string WarningReport::describe() const {
+  std::string out;
+  auto add = [&out](const char* name, int n) {
+    if (n) out += fmt::format("{}{} x{}", out.empty() ? "" : ", ", name, n);
+  };
+  add("BADQPOS", badqpos);
+  add("BADQVEL", badqvel);
+  add("BADQACC", badqacc);
+  add("INERTIA", inertia);
+  add("CONTACTFULL", contactfull);
+  add("CNSTRFULL", cnstrfull);
+  add("VGEOMFULL", vgeomfull);
+  return out;
+}
+
+void clearWarnings(mjData* d) {
+  for (int i = 0; i < mjNWARNING; ++i) {
+    d->warning[i].number = 0;
+    d->warning[i].lastinfo = 0;
+  }
+}
+
+}  // namespace fivelink::engine
