@@ -1,0 +1,27 @@
+#pragma once
+/// Construction of the DSP controllers by name, for scenarios and the CLI.
+///   "smc_tanh"   seed 000 (18) with α of (21)
+///   "smc_sgn"    seed 000 (17)
+///   "equivalent" seed 000 (16) alone (computed torque in p), Λ = smc.bandwidth
+///   "joint_pd"   feed-forward + joint PD (dsp_joint_pd.h)
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "controllers/dsp_joint_pd.h"
+#include "controllers/dsp_sliding_mode.h"
+
+namespace fivelink::controllers {
+
+struct DspControllerConfig {
+  DspSmcGains smc;           ///< switching is overridden by the kind
+  DspJointPdGains joint_pd;
+};
+
+/// Throws std::invalid_argument naming the allowed kinds.
+std::unique_ptr<DspController> makeDspController(const std::string& kind,
+                                                 const model::DspModel& estimated,
+                                                 const DspControllerConfig& config = {});
+std::vector<std::string> dspControllerKinds();
+
+}  // namespace fivelink::controllers

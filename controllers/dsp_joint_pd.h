@@ -1,0 +1,37 @@
+#pragma once
+/// Joint-space baseline for the DSP (issue 5 §3): feed-forward inverse
+/// dynamics along the reference plus decentralised PD on the five actuated
+/// joints, tracking the joint angles implied by p_d.
+///
+///   θ_d = IK̂(p_d) (3)+(1),  θ̇_d = [R̂; Ĵ]⁻¹[ṗ_d; 0] (8),
+///   T_ff = Ĉ⁻(θ_d) (p̈_d − B̂(θ_d, θ̇_d) ṗ_d) + Ĥ(θ_d, θ̇_d)       (16) at the reference
+///   τ_joint = S⁻¹ T_ff + K_p Sᵀ(θ_d − θ) + K_d Sᵀ(θ̇_d − θ̇)
+/// Sᵀ maps absolute-angle errors to engine joint-angle errors (q̇ = Sᵀ θ̇,
+/// virtual work with T = S τ). Everything on the estimated model, so a
+/// dimension error makes θ_d inconsistent with the true constraint and the
+/// PD fights it — that is the point of the comparison.
+#include "controllers/dsp_controller.h"
+
+namespace fivelink::controllers {
+
+struct DspJointPdGains {
+  Vec5 kp{2000, 2000, 2000, 2000, 2000};  ///< N·m/rad, [0, 1e6]
+  Vec5 kd{100, 100, 100, 100, 100};       ///< N·m·s/rad, [0, 1e5]
+  bool feedforward = true;                ///< include T_ff
+  void validate() const;
+};
+
+class DspJointPdController final : public DspController {
+ public:
+  DspJointPdController(const model::DspModel& estimated, const DspJointPdGains& gains);
+  std::string name() const override { return "joint_pd"; }
+  DspControlOutput compute(const DspMeasurement& m, const DspReferencePoint& r, double dt,
+                           DspControllerState& state) const override;
+
+ private:
+  model::DspModel model_;
+  DspJointPdGains gains_;
+  Mat5 S_, Sinv_;
+};
+
+}  // namespace fivelink::controllers
