@@ -16,12 +16,18 @@ std::unique_ptr<DspController> makeDspController(const std::string& kind,
   if (kind == "smc_tanh" || kind == "smc_sgn") {
     DspSmcGains g = config.smc;
     g.switching = kind == "smc_tanh" ? DspSwitching::kTanh : DspSwitching::kSgn;
+    g.load_sharing = config.load_sharing;
     return std::make_unique<DspSlidingModeController>(estimated, g);
   }
   if (kind == "equivalent") {
-    return std::make_unique<DspEquivalentController>(estimated, config.smc.bandwidth);
+    return std::make_unique<DspEquivalentController>(estimated, config.smc.bandwidth,
+                                                     config.load_sharing);
   }
-  if (kind == "joint_pd") return std::make_unique<DspJointPdController>(estimated, config.joint_pd);
+  if (kind == "joint_pd") {
+    DspJointPdGains g = config.joint_pd;
+    g.load_sharing = config.load_sharing;
+    return std::make_unique<DspJointPdController>(estimated, g);
+  }
   throw std::invalid_argument(fmt::format(
       "dsp_factory: unknown DSP controller '{}' (allowed: smc_tanh, smc_sgn, equivalent, "
       "joint_pd)",

@@ -16,6 +16,7 @@ namespace fivelink::controllers {
 struct DspControllerConfig {
   DspSmcGains smc;           ///< switching is overridden by the kind
   DspJointPdGains joint_pd;
+  DspLoadSharing load_sharing;  ///< overrides the gains' own setting, for every kind
 };
 
 /// Throws std::invalid_argument naming the allowed kinds.

@@ -21,6 +21,7 @@ void DspJointPdGains::validate() const {
           fmt::format("dsp_joint_pd: kd[{}] = {} N*m*s/rad is outside [0, 1e5]", i, kd(i)));
     }
   }
+  load_sharing.validate();
 }
 
 DspJointPdController::DspJointPdController(const model::DspModel& estimated,
@@ -40,7 +41,8 @@ DspControlOutput DspJointPdController::compute(const DspMeasurement& m,
   Vec5 tau = Vec5::Zero();
   if (gains_.feedforward) {
     const model::DspTerms ref = model_.terms(th_d, dth_d);
-    tau = Sinv_ * equivalentControl(ref, r.dp, r.ddp);
+    tau = Sinv_ * shareLoad(model_, ref, th_d, dth_d, equivalentControl(ref, r.dp, r.ddp), r.ddp,
+                            gains_.load_sharing);
   }
   const Vec5 q_err = S_.transpose() * (th_d - m.theta);
   const Vec5 dq_err = S_.transpose() * (dth_d - m.dtheta);

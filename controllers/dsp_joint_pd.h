@@ -11,6 +11,7 @@
 /// dimension error makes θ_d inconsistent with the true constraint and the
 /// PD fights it — that is the point of the comparison.
 #include "controllers/dsp_controller.h"
+#include "controllers/dsp_load_sharing.h"
 
 namespace fivelink::controllers {
 
@@ -18,6 +19,7 @@ struct DspJointPdGains {
   Vec5 kp{2000, 2000, 2000, 2000, 2000};  ///< N·m/rad, [0, 1e6]
   Vec5 kd{100, 100, 100, 100, 100};       ///< N·m·s/rad, [0, 1e5]
   bool feedforward = true;                ///< include T_ff
+  DspLoadSharing load_sharing;            ///< applied to T_ff at the reference
   void validate() const;
 };
 

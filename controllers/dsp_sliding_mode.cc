@@ -32,6 +32,7 @@ void DspSmcGains::validate() const {
   requireEach<3>("sigma", sigma, 0.0, 1e4, false, false);
   requireEach<3>("epsilon", epsilon, 0.0, 1e3, true, false);
   requireEach<3>("v", v, 0.0, 1.0, true, true);
+  load_sharing.validate();
   if (reaching_free_start && !integral_surface) {
     throw std::invalid_argument(
         "dsp_sliding_mode: reaching_free_start = true requires integral_surface = true");
@@ -110,16 +111,18 @@ DspControlOutput DspSlidingModeController::compute(const DspMeasurement& m,
     }
     w(i) = K(i) * phi;
   }
-  out.T = That - Cp * w;
+  out.T = shareLoad(model_, est, m.theta, m.dtheta, That - Cp * w, u, gains_.load_sharing);
   out.tau_joint = jointTorquesFromGeneralised(out.T);
   state.integral_e += out.e * dt;
   return out;
 }
 
 DspEquivalentController::DspEquivalentController(const model::DspModel& estimated,
-                                                 const Vec3& bandwidth)
-    : model_(estimated), bandwidth_(bandwidth) {
+                                                 const Vec3& bandwidth,
+                                                 const DspLoadSharing& load_sharing)
+    : model_(estimated), bandwidth_(bandwidth), load_sharing_(load_sharing) {
   requireEach<3>("bandwidth (1/s)", bandwidth_, 0.0, 1e3, true, false);
+  load_sharing_.validate();
 }
 
 DspControlOutput DspEquivalentController::compute(const DspMeasurement& m,
@@ -130,7 +133,9 @@ DspControlOutput DspEquivalentController::compute(const DspMeasurement& m,
   out.de = m.dp - r.dp;
   const Vec3& L = bandwidth_;
   const Vec3 u = r.ddp - 2.0 * L.cwiseProduct(out.de) - L.cwiseProduct(L).cwiseProduct(out.e);
-  out.T = equivalentControl(model_.terms(m.theta, m.dtheta), m.dp, u);
+  const model::DspTerms est = model_.terms(m.theta, m.dtheta);
+  out.T = shareLoad(model_, est, m.theta, m.dtheta, equivalentControl(est, m.dp, u), u,
+                    load_sharing_);
   out.tau_joint = jointTorquesFromGeneralised(out.T);
   state.integral_e += out.e * dt;  // kept for diagnostics only
   return out;

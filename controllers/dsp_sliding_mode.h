@@ -17,6 +17,7 @@
 /// Ĉ, B̂, Ĥ are evaluated on the estimated model at the measured θ, θ̇; e and
 /// B̂ṗ use the measured p, ṗ.
 #include "controllers/dsp_controller.h"
+#include "controllers/dsp_load_sharing.h"
 
 namespace fivelink::controllers {
 
@@ -32,6 +33,8 @@ struct DspSmcGains {
   bool integral_surface = true;
   /// reset() sets ∫e so that s(0) = 0 (no reaching phase); needs the integral surface.
   bool reaching_free_start = false;
+  /// Optional null-space load sharing (not in the seed; dsp_load_sharing.h).
+  DspLoadSharing load_sharing;
   /// Throws std::invalid_argument naming the gain and its allowed range.
   void validate() const;
   /// α of (21), 1/(m/s) or 1/(rad/s).
@@ -60,7 +63,8 @@ class DspSlidingModeController final : public DspController {
 class DspEquivalentController final : public DspController {
  public:
   /// bandwidth Λ (1/s, (0, 1e3]): K_d = 2Λ, K_p = Λ².
-  DspEquivalentController(const model::DspModel& estimated, const Vec3& bandwidth);
+  DspEquivalentController(const model::DspModel& estimated, const Vec3& bandwidth,
+                          const DspLoadSharing& load_sharing = {});
   std::string name() const override { return "equivalent"; }
   DspControlOutput compute(const DspMeasurement& m, const DspReferencePoint& r, double dt,
                            DspControllerState& state) const override;
@@ -68,6 +72,7 @@ class DspEquivalentController final : public DspController {
  private:
   model::DspModel model_;
   Vec3 bandwidth_;
+  DspLoadSharing load_sharing_;
 };
 
 /// T̂ of eq. (16) for a commanded p̈ = u: Ĉ⁻ (u − B̂ ṗ) + Ĥ, terms at the
