@@ -57,7 +57,7 @@ int resolveTrackBody(const mjModel* model, const std::string& name) {
   return 0;
 }
 
-OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height, int maxgeom)
+OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height, int maxgeom, int samples)
     : impl_(std::make_unique<Impl>()) {
   if (model == nullptr) throw std::invalid_argument("OffscreenRenderer: model is null");
   if (width == 0) width = model->vis.global.offwidth;
@@ -68,6 +68,9 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height
   }
   if (maxgeom < 1) {
     throw std::invalid_argument(fmt::format("OffscreenRenderer: maxgeom {} must be >= 1", maxgeom));
+  }
+  if (samples < -1 || samples > 16) {
+    throw std::invalid_argument(fmt::format("OffscreenRenderer: samples {} out of range, allowed [-1, 16]", samples));
   }
   Impl& s = *impl_;
   s.model = model;
@@ -84,11 +87,13 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height
     mjv_defaultOption(&s.opt);
     mjv_defaultPerturb(&s.pert);
     // mjr_makeContext sizes the off-screen framebuffer from vis.global.offwidth/
-    // offheight; a shallow copy of the model struct (all arrays shared, read
-    // only) carries the requested size instead.
+    // offheight and its multisampling from vis.quality.offsamples; a shallow
+    // copy of the model struct (all arrays shared, read only) carries the
+    // requested values instead.
     mjModel sized = *model;
     sized.vis.global.offwidth = width;
     sized.vis.global.offheight = height;
+    if (samples >= 0) sized.vis.quality.offsamples = samples;
     mjr_makeContext(&sized, &s.con, mjFONTSCALE_100);
     s.con_made = true;
     mjr_setBuffer(mjFB_OFFSCREEN, &s.con);

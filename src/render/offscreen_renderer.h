@@ -48,10 +48,12 @@ class OffscreenRenderer {
   /// `model` must outlive the renderer. width/height in pixels, 0 = the model's
   /// <visual><global offwidth offheight>; the off-screen buffer is sized to
   /// width×height whatever the model says. `maxgeom` bounds the scene's geoms
-  /// (model geoms plus decor). Throws std::invalid_argument for sizes outside
-  /// [1, 8192] or maxgeom < 1, std::runtime_error if OSMesa or the off-screen
-  /// framebuffer cannot be created.
-  OffscreenRenderer(const mjModel* model, int width = 0, int height = 0, int maxgeom = 2000);
+  /// (model geoms plus decor). `samples` is the multisampling (anti-aliasing)
+  /// count, -1 = the model's <visual><quality offsamples> (default 4), 0 = off
+  /// (about 2x faster on llvmpipe, jagged edges). Throws std::invalid_argument
+  /// for sizes outside [1, 8192], maxgeom < 1 or samples outside [-1, 16],
+  /// std::runtime_error if OSMesa or the off-screen framebuffer cannot be created.
+  OffscreenRenderer(const mjModel* model, int width = 0, int height = 0, int maxgeom = 2000, int samples = -1);
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;

@@ -4,10 +4,13 @@ fivelink_add_test(render_tests
   SOURCES offscreen_renderer_test.cc stick_diagram_test.cc png_frames_test.cc
   LIBS fivelink_render)
 
-find_package(Python3 COMPONENTS Interpreter)
-if(Python3_Interpreter_FOUND)
+# Debian's python3 carries python3-matplotlib; a python3 earlier on PATH
+# (e.g. a pyenv shim) may not.
+find_program(FIVELINK_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(FIVELINK_PYTHON3 python3)
+if(FIVELINK_PYTHON3)
   add_test(NAME render_plots_py
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plots_test.py
+           COMMAND ${FIVELINK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/plots_test.py
                    ${CMAKE_SOURCE_DIR}/scripts/plots.py)
   set_tests_properties(render_plots_py PROPERTIES TIMEOUT 120)
 endif()

@@ -119,6 +119,7 @@ TEST_P(OffscreenRendererTest, RejectsBadInput) {
   EXPECT_THROW(OffscreenRenderer(model_.get(), 100, 9000), std::invalid_argument);
   EXPECT_THROW(OffscreenRenderer(model_.get(), 100, 100, 0), std::invalid_argument);
   EXPECT_THROW(OffscreenRenderer(nullptr, 100, 100), std::invalid_argument);
+  EXPECT_THROW(OffscreenRenderer(model_.get(), 100, 100, 100, 17), std::invalid_argument);
   OffscreenRenderer r(model_.get(), 64, 48);
   mj_forward(model_.get(), data_.get());
   CameraSpec missing;
@@ -158,7 +159,7 @@ TEST_P(OffscreenRendererTest, RefusesUseFromAnotherThread) {
 }
 
 TEST_P(OffscreenRendererTest, TwoRenderersOnOneThreadStayIndependent) {
-  OffscreenRenderer a(model_.get(), 160, 120);
+  OffscreenRenderer a(model_.get(), 160, 120, 2000, 0);  // no multisampling
   OffscreenRenderer b(model_.get(), 200, 100);
   pose(model_.get(), data_.get(), 0.0, 0.0, 0.6);
   const Image a1 = a.renderFrame(data_.get());

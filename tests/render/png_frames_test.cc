@@ -12,7 +12,7 @@ namespace fivelink::render::test {
 namespace {
 
 std::filesystem::path freshDir(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() / "fivelink_render_test" / name;
+  auto dir = testOutRoot() / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

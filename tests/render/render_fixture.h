@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -19,6 +22,31 @@ inline std::vector<std::string>& mujocoWarnings() {
 }
 
 inline std::filesystem::path sourceDir() { return FIVELINK_SOURCE_DIR; }
+
+/// Root of the images the tests write. $FIVELINK_RENDER_TEST_OUT keeps them
+/// for inspection; by default a per-process temporary folder, removed at exit
+/// (so concurrent test runs never share files).
+inline const std::filesystem::path& testOutRoot() {
+  struct Root {
+    std::filesystem::path path;
+    bool keep = false;
+    Root() {
+      if (const char* env = std::getenv("FIVELINK_RENDER_TEST_OUT"); env && *env) {
+        path = env;
+        keep = true;
+      } else {
+        path = std::filesystem::temp_directory_path() / ("fivelink_render_test_" + std::to_string(::getpid()));
+      }
+      std::filesystem::create_directories(path);
+    }
+    ~Root() {
+      std::error_code ec;
+      if (!keep) std::filesystem::remove_all(path, ec);
+    }
+  };
+  static const Root root;
+  return root.path;
+}
 
 /// Model files the tests run on: the test biped always, the plant if present.
 inline std::vector<std::string> renderTestModels() {
@@ -76,7 +104,7 @@ class RenderTest : public ::testing::TestWithParam<std::string> {
   /// Output folder for images a human can inspect after the test.
   std::filesystem::path outDir() const {
     const auto name = std::filesystem::path(GetParam()).stem().string();
-    auto dir = std::filesystem::temp_directory_path() / "fivelink_render_test" / name;
+    auto dir = testOutRoot() / name;
     std::filesystem::create_directories(dir);
     return dir;
   }
