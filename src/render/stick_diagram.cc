@@ -135,6 +135,7 @@ void StickDiagram::capture(const mjData* d) {
     snap.push_back(s);
   }
   snapshots_.push_back(std::move(snap));
+  times_.push_back(d->time);
 }
 
 bool StickDiagram::maybeCapture(const mjData* d) {

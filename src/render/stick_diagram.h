@@ -68,6 +68,7 @@ class StickDiagram {
   std::size_t snapshotCount() const { return snapshots_.size(); }
   std::size_t linksPerSnapshot() const { return links_.empty() ? bodies_.size() : links_.size(); }
   const std::vector<StickSegment>& snapshot(std::size_t k) const { return snapshots_.at(k); }
+  double snapshotTime(std::size_t k) const { return times_.at(k); }  ///< data->time at capture, s
 
   /// Snapshot indices drawn when at most `max_geoms` decor geoms are free:
   /// all of them if they fit, else every k-th (smallest such k) from the
@@ -106,6 +107,7 @@ class StickDiagram {
   std::vector<Link> links_;
   std::vector<BodyLink> bodies_;  // fallback when links_ is empty
   std::vector<std::vector<StickSegment>> snapshots_;
+  std::vector<double> times_;
   double next_time_ = 0.0;
   bool captured_any_ = false;
 };
