@@ -35,7 +35,10 @@
     seed 002 Table 3 (k_v = 8.9e5 N/m^1.5) gives 146 N = 15 kg * g at 3.0 mm and a
     tangent stiffness 1.5 k_v sqrt(0.003) = 73 kN/m, the same order.
     Because the per-unit-mass form is mass independent, the same solref gives ~3 mm for
-    muwu2004 (29.8 kg) too.  In double support each foot carries about half: ~1.5 mm.
+    any robot mass. MuJoCo applies it per contact, each contact seeing the effective
+    mass of the whole locked robot, so n contacts sharing the load penetrate g/(n k):
+    ~1.5 mm per foot in double support. A bent stance knee lowers the effective mass
+    at the foot and deepens the penetration a little (measured in tests/engine).
   - b = 57 1/s: damping ratio b/(2 sqrt k) = 0.5. Hunt-Crossley damping at 3 mm is very
     light (delta_v |y|^1.5 = 0.75 N s/m, ratio ~0.01) and rebounds; critically damped
     (b = 114) bleeds energy at every touchdown (see MUJOCO-NOTES). 0.5 is a compromise;

@@ -42,9 +42,12 @@
     i.e. a linear spring of m_eff*k = 49 kN/m for the 15 kg robot; Hunt-Crossley of
     seed 002 Table 3 (k_v = 8.9e5 N/m^1.5) gives 146 N = 15 kg * g at 3.0 mm and a
     tangent stiffness 1.5 k_v sqrt(0.003) = 73 kN/m, the same order.
-    Because the per-unit-mass form is mass independent, the same solref gives ~3 mm for
-    muwu2004 (29.8 kg) too.  In double support each foot carries about half: ~1.5 mm.
-  - b = 57 1/s: damping ratio b/(2 sqrt k) = 0.5. Hunt-Crossley damping at 3 mm is very
+    MuJoCo applies this per contact, each with the effective mass of the whole locked
+    robot, so n contacts sharing the load penetrate g/(n k). The muwu2004 flat foot
+    stands on 2 contacts (heel + toe), so here k is halved: k = 9.81/(2*0.003) =
+    1635 1/s^2 and b = 28.5 1/s keep ~3 mm and damping ratio 2b/(2 sqrt(2k)) = 0.5 on a
+    flat foot (toe or heel alone: ~6 mm). In double support: ~1.5 mm.
+  - b: damping ratio 0.5 (b = 57 1/s for one contact). Hunt-Crossley damping at 3 mm is very
     light (delta_v |y|^1.5 = 0.75 N s/m, ratio ~0.01) and rebounds; critically damped
     (b = 114) bleeds energy at every touchdown (see MUJOCO-NOTES). 0.5 is a compromise;
     Plant::setContactSoftness() changes it at run time.
@@ -92,7 +95,7 @@
     <material name="grid" texture="grid" texrepeat="40 4" reflectance="0.05"/>
   </asset>
   <default>
-    <geom contype="1" conaffinity="2" condim="3" friction="1 0.005 0.0001" solref="-3270 -57" solimp="0.0001 0.0001 0.001 0.5 2"/>
+    <geom contype="1" conaffinity="2" condim="3" friction="1 0.005 0.0001" solref="-1635 -28.5" solimp="0.0001 0.0001 0.001 0.5 2"/>
     <joint type="hinge" axis="0 1 0" damping="0" armature="0"/>
     <motor gear="1" ctrllimited="false"/>
     <default class="ground">
