@@ -36,7 +36,7 @@ DspControlOutput DspJointPdController::compute(const DspMeasurement& m,
   DspControlOutput out;
   out.e = m.p - r.p;
   out.de = m.dp - r.dp;
-  const Vec5 th_d = model_.inverseKinematics(r.p);
+  const Vec5 th_d = model_.inverseKinematicsClamped(r.p);
   const Vec5 dth_d = model_.dthetaFromDp(th_d, r.dp);
   Vec5 tau = Vec5::Zero();
   if (gains_.feedforward) {

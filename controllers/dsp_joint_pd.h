@@ -3,7 +3,8 @@
 /// dynamics along the reference plus decentralised PD on the five actuated
 /// joints, tracking the joint angles implied by p_d.
 ///
-///   θ_d = IK̂(p_d) (3)+(1),  θ̇_d = [R̂; Ĵ]⁻¹[ṗ_d; 0] (8),
+///   θ_d = IK̂(p_d) (3)+(1) (hip lowered to 98 % leg reach if the estimated
+///          legs are too short: DspModel::inverseKinematicsClamped),  θ̇_d = [R̂; Ĵ]⁻¹[ṗ_d; 0] (8),
 ///   T_ff = Ĉ⁻(θ_d) (p̈_d − B̂(θ_d, θ̇_d) ṗ_d) + Ĥ(θ_d, θ̇_d)       (16) at the reference
 ///   τ_joint = S⁻¹ T_ff + K_p Sᵀ(θ_d − θ) + K_d Sᵀ(θ̇_d − θ̇)
 /// Sᵀ maps absolute-angle errors to engine joint-angle errors (q̇ = Sᵀ θ̇,

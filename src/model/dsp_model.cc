@@ -1,5 +1,6 @@
 #include "model/dsp_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -134,6 +135,26 @@ Vec5 DspModel::inverseKinematics(const Vec3& pp) const {
   const Vec2 knee2 = hip + l[3] * dir(th(3));
   th(4) = wrapTwoPi(std::atan2(foot(0) - knee2(0), foot(1) - knee2(1)));
   return th;
+}
+
+Vec5 DspModel::inverseKinematicsClamped(const Vec3& pp, double f) const {
+  if (!(f > 0.5 && f < 1.0)) {
+    throw std::invalid_argument(
+        fmt::format("dsp_model: max_reach_fraction = {} is outside (0.5, 1)", f));
+  }
+  Vec3 q = pp;
+  const double dx[2] = {pp(0), pp(0) - L_};
+  const double reach[2] = {f * leadLegLength(), f * rearLegLength()};
+  for (int k = 0; k < 2; ++k) {
+    if (std::abs(dx[k]) >= reach[k]) {
+      throw std::runtime_error(fmt::format(
+          "dsp_model: clamped inverse kinematics: hip x offset {:.4f} m exceeds {:.4f} m of the {} "
+          "leg",
+          dx[k], reach[k], k == 0 ? "leading" : "rear"));
+    }
+    q(1) = std::min(q(1), std::sqrt(reach[k] * reach[k] - dx[k] * dx[k]));
+  }
+  return inverseKinematics(q);
 }
 
 DspTerms DspModel::terms(const Vec5& th, const Vec5& dth) const {

@@ -105,6 +105,12 @@ class DspModel {
   /// knee angles θ1 − θ2 > 0 and θ5 − θ4 > 0). θ4, θ5 are returned in (0, 2π).
   /// Throws std::runtime_error naming the leg when the hip is out of reach.
   Vec5 inverseKinematics(const Vec3& p) const;
+  /// As inverseKinematics(), but first lowers y_h, if needed, until each leg
+  /// spans at most `max_reach_fraction` ∈ (0.5, 1) of its length (the
+  /// nearest reachable hip straight below p). Throws std::runtime_error when
+  /// no height works (|x_h − x_foot| too large). For targets that a model
+  /// with shorter (estimated) legs cannot reach.
+  Vec5 inverseKinematicsClamped(const Vec3& p, double max_reach_fraction = 0.98) const;
   /// Distance hip → leading foot and hip → rear foot (m) for a hip position.
   Vec2 hipToFootDistances(const Vec2& hip) const;
 

@@ -168,6 +168,27 @@ TEST_P(DspModelTest, RJWellConditionedAlongReferences) {
 
 INSTANTIATE_TEST_SUITE_P(TrueAndMismatched, DspModelTest, ::testing::Bool());
 
+// Estimated legs 10 % short cannot reach the reference hip: the clamped IK
+// lowers the hip until each leg spans 98 % of its length.
+TEST(DspModelClampedIk, LowersHipIntoReach) {
+  const DspModel shortm = ft::muwuDsp(ft::uniformMismatch(0.0, -0.1));
+  const Vec3 p(-0.39, 0.48, 0.05);  // step reference start
+  EXPECT_THROW(shortm.inverseKinematics(p), std::runtime_error);
+  const Vec5 th = shortm.inverseKinematicsClamped(p, 0.98);
+  const Vec3 q = shortm.p(th);
+  EXPECT_NEAR(q(0), p(0), 1e-12);
+  EXPECT_LT(q(1), p(1));
+  EXPECT_LT(shortm.phi(th).norm(), 1e-12);
+  const Vec2 d = shortm.hipToFootDistances(q.head<2>());
+  EXPECT_LE(d(0), 0.98 * shortm.leadLegLength() + 1e-12);
+  EXPECT_LE(d(1), 0.98 * shortm.rearLegLength() + 1e-12);
+  // Reachable targets are untouched.
+  const DspModel m = ft::muwuDsp();
+  EXPECT_LT((m.inverseKinematicsClamped(p) - m.inverseKinematics(p)).norm(), 1e-15);
+  EXPECT_THROW(m.inverseKinematicsClamped(Vec3(-1.3, 0.3, 0.0)), std::runtime_error);
+  EXPECT_THROW(m.inverseKinematicsClamped(p, 1.0), std::invalid_argument);
+}
+
 TEST(DspModelArgs, RejectsBadFootOffset) {
   const model::ChainModel ch(
       model::ChainParams::fromPhysical(model::namedParams("muwu2004"), model::Leg::kLeft));
