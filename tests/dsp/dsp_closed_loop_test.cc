@@ -15,7 +15,7 @@ using controllers::DspRunMetrics;
 namespace ft = fivelink::testing;
 
 DspRunMetrics run(const std::string& kind, const model::DspModel& est, const char* ref_name,
-                  bool load_sharing) {
+                  bool load_sharing, double dt = 1e-4) {
   const model::DspModel truth = ft::muwuDsp();
   controllers::DspControllerConfig cfg;
   cfg.load_sharing.enabled = load_sharing;
@@ -23,6 +23,7 @@ DspRunMetrics run(const std::string& kind, const model::DspModel& est, const cha
   const auto ref = gait::makeDspReference(ref_name);
   controllers::DspAnalyticLoopOptions opt;
   opt.record_every = 0;
+  opt.dt = dt;
   const DspRunMetrics m = controllers::runDspAnalyticLoop(truth, *ctrl, *ref, opt).metrics;
   fmt::print(
       "{:10s} {:9s} {:3s} max|e| = [{:.2e} m, {:.2e} m, {:.2e} rad]  rms = [{:.2e}, {:.2e}, "
@@ -81,6 +82,18 @@ TEST_P(DspClosedLoop, MismatchSmcRobustAndBeatsEquivalentControl) {
     // tanh removes the chattering of sgn (observed ~2e3 vs ~1e7 N·m/s).
     EXPECT_LT(100.0 * smc.chattering, sgn.chattering) << ref;
   }
+}
+
+// At an engine-like control rate of 1 kHz (ZOH 1 ms) the tanh law with the
+// default ε still holds the mismatch bounds (observed 0.34 mm, 3.7e-5 rad;
+// at 2 ms the θ3 boundary layer starts to chatter, see the report).
+TEST_P(DspClosedLoop, MismatchAtOneKilohertz) {
+  const model::DspModel est = ft::muwuDsp(ft::uniformMismatch(0.4, 0.1));
+  const DspRunMetrics smc = run("smc_tanh", est, "step", GetParam(), 1e-3);
+  EXPECT_LT(posErr(smc), 4e-3);
+  EXPECT_LT(smc.max_abs_error(2), 0.02);
+  // Smooth torques (observed 3e3 N·m/s vs 6e5 for sgn at this rate).
+  EXPECT_LT(smc.chattering, 3e4);
 }
 
 INSTANTIATE_TEST_SUITE_P(Distribution, DspClosedLoop, ::testing::Bool(),
