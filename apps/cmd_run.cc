@@ -1,0 +1,49 @@
+// `fivelink run SCENARIO.toml --out DIR [--render] [--quiet] [--json]`
+#include <cstdio>
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "command_registry.h"
+#include "harness/runner.h"
+
+namespace {
+
+struct RunArgs {
+  std::string scenario, out;
+  bool render = false, quiet = false, json = false, no_plots = false;
+};
+
+std::function<int()> setupRun(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* sub = app.add_subcommand("run", "Run one scenario file on the MuJoCo plant");
+  sub->add_option("scenario", args->scenario, "Scenario TOML file")->required()->check(CLI::ExistingFile);
+  sub->add_option("--out", args->out, "Output directory (summary.json, trace.csv, ...)")->required();
+  sub->add_flag("--render", args->render, "Write frames/NNNNN.png and stick.png");
+  sub->add_flag("--quiet", args->quiet, "No progress or plot messages on stderr");
+  sub->add_flag("--json", args->json, "Print summary.json to stdout");
+  sub->add_flag("--no-plots", args->no_plots, "Skip the matplotlib plots");
+  return [args]() {
+    const fivelink::harness::Scenario s = fivelink::harness::loadScenario(args->scenario);
+    fivelink::harness::RunOptions opt;
+    opt.out_dir = args->out;
+    opt.render = args->render;
+    opt.quiet = args->quiet;
+    opt.plots = !args->no_plots;
+    const fivelink::harness::RunResult r = fivelink::harness::runScenario(s, opt);
+    if (args->json) {
+      std::cout << r.summary().dump(2) << "\n";
+    } else if (!args->quiet) {
+      std::fprintf(stderr, "%s: %s after %.3f s (%d steps), real-time factor %.1f -> %s\n",
+                   r.name.c_str(), r.fell ? "FELL" : "ok", r.duration_s, r.steps,
+                   r.real_time_factor, args->out.c_str());
+      if (!r.fall_reason.empty()) std::fprintf(stderr, "  %s\n", r.fall_reason.c_str());
+      if (!r.error.empty()) std::fprintf(stderr, "  %s\n", r.error.c_str());
+    }
+    return 0;
+  };
+}
+
+}  // namespace
+
+FIVELINK_REGISTER_COMMAND("run", setupRun);

@@ -1,0 +1,235 @@
+#include "harness/scenario.h"
+
+#include <filesystem>
+#include <regex>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "harness/toml_reader.h"
+
+namespace fivelink::harness {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr double kScaleLo = 0.2, kScaleHi = 5.0;  // factors (1 + E)
+
+const std::array<std::string, 5> kLinkKeys{"torso", "left_thigh", "left_shank", "right_thigh",
+                                           "right_shank"};
+
+model::LinkScale& linkScale(model::Mismatch& mm, int k) {
+  switch (k) {
+    case 0: return mm.torso;
+    case 1: return mm.thigh[0];
+    case 2: return mm.shank[0];
+    case 3: return mm.thigh[1];
+    default: return mm.shank[1];
+  }
+}
+
+// Keys: <link>_<field> per link, and <field> for every link (multiplied).
+model::Mismatch readMismatch(TomlReader r, bool allow_length) {
+  model::Mismatch mm;
+  std::vector<std::string> fields{"mass", "inertia", "com"};
+  if (allow_length) fields.push_back("length");
+  for (const auto& f : fields) {
+    const double all = r.number(f, 1.0, kScaleLo, kScaleHi, "(factor 1+E)");
+    for (int k = 0; k < 5; ++k) {
+      const double v = r.number(kLinkKeys[k] + "_" + f, 1.0, kScaleLo, kScaleHi, "(factor 1+E)") * all;
+      model::LinkScale& s = linkScale(mm, k);
+      if (f == "mass") s.mass = v;
+      else if (f == "inertia") s.inertia = v;
+      else if (f == "com") s.com = v;
+      else s.length = v;
+    }
+  }
+  r.finish();
+  return mm;
+}
+
+void writeMismatch(toml::table& t, const model::Mismatch& mm, bool with_length) {
+  for (int k = 0; k < 5; ++k) {
+    model::Mismatch copy = mm;
+    const model::LinkScale& s = linkScale(copy, k);
+    t.insert_or_assign(kLinkKeys[k] + "_mass", s.mass);
+    t.insert_or_assign(kLinkKeys[k] + "_inertia", s.inertia);
+    t.insert_or_assign(kLinkKeys[k] + "_com", s.com);
+    if (with_length) t.insert_or_assign(kLinkKeys[k] + "_length", s.length);
+  }
+}
+
+toml::array toArray(const model::Vec5& v) {
+  toml::array a;
+  for (int i = 0; i < 5; ++i) a.push_back(v(i));
+  return a;
+}
+
+toml::table resolvedTable(const Scenario& s) {
+  toml::table t;
+  t.insert("name", s.name);
+  t.insert("description", s.description);
+  t.insert("suite", s.suite);
+  toml::table plant{{"params", s.plant.params}, {"contact", s.plant.contact}, {"mjcf", s.plant.mjcf}};
+  if (s.plant.contact_stiffness) plant.insert("contact_stiffness", *s.plant.contact_stiffness);
+  if (s.plant.contact_damping) plant.insert("contact_damping", *s.plant.contact_damping);
+  if (s.plant.friction) plant.insert("friction", *s.plant.friction);
+  plant.insert("step", toml::table{{"enabled", s.plant.step.enabled},
+                                   {"x_start", s.plant.step.x_start},
+                                   {"height", s.plant.step.height},
+                                   {"length", s.plant.step.length}});
+  toml::table pscale;
+  writeMismatch(pscale, s.plant.scale, false);
+  plant.insert("scale", pscale);
+  t.insert("plant", plant);
+  toml::table ctrl{{"type", s.controller.type}, {"believed_params", s.controller.believed_params}};
+  toml::table cmm;
+  writeMismatch(cmm, s.controller.mismatch, true);
+  ctrl.insert("mismatch", cmm);
+  ctrl.insert("options", s.controller.options);
+  t.insert("controller", ctrl);
+  toml::table init{{"stance", s.initial.stance}, {"theta", toArray(s.initial.theta)},
+                   {"dtheta", toArray(s.initial.dtheta)}, {"base_x", s.initial.base_x},
+                   {"zeta_scale", s.initial.zeta_scale}};
+  if (!s.initial.gait.empty()) init.insert("gait", s.initial.gait);
+  t.insert("initial", init);
+  t.insert("stop", toml::table{{"duration", s.stop.duration},
+                               {"max_steps", s.stop.max_steps},
+                               {"min_hip_height", s.stop.min_hip_height},
+                               {"max_torso_angle", s.stop.max_torso_angle},
+                               {"non_foot_contact", s.stop.non_foot_contact}});
+  t.insert("record", toml::table{{"trace_every", s.record.trace_every},
+                                 {"frame_fps", s.record.frame_fps},
+                                 {"stick_dt", s.record.stick_dt},
+                                 {"width", s.record.width},
+                                 {"height", s.record.height}});
+  return t;
+}
+
+std::string resolvePath(const std::string& p, const std::string& source) {
+  if (p.empty()) return p;
+  fs::path path(p);
+  if (path.is_absolute()) return p;
+  // Relative to the scenario file first, then to the source tree.
+  const fs::path beside = fs::path(source).parent_path() / path;
+  if (fs::exists(beside)) return beside.lexically_normal().string();
+  return (fs::path(FIVELINK_SOURCE_DIR) / path).lexically_normal().string();
+}
+
+}  // namespace
+
+Scenario parseScenario(const toml::table& table, const std::string& source) {
+  TomlReader r(table, source);
+  Scenario s;
+  s.source = source;
+  s.name = r.string("name", fs::path(source).stem().string());
+  if (!std::regex_match(s.name, std::regex("[A-Za-z0-9_-]+")))
+    throw ScenarioError(fmt::format("{} = \"{}\" must match [A-Za-z0-9_-]+", r.where("name"), s.name));
+  s.description = r.string("description", "");
+  s.suite = r.boolean("suite", false);
+
+  {
+    TomlReader p = r.sub("plant");
+    s.plant.params = p.string("params", "dehghani", model::namedParamsList());
+    s.plant.contact = p.string("contact", "rigid", {"rigid", "soft", "hunt_crossley"});
+    const std::string family = s.plant.contact == "hunt_crossley" ? "rigid" : s.plant.contact;
+    const std::string default_mjcf =
+        (fs::path(FIVELINK_SOURCE_DIR) / "models" / (s.plant.params + "_" + family + ".xml")).string();
+    const std::string mjcf = p.string("mjcf", "");
+    s.plant.mjcf = mjcf.empty() ? default_mjcf : resolvePath(mjcf, source);
+    if (!fs::exists(s.plant.mjcf))
+      throw ScenarioError(fmt::format("{}: MJCF file '{}' does not exist", p.where("mjcf"), s.plant.mjcf));
+    s.plant.contact_stiffness = p.optionalNumber("contact_stiffness", 1e2, 1e8, "1/s^2 (solref -K)");
+    s.plant.contact_damping = p.optionalNumber("contact_damping", 0.0, 1e5, "1/s (solref -B)");
+    s.plant.friction = p.optionalNumber("friction", 0.0, 5.0, "(sliding mu)");
+    TomlReader st = p.sub("step");
+    s.plant.step.enabled = st.boolean("enabled", st.has("height"));
+    s.plant.step.x_start = st.number("x_start", 0.5, -5.0, 50.0, "m");
+    s.plant.step.height = st.number("height", 0.02, -0.1, 0.1, "m");
+    s.plant.step.length = st.number("length", 5.0, 0.0, 50.0, "m", true);
+    if (s.plant.step.enabled && s.plant.step.height == 0.0) s.plant.step.enabled = false;
+    st.finish();
+    s.plant.scale = readMismatch(p.sub("scale"), false);
+    p.finish();
+  }
+  {
+    TomlReader c = r.sub("controller");
+    s.controller.type = c.string("type", "passive");
+    s.controller.believed_params = c.string("believed_params", s.plant.params, model::namedParamsList());
+    s.controller.mismatch = readMismatch(c.sub("mismatch"), true);
+    if (const toml::table* opts = c.rawTable("options")) s.controller.options = *opts;
+    s.controller.source = source;
+    c.finish();
+  }
+  {
+    TomlReader i = r.sub("initial");
+    s.initial.stance = i.string("stance", "left", {"left", "right"});
+    const std::vector<double> th = i.numbers("theta", {0.0, 0.0, 0.0, M_PI, M_PI}, 5, -10.0, 10.0, "rad");
+    const std::vector<double> dth = i.numbers("dtheta", {0, 0, 0, 0, 0}, 5, -50.0, 50.0, "rad/s");
+    for (int k = 0; k < 5; ++k) {
+      s.initial.theta(k) = th[k];
+      s.initial.dtheta(k) = dth[k];
+    }
+    s.initial.base_x = i.number("base_x", 0.0, -50.0, 50.0, "m");
+    s.initial.gait = resolvePath(i.string("gait", ""), source);
+    if (!s.initial.gait.empty() && !fs::exists(s.initial.gait))
+      throw ScenarioError(fmt::format("{}: gait file '{}' does not exist", i.where("gait"), s.initial.gait));
+    s.initial.zeta_scale = i.number("zeta_scale", 1.0, 0.1, 3.0, "(factor)");
+    i.finish();
+  }
+  {
+    TomlReader t = r.sub("stop");
+    s.stop.duration = t.number("duration", 2.0, 0.0, 600.0, "s", true);
+    s.stop.max_steps = t.integer("max_steps", 0, 0, 10000);
+    s.stop.min_hip_height = t.number("min_hip_height", 0.25, 0.0, 2.0, "m");
+    s.stop.max_torso_angle = t.number("max_torso_angle", 1.0, 0.0, 3.2, "rad", true);
+    s.stop.non_foot_contact = t.boolean("non_foot_contact", true);
+    t.finish();
+  }
+  {
+    TomlReader rec = r.sub("record");
+    s.record.trace_every = rec.integer("trace_every", 10, 1, 100000);
+    s.record.frame_fps = rec.number("frame_fps", 30.0, 0.0, 240.0, "frames/s", true);
+    s.record.stick_dt = rec.number("stick_dt", 0.1, 0.0, 10.0, "s", true);
+    s.record.width = rec.integer("width", 960, 64, 4096);
+    s.record.height = rec.integer("height", 540, 64, 4096);
+    rec.finish();
+  }
+  r.finish();
+  s.resolved = resolvedTable(s);
+  return s;
+}
+
+toml::table readToml(const std::string& path) {
+  if (!fs::exists(path)) throw ScenarioError(fmt::format("{}: file does not exist", path));
+  try {
+    return toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw ScenarioError(fmt::format("{}:{}: TOML syntax error: {}", path, e.source().begin.line,
+                                    e.description()));
+  }
+}
+
+Scenario loadScenario(const std::string& path) { return parseScenario(readToml(path), path); }
+
+void setKey(toml::table& table, const std::string& dotted, const toml::node& value) {
+  std::vector<std::string> parts;
+  std::stringstream ss(dotted);
+  for (std::string part; std::getline(ss, part, '.');) {
+    if (part.empty()) throw ScenarioError(fmt::format("bad dotted key '{}'", dotted));
+    parts.push_back(part);
+  }
+  if (parts.empty()) throw ScenarioError("empty key");
+  toml::table* t = &table;
+  for (size_t k = 0; k + 1 < parts.size(); ++k) {
+    toml::node* n = t->get(parts[k]);
+    if (!n) {
+      t->insert(parts[k], toml::table{});
+      n = t->get(parts[k]);
+    }
+    t = n->as_table();
+    if (!t) throw ScenarioError(fmt::format("key '{}': '{}' is not a table", dotted, parts[k]));
+  }
+  value.visit([&](const auto& v) { t->insert_or_assign(parts.back(), v); });
+}
+
+}  // namespace fivelink::harness

@@ -1,0 +1,333 @@
+#include "harness/session.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "harness/controller_factory.h"
+
+namespace fivelink::harness {
+namespace {
+
+engine::Link linkOf(int k) {
+  static const engine::Link links[5] = {engine::Link::kTorso, engine::Link::kLeftThigh,
+                                        engine::Link::kLeftShank, engine::Link::kRightThigh,
+                                        engine::Link::kRightShank};
+  return links[k];
+}
+
+const model::LinkScale& scaleOf(const model::Mismatch& mm, int k) {
+  switch (k) {
+    case 0: return mm.torso;
+    case 1: return mm.thigh[0];
+    case 2: return mm.shank[0];
+    case 3: return mm.thigh[1];
+    default: return mm.shank[1];
+  }
+}
+
+// Friction ratios are only meaningful once the foot carries load: below 5% of
+// the robot's weight the ratio is dominated by touch-down/lift-off noise.
+constexpr double kLoadedFraction = 0.05;
+
+}  // namespace
+
+Session::Session(const Scenario& s, bool record_trace, bool record_snapshots)
+    : scenario_(s), plant_(s.plant.mjcf, s.name), record_trace_(record_trace),
+      record_snapshots_(record_snapshots) {
+  // ---- plant edits (unknown to the controller) ----
+  for (int k = 0; k < 5; ++k) {
+    const model::LinkScale& f = scaleOf(s.plant.scale, k);
+    if (f.mass != 1.0 || f.inertia != 1.0 || f.com != 1.0) plant_.scaleLink(linkOf(k), f.mass, f.inertia, f.com);
+  }
+  if (s.plant.contact_stiffness || s.plant.contact_damping) {
+    engine::ContactSoftness soft = plant_.contactSoftness();
+    if (s.plant.contact_stiffness) soft.solref[0] = -*s.plant.contact_stiffness;
+    if (s.plant.contact_damping) soft.solref[1] = -*s.plant.contact_damping;
+    if (soft.solref[0] > 0 && s.plant.contact_stiffness && !s.plant.contact_damping)
+      throw ScenarioError(fmt::format("{}: plant.contact_stiffness needs plant.contact_damping too", s.source));
+    plant_.setContactSoftness(soft);
+  }
+  if (s.plant.friction) plant_.setFriction(*s.plant.friction);
+  ground_y_ = 0.0;
+  if (s.plant.step.enabled) {
+    if (s.plant.step.height > 0) {
+      plant_.setStep(0, s.plant.step.x_start, s.plant.step.length, s.plant.step.height);
+    } else {
+      const double h = -s.plant.step.height, platform = 20.0;
+      plant_.setStep(0, s.plant.step.x_start - platform, platform, h);
+      if (s.initial.base_x < s.plant.step.x_start) ground_y_ = h;
+    }
+  }
+  foot_radius_ = plant_.footRadius();
+
+  // ---- controller and initial state ----
+  model::FloatingState init;
+  init.stance = s.initial.stance == "left" ? model::Leg::kLeft : model::Leg::kRight;
+  init.theta = s.initial.theta;
+  init.dtheta = s.initial.dtheta;
+  init.p_W_base = model::Vec2(s.initial.base_x, ground_y_ + foot_radius_);
+  ControllerBuild build = buildController(s, plant_, init);
+  controller_ = std::move(build.controller);
+  plant_.setState(build.initial);
+  observe();
+  controller_->reset(obs_);
+  contacts_ = plant_.footContacts();
+  step_start_x_ = plant_.footPosition(controller_->stance()).x();
+
+  // ---- trace layout ----
+  columns_ = {"t", "stance"};
+  for (int i = 1; i <= 5; ++i) columns_.push_back(fmt::format("theta{}", i));
+  for (int i = 1; i <= 5; ++i) columns_.push_back(fmt::format("dtheta{}", i));
+  columns_.insert(columns_.end(), {"hip_x", "hip_y"});
+  const mjModel* m = plant_.model();
+  for (int a = 0; a < m->nu; ++a) {
+    std::string nm = mj_id2name(m, mjOBJ_ACTUATOR, a) ? mj_id2name(m, mjOBJ_ACTUATOR, a) : fmt::format("a{}", a);
+    if (nm.size() > 6 && nm.compare(nm.size() - 6, 6, "_motor") == 0) nm.resize(nm.size() - 6);
+    columns_.push_back("tau_" + nm);
+    actuator_ids_.push_back(a);
+  }
+  columns_.insert(columns_.end(), {"fx_l", "fz_l", "fx_r", "fz_r", "fric_l", "fric_r"});
+  controller_->traceNames(columns_);
+  row_.assign(columns_.size(), 0.0);
+  max_abs_ctrl_.assign(m->nu, 0.0);
+  const double dt = plant_.timestep();
+  const long n_steps = static_cast<long>(std::ceil(s.stop.duration / dt)) + 2;
+  if (record_trace_) trace_.reserve((n_steps / s.record.trace_every + 2) * columns_.size());
+  if (record_snapshots_) {
+    frames_.reserve(static_cast<size_t>((s.stop.duration * s.record.frame_fps + 2) * (m->nq + 1)));
+    sticks_.reserve(static_cast<size_t>((s.stop.duration / s.record.stick_dt + 2) * (m->nq + 1)));
+  }
+  current_step_.min_normal_force = 1e300;
+  step_records_.reserve(s.stop.max_steps > 0 ? s.stop.max_steps + 1 : 1024);
+  if (record_trace_) recordRow();
+  if (record_snapshots_) {
+    snapshot(frames_);
+    snapshot(sticks_);
+    next_frame_t_ = 1.0 / s.record.frame_fps;
+    next_stick_t_ = s.record.stick_dt;
+  }
+}
+
+void Session::observe() {
+  obs_.t = plant_.time();
+  obs_.state = plant_.state(controller_ ? controller_->stance() : scenario_.initial.stance == "left"
+                                                                      ? model::Leg::kLeft
+                                                                      : model::Leg::kRight);
+  for (int k = 0; k < 2; ++k) {
+    obs_.foot_force_W[k] = contacts_[k].force_W;
+    obs_.foot_contact[k] = contacts_[k].inContact();
+  }
+}
+
+void Session::snapshot(std::vector<double>& buf) {
+  const mjData* d = plant_.data();
+  buf.push_back(d->time);
+  buf.insert(buf.end(), d->qpos, d->qpos + plant_.model()->nq);
+}
+
+void Session::recordRow() {
+  const mjData* d = plant_.data();
+  size_t c = 0;
+  row_[c++] = d->time;
+  row_[c++] = static_cast<double>(static_cast<int>(controller_->stance()));
+  for (int i = 0; i < 5; ++i) row_[c++] = obs_.state.theta(i);
+  for (int i = 0; i < 5; ++i) row_[c++] = obs_.state.dtheta(i);
+  const model::Vec2 hip = plant_.hipPosition();
+  row_[c++] = hip.x();
+  row_[c++] = hip.y();
+  for (int a : actuator_ids_) row_[c++] = d->ctrl[a];
+  for (int k = 0; k < 2; ++k) {
+    row_[c++] = contacts_[k].force_W.x();
+    row_[c++] = contacts_[k].force_W.y();
+  }
+  for (int k = 0; k < 2; ++k) {
+    const double fn = contacts_[k].force_W.y();
+    row_[c++] = fn > 1e-9 ? std::abs(contacts_[k].force_W.x()) / fn : 0.0;
+  }
+  controller_->traceValues(row_.data() + c);
+  trace_.insert(trace_.end(), row_.begin(), row_.end());
+}
+
+void Session::updateMetrics() {
+  const mjData* d = plant_.data();
+  for (size_t a = 0; a < actuator_ids_.size(); ++a)
+    max_abs_ctrl_[a] = std::max(max_abs_ctrl_[a], std::abs(d->ctrl[actuator_ids_[a]]));
+  const double weight = plant_.totalMass() * 9.81;
+  const model::Leg stance = controller_->stance();
+  for (int k = 0; k < 2; ++k) {
+    const engine::FootContact& fc = contacts_[k];
+    const bool loaded = fc.inContact() && fc.normalForce() > kLoadedFraction * weight;
+    const model::Leg leg = static_cast<model::Leg>(k);
+    // Min normal force: over the steps a foot is expected on the ground (the
+    // stance foot when walking, both feet in double support).
+    if (!controller_->walks() || leg == stance)
+      min_normal_[k] = std::min(min_normal_[k], fc.inContact() ? fc.normalForce() : 0.0);
+    if (loaded) {
+      const double ratio = std::abs(fc.force_W.x()) / fc.normalForce();
+      max_friction_ratio_ = std::max(max_friction_ratio_, ratio);
+      current_step_.max_friction_ratio = std::max(current_step_.max_friction_ratio, ratio);
+    }
+    const double x = plant_.footPosition(leg).x();
+    if (loaded && !was_in_contact_[k]) contact_anchor_x_[k] = x;
+    if (loaded) slip_mm_[k] = std::max(slip_mm_[k], 1e3 * std::abs(x - contact_anchor_x_[k]));
+    was_in_contact_[k] = loaded;
+  }
+  const model::Vec2 hip = plant_.hipPosition();
+  const double low_foot = std::min(plant_.footPosition(model::Leg::kLeft).y(),
+                                   plant_.footPosition(model::Leg::kRight).y());
+  min_hip_height_ = std::min(min_hip_height_, hip.y() - low_foot);
+  max_torso_dev_ = std::max(max_torso_dev_, std::abs(obs_.state.theta(2)));
+  if (controller_->walks()) {
+    const model::Leg swing = model::other(stance);
+    const double h = plant_.footPosition(swing).y() - plant_.footPosition(stance).y();
+    current_step_.peak_swing_height = std::max(current_step_.peak_swing_height, h);
+    const engine::FootContact& st = contacts_[static_cast<int>(stance)];
+    current_step_.min_normal_force = std::min(current_step_.min_normal_force,
+                                              st.inContact() ? st.normalForce() : 0.0);
+    for (int j = 0; j < 5; ++j)
+      current_step_.peak_torque[j] = std::max(current_step_.peak_torque[j], std::abs(tau_(j)));
+    current_step_.stance_slip_mm = slip_mm_[static_cast<int>(stance)];
+  }
+}
+
+void Session::handleTouchdown() {
+  const model::Leg old_stance = controller_->stance();
+  const model::Leg new_stance = model::other(old_stance);
+  const double t = plant_.time();
+  current_step_.t_touchdown = t;
+  current_step_.duration = t - step_start_t_;
+  const double x_new = plant_.footPosition(new_stance).x();
+  current_step_.length = x_new - step_start_x_;
+  step_records_.push_back(current_step_);
+  current_step_ = StepRecord{};
+  current_step_.min_normal_force = 1e300;
+  step_start_t_ = t;
+  step_start_x_ = x_new;
+  slip_mm_[static_cast<int>(new_stance)] = 0.0;
+  obs_.state = plant_.state(new_stance);
+  controller_->onTouchdown(obs_);
+}
+
+void Session::checkStop() {
+  const double t = plant_.time();
+  if (t >= scenario_.stop.duration - 0.5 * plant_.timestep()) finished_ = true;
+  if (scenario_.stop.max_steps > 0 && static_cast<int>(step_records_.size()) >= scenario_.stop.max_steps)
+    finished_ = true;
+  const model::Vec2 hip = plant_.hipPosition();
+  const double low_foot = std::min(plant_.footPosition(model::Leg::kLeft).y(),
+                                   plant_.footPosition(model::Leg::kRight).y());
+  auto fall = [&](std::string why) {
+    fell_ = true;
+    finished_ = true;
+    fall_reason_ = fmt::format("t = {:.3f} s: {}", t, why);
+  };
+  if (hip.y() - low_foot < scenario_.stop.min_hip_height) {
+    fall(fmt::format("hip {:.3f} m above the lower foot, below stop.min_hip_height = {} m",
+                     hip.y() - low_foot, scenario_.stop.min_hip_height));
+  } else if (std::abs(obs_.state.theta(2)) > scenario_.stop.max_torso_angle) {
+    fall(fmt::format("torso at {:.3f} rad from upright, beyond stop.max_torso_angle = {} rad",
+                     obs_.state.theta(2), scenario_.stop.max_torso_angle));
+  } else if (scenario_.stop.non_foot_contact) {
+    int geom = -1;
+    if (plant_.nonFootGroundContact(&geom)) {
+      const char* nm = mj_id2name(plant_.model(), mjOBJ_GEOM, geom);
+      fall(fmt::format("geom '{}' touches the ground", nm ? nm : std::to_string(geom)));
+    }
+  }
+}
+
+bool Session::step() {
+  if (finished_) return false;
+  const double dt = plant_.timestep();
+  observe();
+  controller_->compute(obs_, dt, tau_);
+  if (!tau_.allFinite()) {
+    error_ = fmt::format("t = {:.3f} s: controller '{}' returned a non-finite torque", plant_.time(),
+                         controller_->name());
+    fell_ = finished_ = true;
+    return false;
+  }
+  plant_.setJointTorques(controller_->stance(), tau_);
+  plant_.step();
+  ++engine_steps_;
+  const engine::WarningReport w = plant_.warnings();
+  if (w.any()) {
+    error_ = fmt::format("t = {:.3f} s: MuJoCo diverged: {}", plant_.time(), w.describe());
+    fell_ = finished_ = true;
+    return false;
+  }
+  contacts_ = plant_.footContacts();
+  observe();
+  if (!obs_.state.theta.allFinite() || !obs_.state.dtheta.allFinite()) {
+    error_ = fmt::format("t = {:.3f} s: state became non-finite", plant_.time());
+    fell_ = finished_ = true;
+    return false;
+  }
+  updateMetrics();
+  if (controller_->walks() && controller_->touchdownArmed()) {
+    if (!touchdown_.armed()) touchdown_.arm();
+    const int swing = static_cast<int>(model::other(controller_->stance()));
+    if (touchdown_.update(contacts_[swing].inContact() ? contacts_[swing].normalForce() : 0.0))
+      handleTouchdown();
+  } else if (touchdown_.armed()) {
+    touchdown_.disarm();
+  }
+  if (record_trace_ && engine_steps_ % scenario_.record.trace_every == 0) recordRow();
+  if (record_snapshots_) {
+    const double t = plant_.time();
+    if (t >= next_frame_t_ - 1e-12) {
+      snapshot(frames_);
+      next_frame_t_ += 1.0 / scenario_.record.frame_fps;
+    }
+    if (t >= next_stick_t_ - 1e-12) {
+      snapshot(sticks_);
+      next_stick_t_ += scenario_.record.stick_dt;
+    }
+  }
+  checkStop();
+  return !finished_;
+}
+
+RunResult Session::result(double wall_s) const {
+  RunResult r;
+  r.name = scenario_.name;
+  r.fell = fell_;
+  r.fall_reason = fall_reason_;
+  r.error = error_;
+  r.duration_s = plant_.time();
+  r.steps = static_cast<int>(step_records_.size());
+  r.engine_steps = engine_steps_;
+  r.wall_s = wall_s;
+  r.real_time_factor = wall_s > 0 ? r.duration_s / wall_s : 0.0;
+  nlohmann::json& m = r.metrics;
+  m["controller"] = controller_->name();
+  nlohmann::json torque = nlohmann::json::object();
+  for (size_t a = 0; a < actuator_ids_.size(); ++a)
+    torque[columns_[12 + 2 + a].substr(4)] = max_abs_ctrl_[a];
+  m["max_abs_torque"] = torque;
+  m["min_normal_force"] = {{"left", min_normal_[0] > 1e299 ? 0.0 : min_normal_[0]},
+                           {"right", min_normal_[1] > 1e299 ? 0.0 : min_normal_[1]}};
+  m["max_friction_ratio"] = max_friction_ratio_;
+  m["foot_slip_mm"] = {{"left", slip_mm_[0]}, {"right", slip_mm_[1]}};
+  m["min_hip_height"] = min_hip_height_;
+  m["max_torso_deviation_rad"] = max_torso_dev_;
+  if (controller_->walks()) {
+    nlohmann::json steps = nlohmann::json::array();
+    for (const StepRecord& s : step_records_) {
+      steps.push_back({{"t_touchdown", s.t_touchdown},
+                       {"duration", s.duration},
+                       {"length", s.length},
+                       {"peak_swing_height", s.peak_swing_height},
+                       {"max_friction_ratio", s.max_friction_ratio},
+                       {"min_normal_force", s.min_normal_force > 1e299 ? 0.0 : s.min_normal_force},
+                       {"stance_slip_mm", s.stance_slip_mm},
+                       {"peak_torque", s.peak_torque}});
+    }
+    m["per_step"] = steps;
+  }
+  controller_->metrics(m);
+  return r;
+}
+
+}  // namespace fivelink::harness

@@ -1,0 +1,90 @@
+#pragma once
+/// One scenario being simulated: the plant with its edits, the controller,
+/// the stop conditions, the per-step metrics and the trace buffer. step() is
+/// the harness step that `fivelink bench` times against bare mj_step; it
+/// does not allocate (buffers are reserved in the constructor).
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "controllers/controller.h"
+#include "engine/plant.h"
+#include "engine/touchdown.h"
+#include "harness/runner.h"
+#include "harness/scenario.h"
+
+namespace fivelink::harness {
+
+/// Per walking step record (filled at each touchdown).
+struct StepRecord {
+  double t_touchdown = 0.0, duration = 0.0, length = 0.0;
+  double peak_swing_height = 0.0;  ///< m above the stance foot's ground
+  double max_friction_ratio = 0.0, min_normal_force = 0.0;
+  double stance_slip_mm = 0.0;
+  std::array<double, 5> peak_torque{};  ///< |τ| per joint (chain order of the step)
+};
+
+class Session {
+ public:
+  /// Builds plant + controller; throws ScenarioError / std::runtime_error on
+  /// bad input (MJCF load, bad option).
+  Session(const Scenario& scenario, bool record_trace, bool record_snapshots);
+
+  /// One control step + one engine step. Returns false once the run is over
+  /// (duration, step count, fall or divergence).
+  bool step();
+  bool finished() const { return finished_; }
+  RunResult result(double wall_s) const;
+
+  const engine::Plant& plant() const { return plant_; }
+  engine::Plant& mutablePlant() { return plant_; }
+  const std::vector<std::string>& traceColumns() const { return columns_; }
+  const std::vector<double>& trace() const { return trace_; }
+  /// qpos snapshots (time, nq values) for frames and the stick diagram.
+  const std::vector<double>& frameSnapshots() const { return frames_; }
+  const std::vector<double>& stickSnapshots() const { return sticks_; }
+  int nq() const { return plant_.model()->nq; }
+  const std::vector<StepRecord>& stepRecords() const { return step_records_; }
+
+ private:
+  void observe();
+  void recordRow();
+  void updateMetrics();
+  void checkStop();
+  void handleTouchdown();
+  void snapshot(std::vector<double>& buf);
+
+  const Scenario& scenario_;
+  engine::Plant plant_;
+  std::unique_ptr<controllers::Controller> controller_;
+  controllers::Observation obs_;
+  model::Vec5 tau_ = model::Vec5::Zero();
+  std::array<engine::FootContact, 2> contacts_{};
+  engine::TouchdownDetector touchdown_{20.0, 3};
+  double ground_y_ = 0.0;        ///< height of the ground under the base at start
+  double foot_radius_ = 0.0;
+  std::vector<int> actuator_ids_;
+  std::vector<std::string> columns_;
+  std::vector<double> trace_, row_;
+  std::vector<double> frames_, sticks_;
+  bool record_trace_, record_snapshots_;
+  double next_frame_t_ = 0.0, next_stick_t_ = 0.0;
+  long engine_steps_ = 0;
+  bool finished_ = false, fell_ = false;
+  std::string fall_reason_, error_;
+
+  // harness metrics
+  std::vector<double> max_abs_ctrl_;
+  std::array<double, 2> min_normal_{1e300, 1e300};
+  double max_friction_ratio_ = 0.0, min_hip_height_ = 1e300, max_torso_dev_ = 0.0;
+  std::array<double, 2> slip_mm_{0.0, 0.0};
+  std::array<double, 2> contact_anchor_x_{0.0, 0.0};
+  std::array<bool, 2> was_in_contact_{false, false};
+  // walking
+  std::vector<StepRecord> step_records_;
+  StepRecord current_step_;
+  double step_start_t_ = 0.0, step_start_x_ = 0.0;
+};
+
+}  // namespace fivelink::harness

@@ -1,0 +1,135 @@
+#include "harness/toml_reader.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace fivelink::harness {
+
+TomlReader::TomlReader(const toml::table& table, std::string source, std::string prefix)
+    : table_(table), source_(std::move(source)), prefix_(std::move(prefix)) {}
+
+std::string TomlReader::where(const std::string& key) const {
+  const toml::node* n = table_.get(key);
+  const auto line = n ? n->source().begin.line : table_.source().begin.line;
+  return fmt::format("{}:{}: key '{}'", source_, line, dotted(key));
+}
+
+const toml::node* TomlReader::get(const std::string& key) {
+  read_.insert(key);
+  return table_.get(key);
+}
+
+bool TomlReader::has(const std::string& key) const { return table_.contains(key); }
+
+double TomlReader::number(const std::string& key, double fallback, double lo, double hi,
+                          const std::string& unit, bool lo_open) {
+  const toml::node* n = get(key);
+  double v = fallback;
+  if (n) {
+    if (auto d = n->value_exact<double>()) v = *d;
+    else if (auto i = n->value_exact<int64_t>()) v = static_cast<double>(*i);
+    else throw ScenarioError(fmt::format("{} must be a number ({})", where(key), unit));
+  }
+  const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
+  if (!ok) {
+    throw ScenarioError(fmt::format("{} = {} is outside {}{}, {}] {}", where(key), v,
+                                    lo_open ? "(" : "[", lo, hi, unit));
+  }
+  return v;
+}
+
+std::optional<double> TomlReader::optionalNumber(const std::string& key, double lo, double hi,
+                                                 const std::string& unit) {
+  if (!has(key)) {
+    read_.insert(key);
+    return std::nullopt;
+  }
+  return number(key, 0.0, lo, hi, unit);
+}
+
+int TomlReader::integer(const std::string& key, int fallback, int lo, int hi) {
+  const toml::node* n = get(key);
+  int64_t v = fallback;
+  if (n) {
+    auto i = n->value_exact<int64_t>();
+    if (!i) throw ScenarioError(fmt::format("{} must be an integer in [{}, {}]", where(key), lo, hi));
+    v = *i;
+  }
+  if (v < lo || v > hi)
+    throw ScenarioError(fmt::format("{} = {} is outside [{}, {}]", where(key), v, lo, hi));
+  return static_cast<int>(v);
+}
+
+bool TomlReader::boolean(const std::string& key, bool fallback) {
+  const toml::node* n = get(key);
+  if (!n) return fallback;
+  auto b = n->value_exact<bool>();
+  if (!b) throw ScenarioError(fmt::format("{} must be true or false", where(key)));
+  return *b;
+}
+
+std::string TomlReader::string(const std::string& key, const std::string& fallback,
+                               const std::vector<std::string>& allowed) {
+  const toml::node* n = get(key);
+  std::string v = fallback;
+  if (n) {
+    auto s = n->value_exact<std::string>();
+    if (!s) throw ScenarioError(fmt::format("{} must be a string", where(key)));
+    v = *s;
+  }
+  if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
+    throw ScenarioError(
+        fmt::format("{} = \"{}\" is not one of: {}", where(key), v, fmt::join(allowed, ", ")));
+  }
+  return v;
+}
+
+std::vector<double> TomlReader::numbers(const std::string& key, const std::vector<double>& fallback,
+                                        size_t n, double lo, double hi, const std::string& unit) {
+  const toml::node* node = get(key);
+  if (!node) return fallback;
+  const toml::array* arr = node->as_array();
+  if (!arr || arr->size() != n)
+    throw ScenarioError(fmt::format("{} must be an array of {} numbers ({})", where(key), n, unit));
+  std::vector<double> out;
+  for (const auto& el : *arr) {
+    double v;
+    if (auto d = el.value_exact<double>()) v = *d;
+    else if (auto i = el.value_exact<int64_t>()) v = static_cast<double>(*i);
+    else throw ScenarioError(fmt::format("{} must hold numbers ({})", where(key), unit));
+    if (!std::isfinite(v) || v < lo || v > hi)
+      throw ScenarioError(fmt::format("{} element {} is outside [{}, {}] {}", where(key), v, lo, hi, unit));
+    out.push_back(v);
+  }
+  return out;
+}
+
+TomlReader TomlReader::sub(const std::string& key) {
+  const toml::node* n = get(key);
+  if (!n) return TomlReader(toml::table{}, source_, dotted(key) + ".");
+  const toml::table* t = n->as_table();
+  if (!t) throw ScenarioError(fmt::format("{} must be a table", where(key)));
+  return TomlReader(*t, source_, dotted(key) + ".");
+}
+
+const toml::table* TomlReader::rawTable(const std::string& key) {
+  const toml::node* n = get(key);
+  if (!n) return nullptr;
+  const toml::table* t = n->as_table();
+  if (!t) throw ScenarioError(fmt::format("{} must be a table", where(key)));
+  return t;
+}
+
+void TomlReader::finish() const {
+  for (const auto& [k, v] : table_) {
+    const std::string key(k.str());
+    if (!read_.count(key)) {
+      throw ScenarioError(fmt::format("{}:{}: unknown key '{}'", source_, v.source().begin.line,
+                                      dotted(key)));
+    }
+  }
+}
+
+}  // namespace fivelink::harness

@@ -1,0 +1,52 @@
+#pragma once
+/// Strict reading of one TOML table: every key must be read (unknown keys
+/// are errors), every value has a type, a unit and a range. Errors name the
+/// file, the line, the dotted key and the allowed range.
+#include <set>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "harness/scenario.h"
+
+namespace fivelink::harness {
+
+class TomlReader {
+ public:
+  TomlReader(const toml::table& table, std::string source, std::string prefix = "");
+
+  double number(const std::string& key, double fallback, double lo, double hi,
+                const std::string& unit, bool lo_open = false);
+  std::optional<double> optionalNumber(const std::string& key, double lo, double hi,
+                                       const std::string& unit);
+  int integer(const std::string& key, int fallback, int lo, int hi);
+  bool boolean(const std::string& key, bool fallback);
+  std::string string(const std::string& key, const std::string& fallback,
+                     const std::vector<std::string>& allowed = {});
+  /// An array of exactly n numbers, each within [lo, hi].
+  std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback,
+                              size_t n, double lo, double hi, const std::string& unit);
+  bool has(const std::string& key) const;
+  /// Sub-reader for a sub-table (empty table if absent).
+  TomlReader sub(const std::string& key);
+  /// Marks a key as consumed without reading (e.g. a free-form sub-table).
+  const toml::table* rawTable(const std::string& key);
+  /// Throws for the first key that was never read.
+  void finish() const;
+
+  /// "FILE:LINE: key 'a.b' ..." prefix for a key (line of the key's value).
+  std::string where(const std::string& key) const;
+  const std::string& source() const { return source_; }
+  const std::string& prefix() const { return prefix_; }
+
+ private:
+  const toml::node* get(const std::string& key);
+  std::string dotted(const std::string& key) const { return prefix_ + key; }
+
+  toml::table table_;
+  std::string source_, prefix_;
+  std::set<std::string> read_;
+};
+
+}  // namespace fivelink::harness
