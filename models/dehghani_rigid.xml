@@ -26,24 +26,38 @@
   contact point lies r below the tip. Rolling the sphere moves the tip by r*dtheta1
   (~2.5 mm per step): the pinned-point-foot mismatch of a 5 mm foot.
 
+  HOW MUJOCO'S CONTACT SPRING WORKS HERE (checked in tests/engine/contact_test.cc)
+  A contact row with direct solref (-k, -b) and impedance d has, at rest,
+      r = (1 - d) * w * f / k          (r penetration m, f normal force N)
+  where w is MuJoCo's diagApprox of the row: body_invweight0 (translational) of the
+  foot's body, fixed by the compiler at qpos0 and independent of the posture. So the
+  normal behaves as a linear spring k_N = k / ((1 - d) w) N/m per contact, and the
+  penetration depends only on the load that contact carries. Here
+      dehghani: foot = shank body, w = 0.29702 1/kg, one sphere per foot;
+      muwu2004: foot body (0.1 kg), w = 1.10402 1/kg, heel + toe (2 contacts).
+  (The MUJOCO-NOTES formula (1-d)|a0|/k is the special case w*m_total = 1.)
+  Full weight m g on one flat foot: dehghani f = 147.15 N on 1 contact,
+  muwu2004 f = 294.40 N / 2 = 147.20 N per contact.
+
   RIGID CONTACT (target: static penetration under full weight < 0.3 mm)
-  - solref="-200000 -900" is MuJoCo's direct format: stiffness k = 2e5 1/s^2 and damping
-    b = 900 1/s per unit effective mass in constraint space. For a contact of impedance d
-    the constraint-space dynamics are  r'' = (1-d) a0 - b r' - k r,  so at rest
-    r = (1-d)|a0|/k.  With solimp d = 0.9..0.95 (width 1 mm) and a0 = g = 9.81 m/s^2
-    (one foot carrying the whole locked robot): r = 0.1*9.81/2e5 = 4.9e-6 m = 0.005 mm,
-    far below 0.3 mm. Measured by tests/engine (drop a locked robot): see the report.
-  - Natural frequency sqrt(k) = 447 rad/s, damping ratio b/(2 sqrt k) = 1.0 (critically
-    damped: touchdown is close to the plastic impact of seed 002 H1-H3, no rebound).
+  - solref="-200000 -900", solimp d = 0.9 -> 0.95 over 1 mm. Predicted at full weight:
+    dehghani r = 0.1*0.297*147.15/2e5 = 0.022 mm, muwu2004 r = 0.1*1.104*147.2/2e5
+    = 0.081 mm (measured: 0.024 mm and 0.090 mm), far below 0.3 mm.
+  - Constraint-space frequency sqrt(k) = 447 rad/s, damping ratio b/(2 sqrt k) = 1.0
+    (critically damped: touchdown is close to the plastic impact of seed 002 H1-H3).
   - Direct-format solref is not protected by refsafe, so the timestep must resolve it:
-    dt = 0.25 ms gives sqrt(k)*dt = 0.11 and b*dt = 0.23 (both << 1, stable with Euler).
-  - Tangential creep under a tangential load a_t is (1-d) a_t / b ~ 1e-4 m/s per m/s^2:
-    friction behaves as Coulomb with mu = 1 for all practical purposes.
+    dt = 0.25 ms gives sqrt(k)*dt = 0.11 and b*dt = 0.23 (both << 1).
+  - Friction: see FRICTION CREEP below.
 
   GROUND: the plane and the step boxes carry the same solref/solimp/friction as the feet
   (equal priority mixes parameters: solimp averaged, direct solref element-wise min), and
   the <default> below gives every geom the same values, so nothing is mixed silently.
-  Friction mu = 1 (seeds: no slip for mu > 0.4 / 0.5), condim 3, pyramidal cone.
+  Friction mu = 1 (seeds: no slip for mu > 0.4 / 0.5), condim 3.
+  FRICTION CREEP: MuJoCo friction is soft too (velocity-level, damping b), so a foot
+  under a steady tangential load creeps. Measured with a 0.2 m g push on a locked
+  robot (tests/engine): pyramidal cone 2 mm/s (rigid) and 4-8 cm/s (soft); elliptic
+  cone with impratio = 100 (friction impedance 100x the normal one, normal untouched)
+  0.01 mm/s (rigid) and 0.2-0.4 mm/s (soft). Hence cone="elliptic" impratio="100".
   SOLVER: Newton, 50 iterations, tolerance 1e-10; integrator Euler (semi-implicit).
   Tests switch a model copy to RK4 for passive-swing comparisons.
 
@@ -57,7 +71,7 @@
   and enables them.
 
   SIZE: nconmax 64 (4 feet spheres + 10 link capsules x up to 2 contacts, plus steps),
-  njmax 400 (pyramidal condim 3 = 4 rows per contact), nstack 200000 mjtNums (1.6 MB
+  njmax 400 (elliptic condim 3 = 3 rows per contact), nstack 200000 mjtNums (1.6 MB
   instead of the ~10 MB default, enough for nv <= 9 with Newton).
 
   AUTOLIMITS: 2.2 defaults to autolimits="false"; no joint here has a range (no hidden
@@ -67,7 +81,7 @@
 <mujoco model="fivelink_dehghani_rigid">
   <compiler angle="radian" inertiafromgeom="false" autolimits="false"/>
   <option timestep="0.00025" gravity="0 0 -9.81" integrator="Euler" solver="Newton"
-          iterations="50" tolerance="1e-10" cone="pyramidal"/>
+          iterations="50" tolerance="1e-10" cone="elliptic" impratio="100"/>
   <size nconmax="64" njmax="400" nstack="200000"/>
   <visual>
     <global offwidth="960" offheight="540"/>

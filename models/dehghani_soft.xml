@@ -26,32 +26,43 @@
   contact point lies r below the tip. Rolling the sphere moves the tip by r*dtheta1
   (~2.5 mm per step): the pinned-point-foot mismatch of a 5 mm foot.
 
+  HOW MUJOCO'S CONTACT SPRING WORKS HERE (checked in tests/engine/contact_test.cc)
+  A contact row with direct solref (-k, -b) and impedance d has, at rest,
+      r = (1 - d) * w * f / k          (r penetration m, f normal force N)
+  where w is MuJoCo's diagApprox of the row: body_invweight0 (translational) of the
+  foot's body, fixed by the compiler at qpos0 and independent of the posture. So the
+  normal behaves as a linear spring k_N = k / ((1 - d) w) N/m per contact, and the
+  penetration depends only on the load that contact carries. Here
+      dehghani: foot = shank body, w = 0.29702 1/kg, one sphere per foot;
+      muwu2004: foot body (0.1 kg), w = 1.10402 1/kg, heel + toe (2 contacts).
+  (The MUJOCO-NOTES formula (1-d)|a0|/k is the special case w*m_total = 1.)
+  Full weight m g on one flat foot: dehghani f = 147.15 N on 1 contact,
+  muwu2004 f = 294.40 N / 2 = 147.20 N per contact.
+
   SOFT CONTACT (target: about 3 mm static penetration under full weight, seed 002 sec. 7)
-  - solimp d = 0.0001 (MuJoCo's minimum impedance mjMINIMP) makes the normal a pure
-    spring-damper per unit effective mass:  r'' = a0 - k r - b r'  (constraint space),
-    so at rest r = |a0| / k.  Target r = 3 mm with a0 = g (one foot carrying the whole
-    robot):  k = 9.81 / 0.003 = 3270 1/s^2.  The contact force is m_eff (k r + b r'),
-    i.e. a linear spring of m_eff*k = 49 kN/m for the 15 kg robot; Hunt-Crossley of
-    seed 002 Table 3 (k_v = 8.9e5 N/m^1.5) gives 146 N = 15 kg * g at 3.0 mm and a
-    tangent stiffness 1.5 k_v sqrt(0.003) = 73 kN/m, the same order.
-    Because the per-unit-mass form is mass independent, the same solref gives ~3 mm for
-    any robot mass. MuJoCo applies it per contact, each contact seeing the effective
-    mass of the whole locked robot, so n contacts sharing the load penetrate g/(n k):
-    ~1.5 mm per foot in double support. A bent stance knee lowers the effective mass
-    at the foot and deepens the penetration a little (measured in tests/engine).
-  - b = 57 1/s: damping ratio b/(2 sqrt k) = 0.5. Hunt-Crossley damping at 3 mm is very
-    light (delta_v |y|^1.5 = 0.75 N s/m, ratio ~0.01) and rebounds; critically damped
-    (b = 114) bleeds energy at every touchdown (see MUJOCO-NOTES). 0.5 is a compromise;
-    Plant::setContactSoftness() changes it at run time.
-  - MuJoCo 2.2 has no separate friction solref: with d = 0.0001 the friction rows are
-    also soft, so a stance foot under a tangential load a_t creeps at about a_t / b
-    (~2 cm/s at a_t = 1 m/s^2). Report slip; do not hide it.
-  - dt = 0.5 ms: sqrt(k)*dt = 0.03, b*dt = 0.03.
+  - Constant impedance d = 0.9 (solimp "0.9 0.9 ..."), k from r = 3 mm at full weight:
+      k = (1 - d) w f / r = 0.1 * 0.29702 * 147.15 / 0.003 = 1456 1/s^2.
+    k_N = 49.0 kN/m: Hunt-Crossley of seed 002 Table 3 (k_v = 8.9e5 N/m^1.5) carries
+    146 N = 15 kg * g at 3.0 mm, i.e. the same secant stiffness 49 kN/m there.
+    In double support each foot carries about half: ~1.5 mm.
+  - b = 38 1/s: constraint-space damping ratio b/(2 sqrt k) = 0.5. Hunt-Crossley damping
+    at 3 mm is very light and rebounds; critical damping bleeds energy at touchdown
+    (MUJOCO-NOTES). 0.5 is a compromise; Plant::setContactSoftness() changes it.
+  - Why not the minimum impedance d = 0.0001 (a "pure spring" per MUJOCO-NOTES)? Tried:
+    with d -> 0 the friction rows go soft too (2.2 has no separate friction solref)
+    and the standing robot chattered (dehghani) or blew up within 1 ms at the light
+    muwu2004 feet (BADQACC); d = 0.9 stands still in both.
+  - dt = 0.5 ms: sqrt(k)*dt = 0.02, b*dt = 0.02.
 
   GROUND: the plane and the step boxes carry the same solref/solimp/friction as the feet
   (equal priority mixes parameters: solimp averaged, direct solref element-wise min), and
   the <default> below gives every geom the same values, so nothing is mixed silently.
-  Friction mu = 1 (seeds: no slip for mu > 0.4 / 0.5), condim 3, pyramidal cone.
+  Friction mu = 1 (seeds: no slip for mu > 0.4 / 0.5), condim 3.
+  FRICTION CREEP: MuJoCo friction is soft too (velocity-level, damping b), so a foot
+  under a steady tangential load creeps. Measured with a 0.2 m g push on a locked
+  robot (tests/engine): pyramidal cone 2 mm/s (rigid) and 4-8 cm/s (soft); elliptic
+  cone with impratio = 100 (friction impedance 100x the normal one, normal untouched)
+  0.01 mm/s (rigid) and 0.2-0.4 mm/s (soft). Hence cone="elliptic" impratio="100".
   SOLVER: Newton, 50 iterations, tolerance 1e-10; integrator Euler (semi-implicit).
   Tests switch a model copy to RK4 for passive-swing comparisons.
 
@@ -65,7 +76,7 @@
   and enables them.
 
   SIZE: nconmax 64 (4 feet spheres + 10 link capsules x up to 2 contacts, plus steps),
-  njmax 400 (pyramidal condim 3 = 4 rows per contact), nstack 200000 mjtNums (1.6 MB
+  njmax 400 (elliptic condim 3 = 3 rows per contact), nstack 200000 mjtNums (1.6 MB
   instead of the ~10 MB default, enough for nv <= 9 with Newton).
 
   AUTOLIMITS: 2.2 defaults to autolimits="false"; no joint here has a range (no hidden
@@ -75,7 +86,7 @@
 <mujoco model="fivelink_dehghani_soft">
   <compiler angle="radian" inertiafromgeom="false" autolimits="false"/>
   <option timestep="0.0005" gravity="0 0 -9.81" integrator="Euler" solver="Newton"
-          iterations="50" tolerance="1e-10" cone="pyramidal"/>
+          iterations="50" tolerance="1e-10" cone="elliptic" impratio="100"/>
   <size nconmax="64" njmax="400" nstack="200000"/>
   <visual>
     <global offwidth="960" offheight="540"/>
@@ -87,7 +98,7 @@
     <material name="grid" texture="grid" texrepeat="40 4" reflectance="0.05"/>
   </asset>
   <default>
-    <geom contype="1" conaffinity="2" condim="3" friction="1 0.005 0.0001" solref="-3270 -57" solimp="0.0001 0.0001 0.001 0.5 2"/>
+    <geom contype="1" conaffinity="2" condim="3" friction="1 0.005 0.0001" solref="-1456 -38" solimp="0.9 0.9 0.001 0.5 2"/>
     <joint type="hinge" axis="0 1 0" damping="0" armature="0"/>
     <motor gear="1" ctrllimited="false"/>
     <default class="ground">
