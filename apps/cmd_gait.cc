@@ -1,0 +1,179 @@
+// `fivelink gait optimize|analyze`: seed 002 stable-gait design (issue 4).
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "command_registry.h"
+#include "controllers/analytic_hybrid_sim.h"
+#include "controllers/time_scale_tracker.h"
+#include "gait/gait_analysis.h"
+#include "gait/gait_file.h"
+#include "gait/gait_report.h"
+#include "gait/inverse_kinematics.h"
+#include "gait/gait_design.h"
+#include "gait/optimize.h"
+#include "model/five_link_model.h"
+#include "model/params.h"
+
+namespace {
+
+using namespace fivelink;
+
+struct OptimizeArgs {
+  std::string params = "dehghani";
+  double step = 0.35;
+  double mu = 0.5;
+  std::string out;
+  int max_evals = 3000;
+};
+
+struct AnalyzeArgs {
+  std::string file;
+  bool json = false;
+  std::string plots;
+  int panels = 200;
+  int simulate = 10;
+  double tol = 1e-2;
+};
+
+/// ζ0 sequence of the analytic hybrid simulation (RK4 + law 40 + impact map)
+/// started on the gait at η0 = factor·η*, next to the Poincaré prediction.
+nlohmann::json hybridCheck(const model::FiveLinkModel& m, const gait::GaitFile& g,
+                           const gait::GaitAnalysis& a, double factor, int steps) {
+  nlohmann::json j;
+  j["eta0_over_eta_star"] = factor;
+  if (!std::isfinite(a.eta_star)) return j;
+  const controllers::TimeScaleTracker tracker(m, g.trajectory);
+  const double zeta0 = std::sqrt(a.delta_zeta_sq * factor * a.eta_star);
+  const gait::TrajectoryPoint p0 = g.trajectory.eval(0.0);
+  const double b0 = (m.chain(g.stance).massMatrix(p0.q) * p0.dq).sum();
+  const double sdot = zeta0 / b0;
+  model::ChainState x0{p0.q, p0.dq * sdot};
+  controllers::HybridSimOptions opt;
+  opt.steps = steps;
+  const auto r = controllers::simulateHybrid(m, tracker, x0, g.stance, {0.0, sdot}, opt);
+  nlohmann::json sim = nlohmann::json::array(), pred = nlohmann::json::array();
+  double z_pred = zeta0, max_diff = 0.0;
+  for (size_t k = 0; k < r.zeta0_after.size(); ++k) {
+    z_pred = std::sqrt(a.delta_zeta_sq * (z_pred * z_pred - a.phi2_1));
+    sim.push_back(r.zeta0_after[k]);
+    pred.push_back(z_pred);
+    max_diff = std::max(max_diff, std::abs(z_pred - r.zeta0_after[k]));
+  }
+  j["ok"] = r.ok;
+  if (!r.ok) j["failure"] = r.failure;
+  j["zeta0_start"] = zeta0;
+  j["zeta0_simulated"] = sim;
+  j["zeta0_predicted"] = pred;
+  j["max_abs_difference"] = max_diff;
+  return j;
+}
+
+int runOptimize(const OptimizeArgs& args) {
+  gait::OptimizeOptions o;
+  o.step_length = args.step;
+  o.mu = args.mu;
+  o.max_evals = args.max_evals;
+  std::fprintf(stderr, "gait optimize: %s, step %.3f m, mu %.2f ...\n", args.params.c_str(),
+               args.step, args.mu);
+  const gait::GaitDesign d = gait::designGait(args.params, o);
+  gait::saveGaitFile(args.out, d.file);
+  const gait::GaitAnalysis& a = d.analysis;
+  std::fprintf(stderr,
+               "gait optimize: %s after %d evaluations (%.1f s): dz2 = %.4f, eta* = %.3f, "
+               "zeta0* = %.3f (seed sign %.3f), J = %.3f J -> %s\n",
+               d.solver.status.c_str(), d.solver.iterations, d.solver.seconds, a.delta_zeta_sq,
+               a.eta_star, a.zeta0_star, -a.zeta0_star, a.actuator_work, args.out.c_str());
+  const auto failures = gait::gaitFailures(a, args.mu);
+  for (const auto& f : failures) std::fprintf(stderr, "gait optimize: FAILED %s\n", f.c_str());
+  return failures.empty() ? 0 : 1;
+}
+
+int runAnalyze(const AnalyzeArgs& args) {
+  const gait::GaitFile g = gait::loadGaitFile(args.file);
+  const model::FiveLinkModel m(model::namedParams(g.params));
+  gait::AnalysisOptions ao;
+  ao.panels = args.panels;
+  ao.mu = g.mu;
+  const gait::GaitAnalysis a = gait::analyzeGait(m, g.trajectory, ao, g.stance);
+  nlohmann::json j = gait::analysisJson(a, g.mu, args.tol);
+  j["file"] = args.file;
+  j["params"] = g.params;
+  if (args.simulate > 0) {
+    j["hybrid_sim"] = {{"from_0.5_eta_star", hybridCheck(m, g, a, 0.5, args.simulate)},
+                       {"from_1.5_eta_star", hybridCheck(m, g, a, 1.5, args.simulate)}};
+  }
+  if (!args.plots.empty()) {
+    gait::writeGaitCsv(args.plots, a);
+    const std::string cmd = fmt::format("python3 '{}/scripts/plot_gait.py' '{}'",
+                                        FIVELINK_SOURCE_DIR, args.plots);
+    if (std::system(cmd.c_str()) != 0)
+      throw std::runtime_error(fmt::format("gait analyze: plotting failed: {}", cmd));
+  }
+  if (args.json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    const auto& sc = j["steps_to_converge"];
+    std::cout << fmt::format(
+        "gait {} ({})\n"
+        "  delta_zeta_sq      {:.6f}  (stable: {})\n"
+        "  phi2(1)            {:.6f}  (error estimate {:.2e})\n"
+        "  eta*               {:.6f}  domain ({:.4f}, {:.4f})\n"
+        "  zeta0*             {:.6f}  (seed sign {:.6f}; seed reports -8.01)\n"
+        "  domain margin      {:.6f}\n"
+        "  max |Ft|/Fn        {:.4f}  (mu {})\n"
+        "  Fn range           [{:.2f}, {:.2f}] N\n"
+        "  forward margin     {:.4f} kg m^2\n"
+        "  swing clearance    min interior {:.4f} m, peak {:.4f} m at s = {:.3f}\n"
+        "  work (eq. 32)      {:.3f} J   actuator work {:.3f} J\n"
+        "  step time          {:.4f} s   sdot0 {:.4f} 1/s\n"
+        "  steps to converge  {} from 0.5 eta*, {} from 1.5 eta* (tol {})\n",
+        args.file, g.params, a.delta_zeta_sq, a.stable, a.phi2_1, a.phi2_1_error, a.eta_star,
+        a.domain_lo, a.domain_hi, a.zeta0_star, -a.zeta0_star, a.domain_margin,
+        a.max_friction_ratio, g.mu, a.min_normal_force, a.max_normal_force, a.forward_margin,
+        a.min_interior_clearance, a.peak_clearance, a.s_peak_clearance, a.work,
+        a.actuator_work, a.step_time, a.sdot0, sc["from_0.5_eta_star"]["steps"].dump(),
+        sc["from_1.5_eta_star"]["steps"].dump(), args.tol);
+    if (j.contains("hybrid_sim"))
+      std::cout << fmt::format("  hybrid sim vs map  max |dzeta0| {} / {}\n",
+                               j["hybrid_sim"]["from_0.5_eta_star"].value("max_abs_difference", -1.0),
+                               j["hybrid_sim"]["from_1.5_eta_star"].value("max_abs_difference", -1.0));
+    for (const auto& f : j["failures"]) std::cout << "  FAILED: " << f.get<std::string>() << "\n";
+  }
+  return j["failures"].empty() ? 0 : 1;
+}
+
+std::function<int()> setupGait(CLI::App& parent) {
+  auto* gait = parent.add_subcommand("gait", "seed 002 gait design: optimise / analyse gaits");
+  gait->require_subcommand(1);
+  auto oa = std::make_shared<OptimizeArgs>();
+  auto* opt = gait->add_subcommand("optimize", "optimise a stable gait (seed 002 §3.2)");
+  opt->add_option("--params", oa->params, "parameter set")->capture_default_str();
+  opt->add_option("--step", oa->step, "step length (m), (0, 0.6]")->capture_default_str();
+  opt->add_option("--mu", oa->mu, "static friction coefficient")->capture_default_str();
+  opt->add_option("--max-evals", oa->max_evals, "SLSQP evaluation limit")->capture_default_str();
+  opt->add_option("--out", oa->out, "output gait file (.json)")->required();
+  auto aa = std::make_shared<AnalyzeArgs>();
+  auto* an = gait->add_subcommand("analyze", "re-derive every gait quantity from a gait file");
+  an->add_option("file", aa->file, "gait file (.json)")->required();
+  an->add_flag("--json", aa->json, "machine-readable output on stdout");
+  an->add_option("--plots", aa->plots, "write CSVs and PNG plots to this directory");
+  an->add_option("--panels", aa->panels, "quadrature panels, even, [4, 1e5]")->capture_default_str();
+  an->add_option("--simulate", aa->simulate, "hybrid-sim steps to cross-check (0: off)")
+      ->capture_default_str();
+  an->add_option("--tol", aa->tol, "relative zeta0 tolerance for steps-to-converge")
+      ->capture_default_str();
+  return [opt, an, oa, aa]() -> int {
+    if (opt->parsed()) return runOptimize(*oa);
+    if (an->parsed()) return runAnalyze(*aa);
+    return 2;
+  };
+}
+
+}  // namespace
+
+FIVELINK_REGISTER_COMMAND("gait", setupGait);

@@ -1,0 +1,22 @@
+#pragma once
+/// `fivelink gait optimize` as a library call: optimise (optimize.h), analyse
+/// the result on a fine grid, and assemble the gait file with its record
+/// blocks (predicted quantities, margins, targets, solver status).
+#include <string>
+
+#include "gait/gait_analysis.h"
+#include "gait/gait_file.h"
+#include "gait/optimize.h"
+
+namespace fivelink::gait {
+
+struct GaitDesign {
+  GaitFile file;
+  GaitAnalysis analysis;  ///< on AnalysisOptions{} (200 panels) with options.mu
+  OptimizeResult solver;
+};
+
+/// `params_name` is a model::namedParams name. Deterministic.
+GaitDesign designGait(const std::string& params_name, const OptimizeOptions& options);
+
+}  // namespace fivelink::gait

@@ -1,0 +1,123 @@
+#include "gait/gait_file.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "model/params.h"
+
+namespace fivelink::gait {
+namespace {
+
+[[noreturn]] void fail(const std::string& origin, const std::string& key, const std::string& what) {
+  throw std::runtime_error(fmt::format("gait file {}: key '{}': {}", origin, key, what));
+}
+
+double number(const nlohmann::json& doc, const std::string& origin, const char* key, double lo,
+              double hi) {
+  if (!doc.contains(key)) fail(origin, key, fmt::format("missing (number in ({}, {}]) ", lo, hi));
+  const auto& v = doc.at(key);
+  if (!v.is_number()) fail(origin, key, "must be a number");
+  const double x = v.get<double>();
+  if (!(std::isfinite(x) && x > lo && x <= hi))
+    fail(origin, key, fmt::format("{} is outside ({}, {}]", x, lo, hi));
+  return x;
+}
+
+}  // namespace
+
+GaitFile parseGait(const nlohmann::json& doc, const std::string& origin) {
+  if (!doc.is_object()) fail(origin, "<root>", "must be a JSON object");
+  if (!doc.contains("format") || doc.at("format") != "fivelink-gait-v1")
+    fail(origin, "format", "must be \"fivelink-gait-v1\"");
+  GaitFile g;
+  if (!doc.contains("params") || !doc.at("params").is_string())
+    fail(origin, "params", "missing or not a string (a parameter set name, e.g. \"dehghani\")");
+  g.params = doc.at("params").get<std::string>();
+  bool known = false;
+  for (const auto& n : model::namedParamsList()) known = known || n == g.params;
+  if (!known) fail(origin, "params", fmt::format("unknown parameter set '{}'", g.params));
+  if (doc.contains("stance_leg")) {
+    const auto& v = doc.at("stance_leg");
+    if (v == "left") g.stance = model::Leg::kLeft;
+    else if (v == "right") g.stance = model::Leg::kRight;
+    else fail(origin, "stance_leg", "must be \"left\" or \"right\"");
+  }
+  g.mu = number(doc, origin, "mu", 0.0, 10.0);
+  if (doc.contains("step_length")) g.step_length = number(doc, origin, "step_length", 0.0, 0.6);
+  if (!doc.contains("coefficients")) fail(origin, "coefficients", "missing (5 arrays of 6 numbers)");
+  const auto& c = doc.at("coefficients");
+  if (!c.is_array() || c.size() != 5)
+    fail(origin, "coefficients", "must be an array of 5 arrays (one per joint) of 6 numbers");
+  Coeffs a;
+  for (int i = 0; i < 5; ++i) {
+    const auto& row = c.at(i);
+    if (!row.is_array() || row.size() != 6)
+      fail(origin, fmt::format("coefficients[{}]", i), "must be an array of 6 numbers (a0..a5)");
+    for (int k = 0; k < 6; ++k) {
+      if (!row.at(k).is_number())
+        fail(origin, fmt::format("coefficients[{}][{}]", i, k), "must be a number");
+      a(i, k) = row.at(k).get<double>();
+      if (!std::isfinite(a(i, k)) || std::abs(a(i, k)) > 1e4)
+        fail(origin, fmt::format("coefficients[{}][{}]", i, k),
+             fmt::format("{} is outside [-1e4, 1e4]", a(i, k)));
+    }
+  }
+  g.trajectory = TimeScaleTrajectory(a);
+  if (doc.contains("sdot0") && doc.at("sdot0").is_number()) g.sdot0 = doc.at("sdot0").get<double>();
+  for (const char* key : {"predicted", "margins", "solver", "notes", "targets"})
+    if (doc.contains(key)) g.record[key] = doc.at(key);
+  return g;
+}
+
+GaitFile loadGaitFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(fmt::format("gait file {}: cannot open", path));
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw std::runtime_error(fmt::format("gait file {}: invalid JSON: {}", path, e.what()));
+  }
+  return parseGait(doc, path);
+}
+
+nlohmann::json gaitToJson(const GaitFile& g) {
+  nlohmann::json j;
+  j["format"] = "fivelink-gait-v1";
+  j["params"] = g.params;
+  j["stance_leg"] = g.stance == model::Leg::kLeft ? "left" : "right";
+  j["step_length"] = g.step_length;
+  j["mu"] = g.mu;
+  j["angles"] =
+      "absolute link angles from the upward vertical (SEED-NOTES.md), rad; chain order "
+      "stance shank, stance thigh, torso, swing thigh, swing shank";
+  nlohmann::json rows = nlohmann::json::array();
+  for (int i = 0; i < 5; ++i) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int k = 0; k < 6; ++k) row.push_back(g.trajectory.coeffs()(i, k));
+    rows.push_back(row);
+  }
+  j["coefficients"] = rows;
+  j["coefficients_note"] = "q_d,i(s) = sum_k coefficients[i][k] * s^k, s in [0, 1] (seed 002 eq. 34)";
+  j["sdot0"] = g.sdot0;
+  for (auto it = g.record.begin(); it != g.record.end(); ++it) j[it.key()] = it.value();
+  return j;
+}
+
+void saveGaitFile(const std::string& path, const GaitFile& gait) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw std::runtime_error(fmt::format("gait file {}: cannot write", tmp));
+    out << gaitToJson(gait).dump(2) << "\n";
+    if (!out) throw std::runtime_error(fmt::format("gait file {}: write failed", tmp));
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw std::runtime_error(fmt::format("gait file {}: cannot rename from {}", path, tmp));
+}
+
+}  // namespace fivelink::gait

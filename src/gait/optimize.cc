@@ -1,0 +1,288 @@
+#include "gait/optimize.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <vector>
+
+#include <fmt/format.h>
+#include <nlopt.hpp>
+
+#include "model/impact.h"
+
+namespace fivelink::gait {
+namespace {
+
+using Vec11 = Eigen::Matrix<double, 11, 1>;
+constexpr int kN = 11;
+
+/// Fixed data of one optimisation: knots and the impact matrix at q(1).
+struct Problem {
+  const model::FiveLinkModel* model;
+  OptimizeOptions opt;
+  Vec5 q0, qm, q1;
+  model::Mat5 impact;  ///< E Δ(q(1)): θ̇⁺ = impact · θ̇⁻ (relabelled chain)
+  double mg;
+};
+
+TimeScaleTrajectory makeTrajectory(const Problem& p, const Vec11& x) {
+  const Vec5 dq1 = x.head<5>();
+  const Vec5 dq0 = x(5) * (p.impact * dq1);
+  const Vec5 dqm = x.tail<5>();
+  return TimeScaleTrajectory::fromKnots(p.q0, p.qm, p.q1, dq0, dqm, dq1);
+}
+
+model::Mat5 impactMatrix(const model::FiveLinkModel& model, const Vec5& q1) {
+  model::Mat5 W;
+  for (int i = 0; i < 5; ++i) {
+    model::FloatingState pre;
+    pre.stance = model::Leg::kLeft;
+    pre.theta = q1;
+    pre.dtheta = Vec5::Unit(i);
+    W.col(i) = model::rigidImpact(pre, model).post.dtheta;
+  }
+  return W;
+}
+
+/// Objective and all constraints at x: values[0] = objective, then the
+/// inequality constraints (≤ 0), then the equalities (= 0). Scaled to O(1).
+struct Evaluation {
+  std::vector<double> values;
+  int n_ineq = 0, n_eq = 0;
+};
+
+Evaluation evaluate(const Problem& p, const Vec11& x) {
+  const OptimizeOptions& o = p.opt;
+  const TimeScaleTrajectory traj = makeTrajectory(p, x);
+  AnalysisOptions ao;
+  ao.panels = o.panels;
+  ao.mu = o.mu;
+  GaitAnalysis a = analyzeGait(*p.model, traj, ao);
+  const bool orbit = std::isfinite(a.eta_star) && a.stable;
+  if (!orbit) {
+    ao.eta = 50.0;  // nominal η (kg·m²/s)² while no stable orbit exists
+    a = analyzeGait(*p.model, traj, ao);
+  }
+  const double eta = orbit ? a.eta_star : ao.eta;
+  Evaluation e;
+  auto& v = e.values;
+  v.push_back((o.literal_work ? a.work : a.actuator_work) / 100.0);
+  // Stability (22) and the orbit's existence.
+  v.push_back(a.delta_zeta_sq - o.max_delta_zeta_sq);
+  v.push_back((a.phi2_1 + 1.0) / 10.0);
+  // ζ² margin of (19)/(31) at the low end of the required η range.
+  v.push_back((a.phi2_max - o.domain_lo_factor * a.delta_zeta_sq * eta + 1.0) / 10.0);
+  const double mud = o.mu - o.mu_margin;
+  const int n = o.panels;
+  const double y_mid = a.samples[n / 2].geo.swing_foot.y();
+  for (int k = 0; k <= n; ++k) {
+    const GaitSample& smp = a.samples[k];
+    const double s = static_cast<double>(k) / n;
+    for (double f : {o.domain_lo_factor, o.domain_hi_factor}) {
+      const Vec2 F = smp.force_eta0 + f * eta * smp.force_eta1;
+      v.push_back((F.x() - mud * F.y()) / p.mg);
+      v.push_back((-F.x() - mud * F.y()) / p.mg);
+      v.push_back((o.min_normal_force_frac * p.mg - F.y()) / p.mg);
+    }
+    v.push_back(o.min_forward - smp.geo.bdq);
+    const Vec5& q = smp.geo.traj.q;
+    for (double flex : {q(0) - q(1), q(4) - q(3)}) {
+      v.push_back((o.min_knee - flex) / 0.1);
+      v.push_back((flex - (std::numbers::pi - o.min_knee)) / 0.1);
+    }
+    v.push_back((q(2) - o.max_torso) / 0.1);
+    v.push_back((-q(2) - o.max_torso) / 0.1);
+    if (k > 0 && k < n) {
+      const double y = smp.geo.swing_foot.y();
+      v.push_back((o.clearance * 4.0 * s * (1.0 - s) - y) / 0.01);
+      v.push_back((y - y_mid - 0.002) / 0.01);  // peak at s = 1/2
+    }
+  }
+  e.n_ineq = static_cast<int>(v.size()) - 1;
+  // Peak of the swing heel at s = 1/2: vertical heel velocity zero there.
+  const Vec5 dqm = x.tail<5>();
+  v.push_back((p.model->chain(model::Leg::kLeft).swingFootJacobian(p.qm).row(1) * dqm)(0));
+  e.n_eq = 1;
+  return e;
+}
+
+/// Caches value and forward-difference gradient of every function at one x.
+class Evaluator {
+ public:
+  explicit Evaluator(const Problem& p) : p_(p) {}
+  int calls = 0;
+
+  const Evaluation& at(const double* x, bool need_grad) {
+    Vec11 v = Eigen::Map<const Vec11>(x);
+    if (!(has_ && v == x_ && (!need_grad || has_grad_))) {
+      if (!(has_ && v == x_)) {
+        e_ = evaluate(p_, v);
+        x_ = v;
+        has_ = true;
+        has_grad_ = false;
+        ++calls;
+      }
+      if (need_grad) {
+        const int m = static_cast<int>(e_.values.size());
+        grad_.assign(static_cast<size_t>(m) * kN, 0.0);
+        for (int j = 0; j < kN; ++j) {
+          Vec11 xp = v;
+          const double h = 1e-7 * std::max(1.0, std::abs(v(j)));
+          xp(j) += h;
+          const Evaluation ep = evaluate(p_, xp);
+          for (int i = 0; i < m; ++i) grad_[i * kN + j] = (ep.values[i] - e_.values[i]) / h;
+        }
+        has_grad_ = true;
+      }
+    }
+    return e_;
+  }
+  const double* grad(int i) const { return &grad_[static_cast<size_t>(i) * kN]; }
+
+ private:
+  const Problem& p_;
+  Vec11 x_;
+  bool has_ = false, has_grad_ = false;
+  Evaluation e_;
+  std::vector<double> grad_;
+};
+
+struct Context {
+  Evaluator* ev;
+  int offset;  // index of the first value of this block in Evaluation::values
+};
+
+double objective(unsigned n, const double* x, double* grad, void* data) {
+  auto* c = static_cast<Context*>(data);
+  const Evaluation& e = c->ev->at(x, grad != nullptr);
+  if (grad) std::copy_n(c->ev->grad(0), n, grad);
+  return e.values[0];
+}
+
+void constraints(unsigned m, double* result, unsigned n, const double* x, double* grad,
+                 void* data) {
+  auto* c = static_cast<Context*>(data);
+  const Evaluation& e = c->ev->at(x, grad != nullptr);
+  for (unsigned i = 0; i < m; ++i) {
+    result[i] = e.values[c->offset + i];
+    if (grad) std::copy_n(c->ev->grad(c->offset + i), n, grad + i * n);
+  }
+}
+
+std::string resultName(nlopt::result r) {
+  switch (r) {
+    case nlopt::SUCCESS: return "SUCCESS";
+    case nlopt::STOPVAL_REACHED: return "STOPVAL_REACHED";
+    case nlopt::FTOL_REACHED: return "FTOL_REACHED";
+    case nlopt::XTOL_REACHED: return "XTOL_REACHED";
+    case nlopt::MAXEVAL_REACHED: return "MAXEVAL_REACHED";
+    case nlopt::MAXTIME_REACHED: return "MAXTIME_REACHED";
+    default: return fmt::format("NLOPT_RESULT_{}", static_cast<int>(r));
+  }
+}
+
+Problem makeProblem(const model::FiveLinkModel& model, const OptimizeOptions& options) {
+  Problem p;
+  p.model = &model;
+  p.opt = options;
+  const GaitTargets t = GaitTargets::table2(options.step_length);
+  const model::ChainModel& chain = model.chain(model::Leg::kLeft);
+  p.q1 = solvePosture(chain, t.end);
+  p.qm = solvePosture(chain, t.mid);
+  p.q0 = model::relabelMatrix() * p.q1 + model::relabelOffset();
+  p.impact = impactMatrix(model, p.q1);
+  p.mg = chain.totalMass() * chain.params().gravity;
+  return p;
+}
+
+}  // namespace
+
+void OptimizeOptions::validate() const {
+  auto bad = [](const char* key, double v, const char* range) {
+    throw std::invalid_argument(fmt::format("gait optimize: {} = {} is outside {}", key, v, range));
+  };
+  if (!(mu > 0.0 && mu <= 10.0)) bad("mu", mu, "(0, 10]");
+  if (!(mu_margin >= 0.0 && mu_margin < mu)) bad("mu_margin", mu_margin, "[0, mu)");
+  if (!(min_normal_force_frac >= 0.0 && min_normal_force_frac < 1.0))
+    bad("min_normal_force_frac", min_normal_force_frac, "[0, 1)");
+  if (!(max_delta_zeta_sq > 0.0 && max_delta_zeta_sq < 1.0))
+    bad("max_delta_zeta_sq", max_delta_zeta_sq, "(0, 1)");
+  if (!(domain_lo_factor > 0.0 && domain_lo_factor <= 1.0))
+    bad("domain_lo_factor", domain_lo_factor, "(0, 1]");
+  if (!(domain_hi_factor >= 1.0 && domain_hi_factor <= 100.0))
+    bad("domain_hi_factor", domain_hi_factor, "[1, 100]");
+  if (!(panels >= 8 && panels <= 2000 && panels % 2 == 0)) bad("panels", panels, "[8, 2000], even");
+  if (!(max_evals >= 1 && max_evals <= 1000000)) bad("max_evals", max_evals, "[1, 1e6]");
+}
+
+TimeScaleTrajectory trajectoryFromDecision(const model::FiveLinkModel& model,
+                                           const GaitTargets& targets, const Vec11& x) {
+  Problem p;
+  p.model = &model;
+  const model::ChainModel& chain = model.chain(model::Leg::kLeft);
+  p.q1 = solvePosture(chain, targets.end);
+  p.qm = solvePosture(chain, targets.mid);
+  p.q0 = model::relabelMatrix() * p.q1 + model::relabelOffset();
+  p.impact = impactMatrix(model, p.q1);
+  return makeTrajectory(p, x);
+}
+
+OptimizeResult optimizeGait(const model::FiveLinkModel& model, const OptimizeOptions& options) {
+  options.validate();
+  const auto t0 = std::chrono::steady_clock::now();
+  const Problem p = makeProblem(model, options);
+  Evaluator ev(p);
+
+  // Initial guess: straight-line slopes, unit impact scale.
+  Vec11 x0;
+  const Vec5 chord = p.q1 - p.q0;
+  x0 << chord, 1.0, chord;
+  if (options.x0) x0 = *options.x0;
+
+  const Evaluation e0 = evaluate(p, x0);
+  nlopt::opt solver(nlopt::LD_SLSQP, kN);
+  std::vector<double> lb(kN, -20.0), ub(kN, 20.0);
+  lb[5] = 0.05;
+  ub[5] = 20.0;
+  solver.set_lower_bounds(lb);
+  solver.set_upper_bounds(ub);
+  Context c_obj{&ev, 0}, c_ineq{&ev, 1}, c_eq{&ev, 1 + e0.n_ineq};
+  solver.set_min_objective(objective, &c_obj);
+  solver.add_inequality_mconstraint(constraints, &c_ineq, std::vector<double>(e0.n_ineq, 1e-9));
+  solver.add_equality_mconstraint(constraints, &c_eq, std::vector<double>(e0.n_eq, 1e-9));
+  solver.set_xtol_rel(options.xtol_rel);
+  solver.set_ftol_rel(1e-10);
+  solver.set_maxeval(options.max_evals);
+
+  std::vector<double> x(x0.data(), x0.data() + kN);
+  double fval = 0.0;
+  nlopt::result r;
+  try {
+    r = solver.optimize(x, fval);
+  } catch (const nlopt::roundoff_limited&) {
+    r = nlopt::ROUNDOFF_LIMITED;
+  } catch (const std::runtime_error& err) {
+    throw std::runtime_error(fmt::format("gait optimize: NLopt failed: {}", err.what()));
+  }
+
+  OptimizeResult out;
+  out.x = Eigen::Map<const Vec11>(x.data());
+  out.trajectory = makeTrajectory(p, out.x);
+  const Evaluation ef = evaluate(p, out.x);
+  out.objective = ef.values[0] * 100.0;
+  for (int i = 1; i <= ef.n_ineq; ++i) out.max_violation = std::max(out.max_violation, ef.values[i]);
+  for (int i = 0; i < ef.n_eq; ++i)
+    out.max_violation = std::max(out.max_violation, std::abs(ef.values[1 + ef.n_ineq + i]));
+  out.status = r == nlopt::ROUNDOFF_LIMITED ? "ROUNDOFF_LIMITED" : resultName(r);
+  out.iterations = ev.calls;
+  AnalysisOptions ao;
+  ao.panels = options.panels;
+  ao.mu = options.mu;
+  out.sdot0 = analyzeGait(model, out.trajectory, ao).sdot0;
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace fivelink::gait
