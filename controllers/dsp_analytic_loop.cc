@@ -33,6 +33,14 @@ double frictionRatio(const model::Vec2& F) {
 
 }  // namespace
 
+model::ChainState initialDspState(const model::DspModel& truth, const gait::DspReference& ref) {
+  const DspReferencePoint r0 = ref.at(0.0);
+  model::ChainState s;
+  s.theta = truth.inverseKinematics(r0.p);
+  s.dtheta = truth.dthetaFromDp(s.theta, r0.dp);
+  return s;
+}
+
 DspRunResult runDspAnalyticLoop(const model::DspModel& truth, const DspController& ctrl,
                                 const gait::DspReference& ref, const DspAnalyticLoopOptions& opt) {
   if (!(opt.dt > 0.0 && opt.dt <= 0.01)) {
@@ -53,8 +61,9 @@ DspRunResult runDspAnalyticLoop(const model::DspModel& truth, const DspControlle
   M.min_normal_force_lead = M.min_normal_force_rear = std::numeric_limits<double>::infinity();
 
   const DspReferencePoint r0 = ref.at(0.0);
-  Vec5 th = truth.inverseKinematics(r0.p);
-  Vec5 dth = truth.dthetaFromDp(th, r0.dp);
+  const model::ChainState s0 = initialDspState(truth, ref);
+  Vec5 th = s0.theta;
+  Vec5 dth = s0.dtheta;
   DspControllerState state;
   ctrl.reset(measure(truth, th, dth), r0, state);
 
@@ -82,6 +91,10 @@ DspRunResult runDspAnalyticLoop(const model::DspModel& truth, const DspControlle
     M.min_normal_force_rear = std::min(M.min_normal_force_rear, F.rear(1));
     M.max_friction_ratio_lead = std::max(M.max_friction_ratio_lead, frictionRatio(F.lead));
     M.max_friction_ratio_rear = std::max(M.max_friction_ratio_rear, frictionRatio(F.rear));
+    M.max_lead_cop_offset =
+        std::max(M.max_lead_cop_offset, F.lead(1) > 0.0
+                                            ? std::abs(out.tau_joint(0)) / F.lead(1)
+                                            : std::numeric_limits<double>::infinity());
     M.max_condition_number = std::max(M.max_condition_number, truth.conditionNumber(th));
     M.max_constraint_violation = std::max(M.max_constraint_violation, truth.phi(th).norm());
     if (opt.record_every > 0 && (k % opt.record_every == 0 || k == n)) {

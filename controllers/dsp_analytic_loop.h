@@ -39,6 +39,9 @@ struct DspRunMetrics {
   double chattering = 0.0;             ///< Σ_joints Σ_k |τ(k+1) − τ(k)| / duration, N·m/s
   double max_condition_number = 0.0;   ///< of [R; J] (true model) along the run
   double max_constraint_violation = 0.0;  ///< |Φ|, m
+  /// max |τ_lead ankle| / F_n,lead (m): how far from the ankle the leading
+  /// foot's centre of pressure must lie (a real foot must be that long).
+  double max_lead_cop_offset = 0.0;
   int steps = 0;
 };
 
@@ -46,6 +49,10 @@ struct DspRunResult {
   DspRunMetrics metrics;
   std::vector<DspTraceSample> trace;
 };
+
+/// θ(0) = IK(p_d(0)), θ̇(0) = [R; J]⁻¹[ṗ_d(0); 0] on `truth` (the start
+/// state of every run, also for the engine).
+model::ChainState initialDspState(const model::DspModel& truth, const gait::DspReference& reference);
 
 /// Closes the loop between `controller` and the true model `truth`. The
 /// measurement is exact: θ, θ̇, p = p(θ), ṗ = R θ̇ of the true model.

@@ -9,6 +9,15 @@ void DspController::reset(const DspMeasurement&, const DspReferencePoint&,
   state.integral_e.setZero();
 }
 
+DspMeasurement measureDsp(const model::FloatingState& s, const model::DspModel& geometry) {
+  DspMeasurement m;
+  m.theta = s.theta;
+  m.dtheta = s.dtheta;
+  m.p = geometry.p(s.theta);
+  m.dp = geometry.R(s.theta) * s.dtheta;
+  return m;
+}
+
 Vec5 jointTorquesFromGeneralised(const Vec5& T) {
   static const Mat5 kSinv = model::jointTorqueMap().inverse();
   return kSinv * T;

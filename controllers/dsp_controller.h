@@ -59,6 +59,12 @@ class DspController {
                                    DspControllerState& state) const = 0;
 };
 
+/// Measurement from a floating state whose chain base is the LEADING foot
+/// (s.stance = leading leg): θ, θ̇ as given; p = (hip − base foot, θ3) and
+/// ṗ = R θ̇ on `geometry` (the plant's own link lengths, i.e. the true
+/// model; the base velocity is ignored, the foot is planted).
+DspMeasurement measureDsp(const model::FloatingState& s, const model::DspModel& geometry);
+
 /// Joint torques from generalised forces, τ_joint = S⁻¹ T (S = jointTorqueMap()).
 Vec5 jointTorquesFromGeneralised(const Vec5& T);
 

@@ -37,9 +37,19 @@ Vec5 shareLoad(const model::DspModel& est, const model::DspTerms& t, const Vec5&
   const Mat5 N = Mat5::Identity() - Cp * t.C;
   const model::Mat25 Sb2 = t.Sb.bottomRows<2>();
   const model::Mat25 A = -t.Sc2inv * Sb2 * N;
-  const model::Vec2 r = lambda_d - model::DspModel::lambda(t, T);
-  const model::Mat2 AAt = A * A.transpose();
-  const Vec5 z = A.transpose() * AAt.inverse() * r;
+  const model::Vec2 lam = model::DspModel::lambda(t, T);
+  model::Mat25 E = A;
+  model::Vec2 r = lambda_d - lam;
+  if (opts.zero_lead_ankle) {
+    static const Mat5 kSinv = model::jointTorqueMap().inverse();
+    const model::Vec2 perp(F_tot(1), -F_tot(0));  // perpᵀ λ = 0 ⇔ λ ∥ F_tot
+    E.row(0) = kSinv.row(0) * N;
+    E.row(1) = perp.transpose() * A;
+    r(0) = -kSinv.row(0).dot(T);
+    r(1) = -perp.dot(lam);
+  }
+  const model::Mat2 EEt = E * E.transpose();
+  const Vec5 z = E.transpose() * EEt.inverse() * r;
   return T + N * z;
 }
 

@@ -11,6 +11,11 @@
 /// so both feet push along F_tot (equal friction ratio |F_x|/F_y, the least
 /// possible needed μ) and statically the leading ankle carries no moment.
 /// θ̈ is the one the commanded p̈ implies on the estimated model (9).
+///
+/// Variant zero_lead_ankle: use the two null-space directions instead for
+///   (S⁻¹T')_0 = 0            (no leading-ankle torque: CoP under the ankle)
+///   λ̂ × F̂_tot = 0            (λ̂ parallel to F̂_tot: equal friction ratios)
+/// which also fixes the split between the feet (the moment balance).
 #include "controllers/dsp_controller.h"
 
 namespace fivelink::controllers {
@@ -18,6 +23,7 @@ namespace fivelink::controllers {
 struct DspLoadSharing {
   bool enabled = false;
   double min_share = 0.1;  ///< β_min, [0, 0.5)
+  bool zero_lead_ankle = false;
   void validate() const;
 };
 

@@ -15,10 +15,11 @@ using controllers::DspRunMetrics;
 namespace ft = fivelink::testing;
 
 DspRunMetrics run(const std::string& kind, const model::DspModel& est, const char* ref_name,
-                  bool load_sharing, double dt = 1e-4) {
+                  bool load_sharing, double dt = 1e-4, bool zero_ankle = false) {
   const model::DspModel truth = ft::muwuDsp();
   controllers::DspControllerConfig cfg;
   cfg.load_sharing.enabled = load_sharing;
+  cfg.load_sharing.zero_lead_ankle = zero_ankle;
   const auto ctrl = controllers::makeDspController(kind, est, cfg);
   const auto ref = gait::makeDspReference(ref_name);
   controllers::DspAnalyticLoopOptions opt;
@@ -28,10 +29,11 @@ DspRunMetrics run(const std::string& kind, const model::DspModel& est, const cha
   fmt::print(
       "{:10s} {:9s} {:3s} max|e| = [{:.2e} m, {:.2e} m, {:.2e} rad]  rms = [{:.2e}, {:.2e}, "
       "{:.2e}]  min Fn lead/rear = {:.1f}/{:.1f} N  mu = {:.3f}  max|tau| = {:.0f} N*m  "
-      "chatter = {:.3g} N*m/s\n",
-      ref_name, kind, load_sharing ? "LS" : "pi", m.max_abs_error(0), m.max_abs_error(1),
+      "chatter = {:.3g} N*m/s  lead CoP {:.3f} m\n",
+      ref_name, kind, load_sharing ? (zero_ankle ? "LS0" : "LS") : "pi", m.max_abs_error(0), m.max_abs_error(1),
       m.max_abs_error(2), m.rms_error(0), m.rms_error(1), m.rms_error(2), m.min_normal_force_lead,
-      m.min_normal_force_rear, m.max_friction_ratio, m.max_abs_torque.maxCoeff(), m.chattering);
+      m.min_normal_force_rear, m.max_friction_ratio, m.max_abs_torque.maxCoeff(), m.chattering,
+      m.max_lead_cop_offset);
   return m;
 }
 
@@ -121,6 +123,14 @@ TEST(DspContactForces, NominalNeededFriction) {
     EXPECT_GT(std::min(ls.min_normal_force_lead, ls.min_normal_force_rear), 50.0) << ref;
     // Equal friction ratios at both feet (parallel forces), observed equal to 1e-3.
     EXPECT_NEAR(ls.max_friction_ratio_lead, ls.max_friction_ratio_rear, 0.01) << ref;
+    // Zero-ankle load sharing: same μ (observed 0.31, 0.27), no ankle torque,
+    // min F_n 109 N (step), 47 N (regulation); the static share needs the
+    // leading foot's CoP up to 0.29 m from the ankle.
+    const DspRunMetrics z = run("smc_tanh", est, ref, true, 1e-4, true);
+    EXPECT_LT(z.max_friction_ratio, 0.4) << ref;
+    EXPECT_GT(std::min(z.min_normal_force_lead, z.min_normal_force_rear), 20.0) << ref;
+    EXPECT_LT(z.max_lead_cop_offset, 1e-6) << ref;
+    EXPECT_GT(pi_reg.max_lead_cop_offset, 0.2);  // seed distribution: 0.46 m
   }
 }
 

@@ -127,6 +127,14 @@ TEST_F(DspControlLaw, LoadSharingKeepsAccelerationAndSetsLambda) {
     EXPECT_LT((model::DspModel::ddp(t, T2) - model::DspModel::ddp(t, T)).norm(), 1e-9);
     EXPECT_LT((model::DspModel::lambda(t, T2) - lambda_d).norm(), 1e-8);
     EXPECT_GT(lambda_d(1), 0.0);
+    // Zero-ankle variant: no leading-ankle torque, λ̂ ∥ F̂_tot (λ_d is ∥ F̂_tot).
+    ls.zero_lead_ankle = true;
+    const Vec5 T3 = controllers::shareLoad(est, t, m.theta, m.dtheta, T, ddp_cmd, ls, &lambda_d);
+    EXPECT_LT((model::DspModel::ddp(t, T3) - model::DspModel::ddp(t, T)).norm(), 1e-9);
+    EXPECT_LT(std::abs(controllers::jointTorquesFromGeneralised(T3)(0)), 1e-9);
+    const model::Vec2 lam3 = model::DspModel::lambda(t, T3);
+    // Cross product λ × λ_d relative to |λ||λ_d| ~ 1e4 N²: observed ~1e-12.
+    EXPECT_LT(std::abs(lam3(0) * lambda_d(1) - lam3(1) * lambda_d(0)), 1e-6);
   }
   controllers::DspLoadSharing off;
   const model::DspTerms t = est.terms(truth.inverseKinematics(r.p), Vec5::Zero());
