@@ -4,6 +4,10 @@
 ///   "smc_sgn"    seed 000 (17)
 ///   "equivalent" seed 000 (16) alone (computed torque in p), Λ = smc.bandwidth
 ///   "joint_pd"   feed-forward + joint PD (dsp_joint_pd.h)
+/// config.load_sharing (off by default = the seed's Ĉ⁻ distribution) applies
+/// the null-space load sharing of dsp_load_sharing.h to every kind;
+/// {enabled = true, zero_lead_ankle = true} is the recommended setting for
+/// an engine with real feet (no leading-ankle moment, equal friction ratios).
 #include <memory>
 #include <string>
 #include <vector>
