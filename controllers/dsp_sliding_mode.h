@@ -11,7 +11,8 @@
 ///   T = T̂ − Ĉ⁻ (K ∘ φ(s)),  K = abs(Ĉ) η + σ ∈ R³  (17)/(18)
 ///   φ(s)_i = tanh(α_i s_i), α_i = atanh(v_i)/ε_i   (18), (21)
 ///   φ(s)_i = sgn(s_i)                               (17), chattering variant
-/// Units: Λ 1/s; η ∈ R⁵ torque-space model-error bound (N·m); σ ∈ R³ margin
+/// Units: Λ 1/s; η ∈ R⁵ model-error bound per component of T (generalised
+/// force on θ1..θ5, N·m, NOT joint order); σ ∈ R³ margin
 /// (m/s², m/s², rad/s²); ε ∈ R³ boundary-layer width of s (m/s, m/s, rad/s);
 /// v ∈ (0, 1)³ the ratio of (20).
 /// Ĉ, B̂, Ĥ are evaluated on the estimated model at the measured θ, θ̇; e and
