@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -109,7 +110,10 @@ int runAnalyze(const AnalyzeArgs& args) {
   }
   if (!args.plots.empty()) {
     gait::writeGaitCsv(args.plots, a);
-    const std::string cmd = fmt::format("python3 '{}/scripts/plot_gait.py' '{}'",
+    // The Debian python3 has matplotlib; a python3 earlier on PATH may not.
+    const std::string python =
+        std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+    const std::string cmd = fmt::format("{} '{}/scripts/plot_gait.py' '{}'", python,
                                         FIVELINK_SOURCE_DIR, args.plots);
     if (std::system(cmd.c_str()) != 0)
       throw std::runtime_error(fmt::format("gait analyze: plotting failed: {}", cmd));
