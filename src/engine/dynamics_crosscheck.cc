@@ -17,8 +17,9 @@ using model::Vec5;
 using model::Vec7;
 using MatX = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-// Plant copy prepared for the check: no contacts, massless decoupled feet.
-Plant prepared(const Plant& plant) {
+}  // namespace
+
+Plant preparedForCrossCheck(const Plant& plant) {
   Plant p(plant);
   p.setContactsEnabled(false);
   mjModel* m = p.mutableModel();
@@ -41,6 +42,8 @@ Plant prepared(const Plant& plant) {
   return p;
 }
 
+namespace {
+
 // MuJoCo dof index of each row of f(q_a): x, z, pitch, s_hip, s_knee, w_hip, w_knee.
 std::array<int, 7> bodyDofs(const mjModel* m, Leg stance) {
   const char* s = stance == Leg::kLeft ? "l_" : "r_";
@@ -59,7 +62,7 @@ std::array<int, 7> bodyDofs(const mjModel* m, Leg stance) {
 double CrossCheckErrors::max() const { return std::max({mass_matrix, bias, acceleration}); }
 
 DynamicsCrossCheck::DynamicsCrossCheck(const Plant& plant, const model::PhysicalParams& analytic)
-    : plant_(prepared(plant)), model_(analytic) {
+    : plant_(preparedForCrossCheck(plant)), model_(analytic) {
   const double g_mj = -plant_.model()->opt.gravity[2];
   if (std::abs(g_mj - analytic.gravity) > 1e-12 || plant_.model()->opt.gravity[0] != 0.0) {
     throw std::invalid_argument(fmt::format(

@@ -46,6 +46,12 @@ struct EngineDynamics {
   model::Vec7 qdd = model::Vec7::Zero();  ///< under the torques passed in
 };
 
+/// Copy of `plant` prepared for comparisons with the analytic model: contacts
+/// off, muwu2004 feet massless (mass = inertia = 0, ankle armature 1), so its
+/// 7 body DOFs are exactly the massless-foot robot. Throws if any DOF has
+/// damping or frictionloss.
+Plant preparedForCrossCheck(const Plant& plant);
+
 class DynamicsCrossCheck {
  public:
   /// `plant` is copied and prepared (contacts off, massless feet);

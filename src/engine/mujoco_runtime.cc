@@ -87,11 +87,11 @@ WarningReport readWarnings(const mjData* d) {
   r.badqpos = d->warning[mjWARN_BADQPOS].number;
   r.badqvel = d->warning[mjWARN_BADQVEL].number;
   r.badqacc = d->warning[mjWARN_BADQACC].number;
+  r.badctrl = d->warning[mjWARN_BADCTRL].number;
   r.inertia = d->warning[mjWARN_INERTIA].number;
   r.contactfull = d->warning[mjWARN_CONTACTFULL].number;
   r.cnstrfull = d->warning[mjWARN_CNSTRFULL].number;
   r.vgeomfull = d->warning[mjWARN_VGEOMFULL].number;
-  r.time_first = d->time;
   return r;
 }
 
@@ -103,6 +103,7 @@ std::string WarningReport::describe() const {
   add("BADQPOS", badqpos);
   add("BADQVEL", badqvel);
   add("BADQACC", badqacc);
+  add("BADCTRL", badctrl);
   add("INERTIA", inertia);
   add("CONTACTFULL", contactfull);
   add("CNSTRFULL", cnstrfull);

@@ -55,14 +55,15 @@ std::string plantPath(const std::string& params_name, const std::string& contact
 /// Divergence / numerical warnings counted in mjData::warning (MuJoCo sets
 /// them in mj_checkPos/Vel/Acc, which also reset the data on bad values).
 struct WarningReport {
-  int badqpos = 0, badqvel = 0, badqacc = 0, inertia = 0, contactfull = 0, cnstrfull = 0,
-      vgeomfull = 0;
+  int badqpos = 0, badqvel = 0, badqacc = 0, badctrl = 0, inertia = 0, contactfull = 0,
+      cnstrfull = 0, vgeomfull = 0;
   bool any() const {
-    return badqpos || badqvel || badqacc || inertia || contactfull || cnstrfull || vgeomfull;
+    return badqpos || badqvel || badqacc || badctrl || inertia || contactfull || cnstrfull ||
+           vgeomfull;
   }
-  bool diverged() const { return badqpos || badqvel || badqacc; }
-  std::string describe() const;  ///< e.g. "BADQACC x3 (t = 1.234 s)", "" if none
-  double time_first = 0.0;       ///< d->warning[].lastinfo not used; sim time of the check
+  /// MuJoCo found a NaN/Inf/huge value (> 1e10) and reset the data.
+  bool diverged() const { return badqpos || badqvel || badqacc || badctrl; }
+  std::string describe() const;  ///< e.g. "BADQACC x3", "" if none
 };
 WarningReport readWarnings(const mjData* d);
 /// Zero the counters in d->warning.

@@ -118,10 +118,14 @@ class Plant {
   model::Vec2 footVelocity(model::Leg leg) const;   ///< foot-tip site, world (x, z), m/s
   model::Vec2 hipPosition() const;                  ///< (qpos root_x, root_z), m
   /// Contact forces per foot (index = Leg), from mj_contactForce rotated out of
-  /// the contact frame, sign = force on the foot from the ground.
+  /// the contact frame, sign = force on the foot from the ground. They belong
+  /// to the contacts of the last mj_forward, i.e. after step() to the state at
+  /// the START of the last step (one timestep old); call forward() first if
+  /// the current state's contacts are needed.
   std::array<FootContact, 2> footContacts() const;
   /// True if any geom other than a foot contact geom touches the ground or a
-  /// step (fall detection); `geom_id` receives the first such geom.
+  /// step (fall detection); `geom_id` receives the first such geom. Same
+  /// timing as footContacts().
   bool nonFootGroundContact(int* geom_id = nullptr) const;
   /// Radius of the foot contact spheres (m): ground height of a standing foot tip.
   double footRadius() const { return foot_radius_; }
