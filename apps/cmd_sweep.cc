@@ -1,0 +1,58 @@
+// `fivelink sweep SWEEP.toml --out DIR [--jobs N] [--shard K/N]`: run a sweep
+// (or one shard of it) in parallel; writes DIR/results.csv, summary.json and
+// sweep.json.
+#include <cstdio>
+#include <memory>
+
+#include "command_registry.h"
+#include "harness/sweep.h"
+
+namespace {
+
+struct SweepArgs {
+  std::string sweep_file, out_dir, shard = "1/1";
+  int jobs = 0;
+  bool no_progress = false;
+};
+
+std::function<int()> setupSweep(CLI::App& parent) {
+  auto args = std::make_shared<SweepArgs>();
+  auto* cmd = parent.add_subcommand(
+      "sweep",
+      "Run a sweep (base scenario x grid/list axes x Monte Carlo) in parallel; "
+      "see scenarios/sweeps/ and docs/cluster.md");
+  cmd->add_option("sweep", args->sweep_file, "sweep file (TOML)")->required()->check(
+      CLI::ExistingFile);
+  cmd->add_option("--out", args->out_dir, "output folder (results.csv, summary.json, sweep.json)")
+      ->required();
+  cmd->add_option("--jobs,-j", args->jobs, "worker threads (0 = all cores)")
+      ->check(CLI::Range(0, 1024));
+  cmd->add_option("--shard", args->shard,
+                  "run only indices with index % N == K-1 (K is 1-based); join the "
+                  "shard folders with `fivelink merge`");
+  cmd->add_flag("--no-progress", args->no_progress, "no progress line on stderr");
+  return [args]() {
+    using namespace fivelink::harness;
+    const ShardSpec shard = ShardSpec::parse(args->shard);
+    const SweepSpec spec = loadSweep(args->sweep_file);
+    SweepOptions options;
+    options.out_dir = args->out_dir;
+    options.jobs = args->jobs;
+    options.shard = shard;
+    options.progress = !args->no_progress;
+    const SweepOutcome out = runSweep(spec, options);
+    std::printf("sweep %s shard %s: %lld runs (of %lld), %lld fell, %lld errors, "
+                "survival %.3f, %.2f s wall on %d jobs -> %s\n",
+                spec.name.c_str(), shard.str().c_str(),
+                static_cast<long long>(out.table.rows.size()),
+                static_cast<long long>(spec.runCount()),
+                out.summary["fell"].get<long long>(), out.summary["errors"].get<long long>(),
+                out.summary["survival_rate"].get<double>(), out.wall_s, out.jobs,
+                args->out_dir.c_str());
+    return 0;
+  };
+}
+
+}  // namespace
+
+FIVELINK_REGISTER_COMMAND("sweep", setupSweep);

@@ -1,0 +1,104 @@
+// Thread-pool sweep runner: workers pull run indices from an atomic counter.
+#include "harness/sweep.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "harness/progress.h"
+
+namespace fivelink::harness {
+namespace {
+
+ResultRow errorRow(const SweepSpec& spec, const SweepRun& run, const std::string& message) {
+  RunResult failed;
+  failed.fell = true;  // runner convention: an error is also a fall
+  failed.error = message.empty() ? std::string("unknown error") : message;
+  return makeRow(spec, run, failed);
+}
+
+}  // namespace
+
+SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options) {
+  validateSweepValues(spec);
+  const std::vector<int64_t> indices = shardIndices(spec, options.shard);
+  const RunFunction run_fn = options.run ? options.run : RunFunction(runScenario);
+
+  int jobs = options.jobs > 0 ? options.jobs
+                              : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  jobs = static_cast<int>(std::max<int64_t>(
+      1, std::min<int64_t>(jobs, static_cast<int64_t>(indices.size()))));
+
+  RunOptions run_options;
+  run_options.out_dir.clear();
+  run_options.render = false;
+  run_options.plots = false;
+  run_options.quiet = true;
+
+  std::vector<std::optional<ResultRow>> rows(indices.size());
+  std::atomic<size_t> next{0};
+  std::atomic<bool> abort{false};
+  std::mutex error_mutex;
+  std::optional<std::pair<int64_t, std::string>> sweep_error;  // lowest failing index
+  ProgressLine progress("sweep " + spec.name + " " + options.shard.str(),
+                        static_cast<int64_t>(indices.size()), options.progress);
+
+  auto worker = [&] {
+    for (;;) {
+      if (abort.load()) return;
+      const size_t slot = next.fetch_add(1);
+      if (slot >= indices.size()) return;
+      const SweepRun run = expandRun(spec, indices[slot]);
+      try {
+        const Scenario scenario = runScenarioOf(spec, run);  // SweepError on a bad value
+        try {
+          rows[slot] = makeRow(spec, run, run_fn(scenario, run_options));
+        } catch (const ScenarioError& e) {
+          throw SweepError(spec.source + ": run " + std::to_string(run.index) + ": " +
+                           e.what());
+        } catch (const std::exception& e) {
+          rows[slot] = errorRow(spec, run, e.what());
+        } catch (...) {
+          rows[slot] = errorRow(spec, run, "non-standard exception");
+        }
+      } catch (const ScenarioError& e) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!sweep_error || run.index < sweep_error->first) sweep_error.emplace(run.index, e.what());
+        abort = true;
+        return;
+      }
+      progress.tick();
+    }
+  };
+
+  const auto t0 = std::chrono::steady_clock::now();
+  if (jobs == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    pool.reserve(static_cast<size_t>(jobs));
+    for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  progress.finish();
+  if (sweep_error) throw SweepError(sweep_error->second);
+
+  SweepOutcome out;
+  out.manifest = SweepManifest::of(spec, options.shard);
+  out.table.fixed = fixedColumns(spec.paramKeys());
+  out.table.rows.reserve(rows.size());
+  for (auto& r : rows) out.table.rows.push_back(std::move(*r));
+  out.summary = sweepSummary(out.manifest, out.table);
+  out.wall_s = wall;
+  out.jobs = jobs;
+  if (!options.out_dir.empty())
+    writeSweepOutputs(options.out_dir, out.manifest, out.table, out.summary);
+  return out;
+}
+
+}  // namespace fivelink::harness

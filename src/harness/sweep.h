@@ -1,0 +1,44 @@
+#pragma once
+/// `fivelink sweep`: run the indices of a sweep (or of one shard) on a pool of
+/// std::thread workers. Each run builds its own Plant/mjData inside
+/// runScenario(), so workers share nothing but the read-only SweepSpec. Results
+/// depend only on the run index, never on the thread or shard layout.
+#include <functional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "harness/runner.h"
+#include "harness/sweep_results.h"
+#include "harness/sweep_spec.h"
+
+namespace fivelink::harness {
+
+using RunFunction = std::function<RunResult(const Scenario&, const RunOptions&)>;
+
+struct SweepOptions {
+  std::string out_dir;    ///< empty: write nothing
+  int jobs = 0;           ///< worker threads, 0 = std::thread::hardware_concurrency()
+  ShardSpec shard;        ///< 1/1 = the whole sweep
+  bool progress = true;   ///< progress line on stderr (only when it is a TTY)
+  RunFunction run;        ///< empty = runScenario (tests may inject a fake)
+};
+
+struct SweepOutcome {
+  SweepManifest manifest;
+  ResultTable table;       ///< rows in index order
+  nlohmann::json summary;  ///< sweepSummary(manifest, table)
+  double wall_s = 0.0;     ///< wall time of the runs
+  int jobs = 1;            ///< threads used
+};
+
+/// Validate the swept values (SweepError before any run), then run every
+/// index of options.shard with RunOptions{out_dir = "", quiet, no plots, no
+/// render}. A run that falls, diverges or throws std::runtime_error is a row
+/// (fell / error); a ScenarioError (a bad swept value, e.g. a controller gain
+/// the factory rejects) stops the sweep and throws SweepError naming the
+/// sweep file, the run, its parameters and the value. Writes
+/// DIR/{results.csv, summary.json, sweep.json} when out_dir is set.
+SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options);
+
+}  // namespace fivelink::harness

@@ -1,0 +1,341 @@
+// Sweep outputs: rows, results.csv (write/parse), summary.json, sweep.json.
+#include "harness/sweep_results.h"
+
+#include <algorithm>
+#include <cinttypes>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "harness/output_files.h"
+#include "harness/stats.h"
+
+namespace fivelink::harness {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Metric names (last dotted segment) that measure the machine, not the run.
+bool wallClock(const std::string& leaf) {
+  return leaf == "wall_s" || leaf == "wall_time_s" || leaf == "real_time_factor" ||
+         leaf == "rtf";
+}
+
+std::string quoteCell(const std::string& cell) {
+  if (cell.find_first_of(",\"\r\n") == std::string::npos) return cell;
+  std::string out = "\"";
+  for (char c : cell) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open file");
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+bool parseDouble(const std::string& s, double& out) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  out = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size();
+}
+
+}  // namespace
+
+std::string hashHex(uint64_t h) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "0x%016" PRIx64, h);
+  return buf;
+}
+
+std::string formatDouble(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+SweepManifest SweepManifest::of(const SweepSpec& spec, const ShardSpec& shard) {
+  SweepManifest m;
+  m.name = spec.name;
+  m.sweep_file = spec.source;
+  m.hash = spec.hash;
+  m.seed = spec.seed;
+  m.total = spec.runCount();
+  m.shard = shard;
+  m.params = spec.paramKeys();
+  m.runs = static_cast<int64_t>(shardIndices(spec, shard).size());
+  return m;
+}
+
+nlohmann::json SweepManifest::toJson() const {
+  return {{"format", "fivelink-sweep-1"},
+          {"name", name},
+          {"sweep_file", sweep_file},
+          {"hash", hashHex(hash)},
+          {"seed", seed},
+          {"total", total},
+          {"shard", {{"k", shard.k}, {"n", shard.n}}},
+          {"runs", runs},
+          {"params", params}};
+}
+
+SweepManifest SweepManifest::fromJson(const nlohmann::json& j, const std::string& path) {
+  try {
+    if (j.at("format").get<std::string>() != "fivelink-sweep-1")
+      throw std::runtime_error("format is not fivelink-sweep-1");
+    SweepManifest m;
+    m.name = j.at("name").get<std::string>();
+    m.sweep_file = j.at("sweep_file").get<std::string>();
+    m.hash = std::stoull(j.at("hash").get<std::string>(), nullptr, 16);
+    m.seed = j.at("seed").get<uint64_t>();
+    m.total = j.at("total").get<int64_t>();
+    m.shard.k = j.at("shard").at("k").get<int>();
+    m.shard.n = j.at("shard").at("n").get<int>();
+    m.runs = j.at("runs").get<int64_t>();
+    m.params = j.at("params").get<std::vector<std::string>>();
+    if (m.shard.n < 1 || m.shard.k < 1 || m.shard.k > m.shard.n || m.total < 0)
+      throw std::runtime_error("bad shard or total");
+    return m;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": not a valid sweep manifest: " + e.what());
+  }
+}
+
+SweepManifest SweepManifest::read(const std::string& dir) {
+  const std::string path = (fs::path(dir) / "sweep.json").string();
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(readText(path));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  return fromJson(j, path);
+}
+
+std::vector<std::string> fixedColumns(const std::vector<std::string>& params) {
+  std::vector<std::string> cols{"index", "seed"};
+  cols.insert(cols.end(), params.begin(), params.end());
+  for (const char* c : {"fell", "fall_reason", "error", "duration_s", "steps"}) cols.push_back(c);
+  return cols;
+}
+
+std::vector<std::string> ResultTable::columns() const {
+  std::vector<std::string> cols = fixed;
+  const std::set<std::string> fixed_set(fixed.begin(), fixed.end());
+  std::set<std::string> extra;
+  for (const auto& row : rows)
+    for (const auto& [name, cell] : row.cells)
+      if (!fixed_set.count(name)) extra.insert(name);
+  cols.insert(cols.end(), extra.begin(), extra.end());
+  return cols;
+}
+
+void flattenMetrics(const nlohmann::json& metrics, const std::string& prefix,
+                    std::map<std::string, std::string>& cells) {
+  if (!metrics.is_object()) return;
+  for (auto it = metrics.begin(); it != metrics.end(); ++it) {
+    const std::string name = prefix + it.key();
+    const auto& v = it.value();
+    if (v.is_object()) {
+      flattenMetrics(v, name + ".", cells);
+      continue;
+    }
+    if (wallClock(it.key()) || cells.count(name)) continue;
+    char buf[64];
+    if (v.is_boolean()) {
+      cells[name] = v.get<bool>() ? "1" : "0";
+    } else if (v.is_number_unsigned()) {
+      std::snprintf(buf, sizeof buf, "%" PRIu64, v.get<uint64_t>());
+      cells[name] = buf;
+    } else if (v.is_number_integer()) {
+      std::snprintf(buf, sizeof buf, "%" PRId64, v.get<int64_t>());
+      cells[name] = buf;
+    } else if (v.is_number_float()) {
+      cells[name] = formatDouble(v.get<double>());
+    }
+  }
+}
+
+ResultRow makeRow(const SweepSpec& spec, const SweepRun& run, const RunResult& result) {
+  ResultRow row;
+  row.index = run.index;
+  const auto keys = spec.paramKeys();
+  row.cells["index"] = std::to_string(run.index);
+  row.cells["seed"] = std::to_string(run.seed);
+  for (size_t i = 0; i < keys.size(); ++i) row.cells[keys[i]] = formatValue(run.values[i]);
+  row.cells["fell"] = result.fell ? "1" : "0";
+  row.cells["fall_reason"] = result.fall_reason;
+  row.cells["error"] = result.error;
+  row.cells["duration_s"] = formatDouble(result.duration_s);
+  row.cells["steps"] = std::to_string(result.steps);
+  flattenMetrics(result.metrics, "", row.cells);  // never overrides the fixed cells
+  return row;
+}
+
+std::string toCsv(ResultTable table) {
+  std::sort(table.rows.begin(), table.rows.end(),
+            [](const ResultRow& a, const ResultRow& b) { return a.index < b.index; });
+  const auto cols = table.columns();
+  std::string out;
+  for (size_t c = 0; c < cols.size(); ++c) out += (c ? "," : "") + quoteCell(cols[c]);
+  out += '\n';
+  for (const auto& row : table.rows) {
+    for (size_t c = 0; c < cols.size(); ++c) {
+      if (c) out += ',';
+      auto it = row.cells.find(cols[c]);
+      if (it != row.cells.end()) out += quoteCell(it->second);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+std::vector<std::vector<std::string>> parseCsv(const std::string& text,
+                                               const std::string& source) {
+  std::vector<std::vector<std::string>> records;
+  std::vector<std::string> record;
+  std::string field;
+  bool quoted = false, field_started = false;
+  int line = 1;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quoted) {
+      if (c == '"') {
+        if (i + 1 < text.size() && text[i + 1] == '"') {
+          field += '"';
+          ++i;
+        } else {
+          quoted = false;
+        }
+      } else {
+        if (c == '\n') ++line;
+        field += c;
+      }
+      continue;
+    }
+    if (c == '"') {
+      if (!field.empty())
+        throw std::runtime_error(source + ":" + std::to_string(line) +
+                                 ": quote inside an unquoted CSV field");
+      quoted = true;
+      field_started = true;
+    } else if (c == ',') {
+      record.push_back(std::move(field));
+      field.clear();
+      field_started = true;
+    } else if (c == '\n') {
+      record.push_back(std::move(field));
+      field.clear();
+      records.push_back(std::move(record));
+      record.clear();
+      field_started = false;
+      ++line;
+    } else if (c != '\r') {
+      field += c;
+      field_started = true;
+    }
+  }
+  if (quoted) throw std::runtime_error(source + ": unterminated quoted CSV field");
+  if (field_started || !field.empty()) {  // last line without a newline
+    record.push_back(std::move(field));
+    records.push_back(std::move(record));
+  }
+  return records;
+}
+
+ResultTable readCsv(const std::string& path, const std::vector<std::string>& fixed) {
+  const auto records = parseCsv(readText(path), path);
+  if (records.empty()) throw std::runtime_error(path + ": empty results file");
+  const auto& header = records[0];
+  if (header.size() < fixed.size() || !std::equal(fixed.begin(), fixed.end(), header.begin())) {
+    std::string want;
+    for (const auto& f : fixed) want += (want.empty() ? "" : ",") + f;
+    throw std::runtime_error(path + ":1: header does not start with the manifest columns " +
+                             want);
+  }
+  ResultTable table;
+  table.fixed = fixed;
+  for (size_t r = 1; r < records.size(); ++r) {
+    const auto& rec = records[r];
+    if (rec.size() != header.size())
+      throw std::runtime_error(path + ": record " + std::to_string(r + 1) + " has " +
+                               std::to_string(rec.size()) + " fields, the header " +
+                               std::to_string(header.size()));
+    ResultRow row;
+    for (size_t c = 0; c < rec.size(); ++c)
+      if (c < fixed.size() || !rec[c].empty()) row.cells[header[c]] = rec[c];
+    try {
+      size_t used = 0;
+      row.index = std::stoll(row.cells.at("index"), &used);
+      if (used != row.cells.at("index").size()) throw std::invalid_argument("trailing text");
+    } catch (const std::exception&) {
+      throw std::runtime_error(path + ": record " + std::to_string(r + 1) +
+                               ": bad index '" + rec[0] + "'");
+    }
+    table.rows.push_back(std::move(row));
+  }
+  return table;
+}
+
+nlohmann::json sweepSummary(const SweepManifest& manifest, const ResultTable& table) {
+  int64_t fell = 0, errors = 0;
+  std::map<std::string, int64_t> reasons;
+  for (const auto& row : table.rows) {
+    auto cell = [&](const char* name) -> std::string {
+      auto it = row.cells.find(name);
+      return it == row.cells.end() ? std::string() : it->second;
+    };
+    if (cell("fell") == "1") ++fell;
+    if (!cell("error").empty()) ++errors;
+    if (const std::string r = cell("fall_reason"); !r.empty()) ++reasons[r];
+  }
+  const auto runs = static_cast<int64_t>(table.rows.size());
+  const auto cols = table.columns();
+  const std::set<std::string> params(manifest.params.begin(), manifest.params.end());
+  nlohmann::json metrics = nlohmann::json::object();
+  for (const auto& col : cols) {
+    if (col == "index" || col == "seed" || col == "fell" || col == "fall_reason" ||
+        col == "error" || params.count(col))
+      continue;
+    std::vector<double> values;
+    for (const auto& row : table.rows) {
+      auto it = row.cells.find(col);
+      double v;
+      if (it != row.cells.end() && parseDouble(it->second, v)) values.push_back(v);
+    }
+    metrics[col] = describe(values).toJson();
+  }
+  return {{"name", manifest.name},
+          {"hash", hashHex(manifest.hash)},
+          {"seed", manifest.seed},
+          {"total", manifest.total},
+          {"runs", runs},
+          {"survived", runs - fell},
+          {"fell", fell},
+          {"errors", errors},
+          {"survival_rate", runs > 0 ? static_cast<double>(runs - fell) / runs : 0.0},
+          {"fall_reasons", reasons},
+          {"metrics", metrics}};
+}
+
+void writeSweepOutputs(const std::string& dir, const SweepManifest& manifest,
+                       const ResultTable& table, const nlohmann::json& summary) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(dir + ": cannot create directory: " + ec.message());
+  const fs::path d(dir);
+  writeFileAtomic((d / "results.csv").string(), toCsv(table));
+  writeFileAtomic((d / "summary.json").string(), summary.dump(2) + "\n");
+  writeFileAtomic((d / "sweep.json").string(), manifest.toJson().dump(2) + "\n");
+}
+
+}  // namespace fivelink::harness
