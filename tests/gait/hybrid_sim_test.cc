@@ -42,9 +42,10 @@ TEST(TimeScaleTracker, OnTheGaitReproducesEq27AndEq33) {
     const double sdot = std::sqrt(smp.dyn.sdot_sq);
     const model::ChainState x{smp.geo.traj.q, smp.geo.traj.dq * sdot};
     const TimeScaleCommand c = tracker.step(x, model::Leg::kLeft, {smp.geo.s, sdot});
-    // Zero error: law (40) reduces to (27) and (33); round-off ~1e-12.
-    EXPECT_NEAR(c.sddot, smp.dyn.sddot, 1e-9 * (1.0 + std::abs(smp.dyn.sddot)));
-    EXPECT_LT((S * c.tau_joint - smp.dyn.tau_gen).norm(), 1e-8);
+    // Zero error: law (40) reduces to (27) and (33); round-off 4e-16 (relative)
+    // and 4e-14 N·m observed.
+    EXPECT_NEAR(c.sddot, smp.dyn.sddot, 1e-13 * (1.0 + std::abs(smp.dyn.sddot)));
+    EXPECT_LT((S * c.tau_joint - smp.dyn.tau_gen).norm(), 1e-12);
     EXPECT_EQ(c.tau_joint(0), 0.0);
     EXPECT_LT(c.error.norm(), 1e-15);
   }
@@ -65,8 +66,8 @@ TEST(TimeScaleTracker, ClosedLoopErrorDynamicsAreThePdLaw) {
       chain.forwardDynamics(x.theta, x.dtheta, model::jointTorqueMap() * c.tau_joint);
   const model::Vec5 qdd_d = d.ddq * cs.sdot * cs.sdot + d.dq * c.sddot;
   const model::Vec5 e = d.q - x.theta, de = d.dq * cs.sdot - x.dtheta;
-  // Exact algebra through D and D⁻¹; round-off ~1e-11 rad/s² observed.
-  EXPECT_LT(((qdd_d - thdd) - (-37.5 * de - 350.0 * e)).norm(), 1e-8);
+  // Exact algebra through D and D⁻¹; round-off 6e-14 rad/s² observed.
+  EXPECT_LT(((qdd_d - thdd) - (-37.5 * de - 350.0 * e)).norm(), 1e-12);
 }
 
 TEST(TimeScaleTracker, StepDoesNotAllocate) {
@@ -99,21 +100,23 @@ TEST(HybridSim, TenStepsMatchThePoincarePrediction) {
     double z = zeta0;
     for (int k = 0; k < 10; ++k) {
       z = std::sqrt(a.delta_zeta_sq * (z * z - a.phi2_1));  // eqs. (15), (18)
-      // Issue 4 asks 1e-4 in ζ0; observed ~1e-9 (RK4 at 1 ms, impact located by bisection).
+      // Issue 4 asks 1e-4 in ζ0; observed ≤ 1e-7 (RK4 at 1 ms, impact located by bisection).
       EXPECT_NEAR(r.zeta0_after[k], z, 1e-4) << "factor " << factor << " step " << k;
-      // Legs alternate, and perfect tracking lands the impact at s = 1.
+      // Legs alternate, and perfect tracking lands the impact at s = 1
+      // (5e-10 observed) with tracking error ≤ 6e-9 rad observed.
       EXPECT_EQ(r.steps[k].stance, k % 2 ? model::Leg::kRight : model::Leg::kLeft);
-      EXPECT_NEAR(r.steps[k].s_at_impact, 1.0, 1e-6);
-      EXPECT_LT(r.steps[k].max_abs_error, 1e-6);
+      EXPECT_NEAR(r.steps[k].s_at_impact, 1.0, 1e-8);
+      EXPECT_LT(r.steps[k].max_abs_error, 1e-7);
     }
-    // Feet advance by one step length per step.
-    EXPECT_NEAR(r.steps[9].foot_W.x(), 9 * 0.35, 1e-6);
+    // Feet advance by one step length per step (1.2e-9 m observed after 9).
+    EXPECT_NEAR(r.steps[9].foot_W.x(), 9 * 0.35, 1e-8);
   }
 }
 
 TEST(HybridSim, InitialTrackingErrorIsRejected) {
-  // Start 0.03 rad off on the torso and knees: the robot still walks and ζ0
-  // heads to ζ0* (loose bound: the perturbation shifts the map slightly).
+  // Start 0.03 rad off on the thigh, torso and swing shank: the robot still
+  // walks, the error decays within the first step, and ζ0 then contracts
+  // toward ζ0* by Δζ² per step (0.81⁹ ≈ 0.15 of the first error observed).
   const auto& g = committed();
   const gait::GaitAnalysis& a = g.analysis;
   const TimeScaleTracker tracker(g.model, g.file.trajectory);
@@ -125,8 +128,11 @@ TEST(HybridSim, InitialTrackingErrorIsRejected) {
   opt.steps = 10;
   const HybridSimResult r = simulateHybrid(g.model, tracker, x, model::Leg::kLeft, {0.0, sdot0}, opt);
   ASSERT_TRUE(r.ok) << r.failure;
-  EXPECT_NEAR(r.zeta0_after.back(), a.zeta0_star, 0.02 * a.zeta0_star);
-  EXPECT_LT(r.steps.back().max_abs_error, 1e-3);
+  const double first = std::abs(r.zeta0_after.front() - a.zeta0_star);
+  const double last = std::abs(r.zeta0_after.back() - a.zeta0_star);
+  EXPECT_LT(last, 0.3 * first);
+  EXPECT_GT(r.steps.front().max_abs_error, 0.01);  // the perturbation was seen
+  EXPECT_LT(r.steps.back().max_abs_error, 1e-7);   // 2.4e-9 rad observed
 }
 
 }  // namespace

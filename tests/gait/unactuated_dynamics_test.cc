@@ -49,7 +49,7 @@ TEST(UnactuatedDynamics, Phi2QuadratureMatchesTimeIntegrationOfZetaDot) {
   const double zeta0 = g.analysis.zeta0_star;
   const double zeta1 = integrateZetaToImpact(dyn, zeta0, 1e-4);
   const double phi2_rk4 = zeta0 * zeta0 - zeta1 * zeta1;
-  // Issue 4 requires 1e-6 relative; observed ~1e-11 (RK4 at dt = 1e-4, GL5 on 200 panels).
+  // Issue 4 requires 1e-6 relative; observed 7e-13 (RK4 at dt = 1e-4, GL5 on 200 panels).
   EXPECT_NEAR(phi2_rk4 / g.analysis.phi2_1, 1.0, 1e-6)
       << "rk4 " << phi2_rk4 << " quadrature " << g.analysis.phi2_1;
   // Quadrature error estimate (N vs N/2 panels) is far below that.
@@ -58,7 +58,7 @@ TEST(UnactuatedDynamics, Phi2QuadratureMatchesTimeIntegrationOfZetaDot) {
 
 TEST(UnactuatedDynamics, SddotIsHalfTheSlopeOfSdotSquared) {
   // Eq. (27) vs eq. (26): d(ṡ²)/ds = 2 s̈. Central differences on the
-  // 200-panel grid (h = 5e-3): truncation ~h²·(ṡ²)''' ≈ 1e-3 of s̈ observed.
+  // 200-panel grid (h = 5e-3): truncation ~h²·(ṡ²)''', 2.6e-3 of max |2s̈| observed.
   const auto& s = committed().analysis.samples;
   double worst = 0.0, scale = 0.0;
   for (size_t k = 1; k + 1 < s.size(); ++k) {
@@ -76,11 +76,11 @@ TEST(UnactuatedDynamics, TorquesHaveNoAnkleComponentAndForcesMatchFloatingModel)
   const model::Mat5 S = model::jointTorqueMap();
   for (size_t k = 0; k < g.analysis.samples.size(); k += 20) {
     const GaitSample& smp = g.analysis.samples[k];
-    // B⊥τ_gen = 0 by construction of s̈: round-off ~1e-13 N·m on ~50 N·m torques.
-    EXPECT_NEAR(smp.dyn.tau_gen.sum(), 0.0, 1e-9);
+    // B⊥τ_gen = 0 by construction of s̈: round-off 6e-14 N·m observed.
+    EXPECT_NEAR(smp.dyn.tau_gen.sum(), 0.0, 1e-12);
     Vec5 u5;
     u5 << 0.0, smp.dyn.u;
-    EXPECT_LT((S * u5 - smp.dyn.tau_gen).norm(), 1e-9);
+    EXPECT_LT((S * u5 - smp.dyn.tau_gen).norm(), 1e-11);
     // Ground reaction from the 7-DOF model with the base held: rows x, y of
     // M q̈ + h with q̈ = (0, 0, θ̈) (a different code path than eq. 23–29).
     const double sdot = std::sqrt(smp.dyn.sdot_sq);
@@ -88,9 +88,9 @@ TEST(UnactuatedDynamics, TorquesHaveNoAnkleComponentAndForcesMatchFloatingModel)
     qdd << 0.0, 0.0, smp.dyn.ddtheta;
     const model::Vec7 Q = fm.massMatrix(smp.geo.traj.q) * qdd +
                           fm.bias(smp.geo.traj.q, smp.geo.traj.dq * sdot);
-    // Both are exact; round-off ~1e-12 N on ~150 N observed.
-    EXPECT_NEAR(Q(0), smp.dyn.force.x(), 1e-8);
-    EXPECT_NEAR(Q(1), smp.dyn.force.y(), 1e-8);
+    // Both are exact; round-off 6e-14 N on ~150 N observed.
+    EXPECT_NEAR(Q(0), smp.dyn.force.x(), 1e-11);
+    EXPECT_NEAR(Q(1), smp.dyn.force.y(), 1e-11);
   }
 }
 
@@ -105,8 +105,8 @@ TEST(UnactuatedDynamics, DeltaZetaIsAngularMomentumTransfer) {
   const model::FloatingModel& fm = g.model.floating(model::Leg::kLeft);
   const double about_new = fm.angularMomentumAbout(pre, fm.swingFootPosition(pre));
   const double about_old = fm.angularMomentumAbout(pre, model::Vec2::Zero());
-  // Exact identity; round-off ~1e-15 observed.
-  EXPECT_NEAR(g.analysis.delta_zeta, about_new / about_old, 1e-10);
+  // Exact identity; round-off 7e-16 observed.
+  EXPECT_NEAR(g.analysis.delta_zeta, about_new / about_old, 1e-13);
   EXPECT_GT(g.analysis.delta_zeta, 0.0);
   EXPECT_LT(g.analysis.delta_zeta, 1.0);
 }
