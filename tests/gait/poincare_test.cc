@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "gait/gait_design.h"
 #include "gait/gait_report.h"
 #include "gait/optimize.h"
 #include "gait_fixture.h"
@@ -100,6 +101,18 @@ TEST(Optimizer, IsDeterministicForAShortRun) {
   const OptimizeResult r2 = optimizeGait(m, o);
   EXPECT_EQ(r1.x, r2.x);
   EXPECT_EQ(r1.trajectory.coeffs(), r2.trajectory.coeffs());
+}
+
+TEST(Optimizer, FullRunReproducesTheCommittedGait) {
+  // The whole design takes ~0.6 s. The committed file must be what the code
+  // produces now (regenerate it with `fivelink gait optimize` if the model
+  // changes). Same code, same machine: bit-identical; 1e-6 rad allows for
+  // other compilers/flags changing round-off along the SLSQP path.
+  const GaitDesign d = designGait("dehghani", OptimizeOptions{});
+  const Coeffs diff = d.file.trajectory.coeffs() - committed().file.trajectory.coeffs();
+  EXPECT_LT(diff.cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_TRUE(gaitFailures(d.analysis, 0.5).empty());
+  EXPECT_LT(d.solver.seconds, 60.0);
 }
 
 }  // namespace
