@@ -97,8 +97,11 @@ class Plant {
   /// foot-levelling PD τ = −kp ψ − kd ψ̇ (ψ = swing foot world pitch), which
   /// the massless-foot analytic model does not have (see setSwingAnkleGains).
   void setJointTorques(model::Leg stance, const model::Vec5& tau_joint);
-  /// Swing-foot levelling gains (muwu2004 only). Default kp = 5 N·m/rad,
-  /// kd = 0.1 N·m·s/rad: ω = 150 rad/s, overdamped, kd·dt/I < 0.25 at 0.5 ms.
+  /// Swing-foot levelling gains (muwu2004 only). Default kp = 20 N·m/rad,
+  /// kd = 0.2 N·m·s/rad; foot inertia about the ankle I ≈ 3.1e-4 kg·m²:
+  /// ω = 254 rad/s, damping ratio 1.3, kd·dt/I = 0.32 at dt = 0.5 ms (explicit
+  /// damping is stable for < 2). The PD is evaluated when setJointTorques()
+  /// is called, so call it every engine step.
   void setSwingAnkleGains(double kp, double kd);
   /// Raw ctrl of actuator `<joint>_motor` (e.g. "l_knee"); -1 if absent.
   int actuatorId(const std::string& joint) const;
@@ -178,7 +181,7 @@ class Plant {
   std::array<int, 8> step_geoms_{};
   int num_steps_ = 0;
   double foot_radius_ = 0.0;
-  double ankle_kp_ = 5.0, ankle_kd_ = 0.1;
+  double ankle_kp_ = 20.0, ankle_kd_ = 0.2;
 };
 
 }  // namespace fivelink::engine
