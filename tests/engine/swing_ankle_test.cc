@@ -36,7 +36,7 @@ TEST_F(SwingAnkleTest, SwingFootStaysLevelDuringFastSwing) {
   }
   std::printf("[ measure  ] max swing-foot pitch %.4f rad\n", worst);
   // Observed 0.0038 rad (foot inertia ~3e-4 kg·m² against kp = 20 N·m/rad);
-  // 0.04 rad is 10x that and still lands the foot flat within 1 mm of toe.
+  // 0.04 rad is 10x that and keeps the toe within 4 mm of the foot plane.
   EXPECT_LT(worst, 0.04);
   expectNoWarnings(plant);
 }
