@@ -148,6 +148,7 @@ GaitAnalysis analyzeGait(const model::FiveLinkModel& model, const TimeScaleTraje
     a.zeta0_star = a.zeta1_star = a.sdot0 = a.sdot1 = a.step_time = kNaN;
     a.domain_margin = a.max_friction_ratio = a.min_normal_force = a.max_normal_force = kNaN;
     a.work = a.actuator_work = a.max_abs_torque = a.impact_velocity_residual = kNaN;
+    a.impact_friction_ratio = a.liftoff_velocity = kNaN;
     a.eta_star_in_domain = false;
     return a;
   }
@@ -180,6 +181,17 @@ GaitAnalysis analyzeGait(const model::FiveLinkModel& model, const TimeScaleTraje
   a.actuator_work = simpson(n, h, [&](int k) { return a.samples[k].dyn.actuator_power_per_s; });
   a.step_time = simpson(n, h, [&](int k) { return 1.0 / std::sqrt(a.samples[k].dyn.sdot_sq); });
 
+  {
+    model::FloatingState pre;
+    pre.stance = stance;
+    pre.theta = q1;
+    pre.dtheta = traj.dq(1.0) * a.sdot1;
+    a.impact_impulse = model::rigidImpact(pre, model).impulse;
+    a.impact_friction_ratio = a.impact_impulse.y() > 0.0
+                                  ? std::abs(a.impact_impulse.x()) / a.impact_impulse.y()
+                                  : std::numeric_limits<double>::infinity();
+    a.liftoff_velocity = (dyn.chain().swingFootJacobian(q0) * dq0).y() * a.sdot0;
+  }
   const Vec5 post = dyn.impactVelocityPerSdot() * a.sdot1;
   a.impact_velocity_residual = (dq0 * a.sdot0 - post).cwiseAbs().maxCoeff() /
                                post.cwiseAbs().maxCoeff();
@@ -210,6 +222,12 @@ std::vector<std::string> gaitFailures(const GaitAnalysis& a, double mu) {
   check(a.min_knee_flexion > 0.0 && a.max_knee_flexion < std::numbers::pi,
         fmt::format("knee flexion range [{:.6g}, {:.6g}] rad is not inside (0, pi)",
                     a.min_knee_flexion, a.max_knee_flexion));
+  check(a.impact_friction_ratio < mu,
+        fmt::format("foot slips at impact: |impulse_t|/impulse_n = {:.6g} is not < mu = {}",
+                    a.impact_friction_ratio, mu));
+  check(a.liftoff_velocity > 0.0,
+        fmt::format("old stance foot does not lift off: vertical velocity {:.6g} m/s after impact",
+                    a.liftoff_velocity));
   check(a.relabel_residual < 1e-6,
         fmt::format("q(0) != E q(1) + d: residual {:.3g} rad", a.relabel_residual));
   check(a.impact_velocity_residual < 1e-6,

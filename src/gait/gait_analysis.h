@@ -61,6 +61,9 @@ struct GaitAnalysis {
   double work = 0.0;            ///< J = ∫|q'ᵀτ_gen| ds (eq. 32), J per step
   double actuator_work = 0.0;   ///< ∫ Σ_j |ω'_j u_j| ds, J per step
   double max_abs_torque = 0.0;  ///< max |u_j| over the step (N·m)
+  Vec2 impact_impulse = Vec2::Zero();  ///< Λ on the new stance foot at impact on the orbit (N·s)
+  double impact_friction_ratio = 0.0;  ///< |Λ_t|/Λ_n: the foot sticks at impact if < μ (H1)
+  double liftoff_velocity = 0.0;  ///< old stance foot's vertical velocity just after impact (m/s), > 0 (H3)
   // ---- periodicity checks (the gait file's equality constraints) ----------
   double relabel_residual = 0.0;   ///< ‖q(0) − (E q(1) + d)‖∞ (rad)
   double impact_velocity_residual = 0.0;  ///< ‖q'(0)ṡ0 − EΔq'(1)ṡ1‖∞ / ‖EΔq'(1)ṡ1‖∞

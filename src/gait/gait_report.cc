@@ -66,6 +66,9 @@ nlohmann::json analysisJson(const GaitAnalysis& a, double mu, double rel_tol) {
   j["work"] = num(a.work);
   j["actuator_work"] = num(a.actuator_work);
   j["max_abs_torque"] = num(a.max_abs_torque);
+  j["impact_impulse"] = {num(a.impact_impulse.x()), num(a.impact_impulse.y())};
+  j["impact_friction_ratio"] = num(a.impact_friction_ratio);
+  j["liftoff_velocity"] = num(a.liftoff_velocity);
   j["sdot0"] = num(a.sdot0);
   j["sdot1"] = num(a.sdot1);
   j["step_time"] = num(a.step_time);
