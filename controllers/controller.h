@@ -22,6 +22,9 @@ struct Observation {
   model::FloatingState state;      ///< base = foot of state.stance (== controller stance())
   std::array<model::Vec2, 2> foot_force_W{model::Vec2::Zero(), model::Vec2::Zero()};  ///< N, per Leg
   std::array<bool, 2> foot_contact{false, false};                                    ///< per Leg
+  /// Hip position/velocity measured directly (world, m, m/s): a position
+  /// sensor that does not depend on the controller's belief of link lengths.
+  model::Vec2 p_W_hip = model::Vec2::Zero(), v_W_hip = model::Vec2::Zero();
 };
 
 class Controller {

@@ -5,6 +5,9 @@
 #include <fmt/format.h>
 
 #include "controllers/baseline_controllers.h"
+#include "controllers/dsp_analytic_loop.h"
+#include "controllers/dsp_factory.h"
+#include "controllers/dsp_harness_controller.h"
 
 namespace fivelink::harness {
 namespace {
@@ -19,16 +22,64 @@ ControllerBuild buildPostureCt(BuildContext& ctx) {
   g.kd = ctx.options.number("kd", g.kd, 0.0, 1e4, "1/s");
   std::vector<double> td(ctx.initial.theta.data(), ctx.initial.theta.data() + 5);
   td = ctx.options.numbers("theta_desired", td, 5, -10.0, 10.0, "rad");
+  // A pinned-chain computed torque asks the leading ankle for the whole
+  // robot's gravity moment, which a 15 cm foot cannot transmit (it tips);
+  // by default the ankle is left passive and the rear-foot contact carries it.
+  const bool ankle = ctx.options.boolean("ankle_torque", false) && ctx.plant.hasAnkles();
   model::Vec5 theta_d;
   for (int i = 0; i < 5; ++i) theta_d(i) = td[i];
   return {std::make_unique<controllers::PostureComputedTorque>(
-              ctx.believed, ctx.initial.stance, theta_d, g, ctx.plant.hasAnkles()),
+              ctx.believed, ctx.initial.stance, theta_d, g, ankle),
           ctx.initial};
+}
+
+// Seed 000 DSP controllers (issue 5) on the plant: chain base = leading foot.
+ControllerBuild buildDsp(BuildContext& ctx) {
+  auto& o = ctx.options;
+  const std::string kind = o.string("kind", "smc_tanh", controllers::dspControllerKinds());
+  const std::string ref_name = o.string("reference", "step", {"step", "regulation", "hold"});
+  controllers::DspControllerConfig cfg;
+  cfg.load_sharing.enabled = o.boolean("load_sharing", false);
+  cfg.load_sharing.zero_lead_ankle = o.boolean("zero_lead_ankle", false);
+  cfg.load_sharing.min_share = o.number("min_share", cfg.load_sharing.min_share, 0.0, 0.49, "(fraction)");
+  const double bw = o.number("bandwidth", cfg.smc.bandwidth(0), 0.0, 1e3, "1/s", true);
+  cfg.smc.bandwidth = model::Vec3::Constant(bw);
+  const std::vector<double> eps = o.numbers("epsilon", {cfg.smc.epsilon(0), cfg.smc.epsilon(1), cfg.smc.epsilon(2)},
+                                            3, 1e-6, 1e3, "m/s, m/s, rad/s");
+  cfg.smc.epsilon = model::Vec3(eps[0], eps[1], eps[2]);
+  cfg.smc.integral_surface = o.boolean("integral_surface", cfg.smc.integral_surface);
+  std::unique_ptr<gait::DspReference> ref;
+  if (ref_name == "hold") {
+    const std::vector<double> hip = o.numbers("hold_p", {-0.15, 0.55, 0.0}, 3, -2.0, 2.0, "m, m, rad");
+    const double L = o.number("foot_offset", -0.30, -1.2, -0.05, "m");
+    ref = std::make_unique<controllers::DspHoldReference>(model::Vec3(hip[0], hip[1], hip[2]), L,
+                                                          ctx.scenario.stop.duration);
+  } else {
+    ref = gait::makeDspReference(ref_name);
+  }
+  if (ctx.scenario.stop.duration > ref->duration() + 1e-9)
+    throw ScenarioError(fmt::format("{}: key 'stop.duration' = {} s exceeds the '{}' reference's {} s",
+                                    ctx.scenario.source, ctx.scenario.stop.duration, ref_name,
+                                    ref->duration()));
+  // Start on the reference, on the TRUE plant geometry.
+  const model::FiveLinkModel truth(model::namedParams(ctx.scenario.plant.params));
+  const model::Leg lead = ctx.initial.stance;
+  const model::DspModel true_dsp(truth.chain(lead), ref->footOffset());
+  const model::ChainState x0 = controllers::initialDspState(true_dsp, *ref);
+  ControllerBuild b;
+  b.initial = ctx.initial;
+  b.initial.theta = x0.theta;
+  b.initial.dtheta = x0.dtheta;
+  b.initial.v_W_base.setZero();
+  b.controller = std::make_unique<controllers::DspHarnessController>(ctx.believed, lead, std::move(ref),
+                                                                     kind, cfg);
+  return b;
 }
 
 const std::map<std::string, ControllerBuilder>& builders() {
   static const std::map<std::string, ControllerBuilder> table{
       {"passive", buildPassive},
+      {"dsp", buildDsp},
       {"posture_ct", buildPostureCt},
   };
   return table;

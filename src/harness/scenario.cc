@@ -101,7 +101,8 @@ toml::table resolvedTable(const Scenario& s) {
                                  {"frame_fps", s.record.frame_fps},
                                  {"stick_dt", s.record.stick_dt},
                                  {"width", s.record.width},
-                                 {"height", s.record.height}});
+                                 {"height", s.record.height},
+                                 {"settle_time", s.record.settle_time}});
   return t;
 }
 
@@ -192,6 +193,7 @@ Scenario parseScenario(const toml::table& table, const std::string& source) {
     s.record.stick_dt = rec.number("stick_dt", 0.1, 0.0, 10.0, "s", true);
     s.record.width = rec.integer("width", 960, 64, 4096);
     s.record.height = rec.integer("height", 540, 64, 4096);
+    s.record.settle_time = rec.number("settle_time", 0.005, 0.0, 1.0, "s");
     rec.finish();
   }
   r.finish();

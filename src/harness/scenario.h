@@ -71,6 +71,10 @@ struct RecordSpec {
   double frame_fps = 30.0;    ///< frames/s of --render, (0, 240]
   double stick_dt = 0.1;      ///< s between stick-diagram snapshots, (0, 10]
   int width = 960, height = 540;  ///< frame size, px, [64, 4096]
+  /// s, [0, 1]: contact-force metrics (min normal force, friction ratio,
+  /// slip, lift) ignore t < settle_time, the transient of feet placed at
+  /// zero penetration at t = 0 (reported separately in the trace).
+  double settle_time = 0.005;
 };
 
 struct Scenario {

@@ -61,6 +61,16 @@ Session::Session(const Scenario& s, bool record_trace, bool record_snapshots)
   }
   foot_radius_ = plant_.footRadius();
 
+  {
+    const mjModel* m = plant_.model();
+    const char* names[2] = {"root_x", "root_z"};
+    for (int k = 0; k < 2; ++k) {
+      const int j = mj_name2id(m, mjOBJ_JOINT, names[k]);
+      if (j < 0) throw std::runtime_error(fmt::format("MJCF '{}': joint '{}' missing", s.plant.mjcf, names[k]));
+      hip_qpos_[k] = m->jnt_qposadr[j];
+      hip_dof_[k] = m->jnt_dofadr[j];
+    }
+  }
   // ---- controller and initial state ----
   model::FloatingState init;
   init.stance = s.initial.stance == "left" ? model::Leg::kLeft : model::Leg::kRight;
@@ -72,6 +82,7 @@ Session::Session(const Scenario& s, bool record_trace, bool record_snapshots)
   plant_.setState(build.initial);
   observe();
   controller_->reset(obs_);
+  for (int k = 0; k < 2; ++k) foot_y0_[k] = plant_.footPosition(static_cast<model::Leg>(k)).y();
   contacts_ = plant_.footContacts();
   step_start_x_ = plant_.footPosition(controller_->stance()).x();
 
@@ -114,6 +125,9 @@ void Session::observe() {
   obs_.state = plant_.state(controller_ ? controller_->stance() : scenario_.initial.stance == "left"
                                                                       ? model::Leg::kLeft
                                                                       : model::Leg::kRight);
+  const mjData* d = plant_.data();
+  obs_.p_W_hip = model::Vec2(d->qpos[hip_qpos_[0]], d->qpos[hip_qpos_[1]]);
+  obs_.v_W_hip = model::Vec2(d->qvel[hip_dof_[0]], d->qvel[hip_dof_[1]]);
   for (int k = 0; k < 2; ++k) {
     obs_.foot_force_W[k] = contacts_[k].force_W;
     obs_.foot_contact[k] = contacts_[k].inContact();
@@ -155,7 +169,8 @@ void Session::updateMetrics() {
     max_abs_ctrl_[a] = std::max(max_abs_ctrl_[a], std::abs(d->ctrl[actuator_ids_[a]]));
   const double weight = plant_.totalMass() * 9.81;
   const model::Leg stance = controller_->stance();
-  for (int k = 0; k < 2; ++k) {
+  const bool settled = plant_.time() >= scenario_.record.settle_time;
+  for (int k = 0; k < 2 && settled; ++k) {
     const engine::FootContact& fc = contacts_[k];
     const bool loaded = fc.inContact() && fc.normalForce() > kLoadedFraction * weight;
     const model::Leg leg = static_cast<model::Leg>(k);
@@ -172,6 +187,10 @@ void Session::updateMetrics() {
     if (loaded && !was_in_contact_[k]) contact_anchor_x_[k] = x;
     if (loaded) slip_mm_[k] = std::max(slip_mm_[k], 1e3 * std::abs(x - contact_anchor_x_[k]));
     was_in_contact_[k] = loaded;
+    // Double support: how far a foot tip rose above where it started (a
+    // heel-off or tip-over breaks the seed 000 constraint (1)).
+    if (!controller_->walks())
+      lift_mm_[k] = std::max(lift_mm_[k], 1e3 * (plant_.footPosition(leg).y() - foot_y0_[k]));
   }
   const model::Vec2 hip = plant_.hipPosition();
   const double low_foot = std::min(plant_.footPosition(model::Leg::kLeft).y(),
@@ -310,6 +329,7 @@ RunResult Session::result(double wall_s) const {
                            {"right", min_normal_[1] > 1e299 ? 0.0 : min_normal_[1]}};
   m["max_friction_ratio"] = max_friction_ratio_;
   m["foot_slip_mm"] = {{"left", slip_mm_[0]}, {"right", slip_mm_[1]}};
+  if (!controller_->walks()) m["foot_lift_mm"] = {{"left", lift_mm_[0]}, {"right", lift_mm_[1]}};
   m["min_hip_height"] = min_hip_height_;
   m["max_torso_deviation_rad"] = max_torso_dev_;
   if (controller_->walks()) {

@@ -65,6 +65,7 @@ class Session {
   double ground_y_ = 0.0;        ///< height of the ground under the base at start
   double foot_radius_ = 0.0;
   std::vector<int> actuator_ids_;
+  std::array<int, 2> hip_qpos_{0, 0}, hip_dof_{0, 0};  ///< root_x, root_z
   std::vector<std::string> columns_;
   std::vector<double> trace_, row_;
   std::vector<double> frames_, sticks_;
@@ -81,6 +82,7 @@ class Session {
   std::array<double, 2> slip_mm_{0.0, 0.0};
   std::array<double, 2> contact_anchor_x_{0.0, 0.0};
   std::array<bool, 2> was_in_contact_{false, false};
+  std::array<double, 2> foot_y0_{0.0, 0.0}, lift_mm_{0.0, 0.0};
   // walking
   std::vector<StepRecord> step_records_;
   StepRecord current_step_;

@@ -182,7 +182,7 @@ Mat5 jointTorqueMap() {
   Mat5 S = Mat5::Zero();
   S(0, 0) = -1.0;                  // stance ankle: ground/foot -> link 1
   S(0, 1) = 1.0;  S(1, 1) = -1.0;  // stance knee  q = θ1 − θ2
-  S(1, 2) = 1.0;  S(2, 2) = -1.0;  // stance hip   q = θ2 + π − θ3
+  S(1, 2) = 1.0;  S(2, 2) = -1.0;  // stance hip   q = θ2 − θ3
   S(3, 3) = 1.0;  S(2, 3) = -1.0;  // swing hip    q = θ4 − θ3 − π
   S(4, 4) = 1.0;  S(3, 4) = -1.0;  // swing knee   q = θ5 − θ4
   return S;

@@ -79,7 +79,7 @@ class ChainModel {
 ///   0 stance ankle (foot is the child of the shank; the foot is held by the
 ///     ground, so +τ acts on link 1 as −τ),
 ///   1 stance knee   q = θ1 − θ2,
-///   2 stance hip    q = θ2 + π − θ3,
+///   2 stance hip    q = θ2 − θ3,
 ///   3 swing hip     q = θ4 − θ3 − π,
 ///   4 swing knee    q = θ5 − θ4.
 /// Columns 1–4 sum to zero (internal torques), so B⊥ S e_j = 0 for them.
