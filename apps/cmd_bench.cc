@@ -1,0 +1,48 @@
+// `fivelink bench [--json]`: per plant, median ns per bare mj_step and per
+// harness step and their ratio (target <= 1.5); sweep throughput with 1 and 2
+// jobs. Machine output (--json) on stdout.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "command_registry.h"
+#include "harness/bench.h"
+
+namespace {
+
+struct BenchArgs {
+  bool json = false;
+  fivelink::harness::BenchOptions options;
+};
+
+std::function<int()> setupBench(CLI::App& parent) {
+  auto args = std::make_shared<BenchArgs>();
+  auto* cmd = parent.add_subcommand(
+      "bench", "Time bare mj_step vs the harness step per plant, and sweep throughput");
+  cmd->add_flag("--json", args->json, "print the results as JSON on stdout");
+  cmd->add_option("--scenario", args->options.scenarios,
+                  "scenario(s) to time (default: bench/scenarios/dehghani_stand.toml, "
+                  "scenarios/baseline_muwu_stand.toml)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--batches", args->options.batches, "timed batches per plant (median)")
+      ->check(CLI::Range(3, 10000));
+  cmd->add_option("--steps", args->options.steps_per_batch, "steps per batch")
+      ->check(CLI::Range(10, 100000));
+  cmd->add_option("--sweep-runs", args->options.sweep_runs, "runs per throughput sweep")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--sweep-duration", args->options.sweep_duration,
+                  "simulated seconds per throughput run")
+      ->check(CLI::Range(0.01, 60.0));
+  return [args]() {
+    const fivelink::harness::BenchReport r = fivelink::harness::runBench(args->options);
+    if (args->json)
+      std::cout << r.toJson().dump(2) << "\n";
+    else
+      std::cout << r.text();
+    return 0;
+  };
+}
+
+}  // namespace
+
+FIVELINK_REGISTER_COMMAND("bench", setupBench);

@@ -1,0 +1,166 @@
+// `fivelink bench`: bare mj_step vs harness step timings and sweep throughput.
+#include "harness/bench.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "harness/session.h"
+#include "harness/sweep.h"
+
+namespace fivelink::harness {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string sourcePath(const std::string& rel) {
+  return (fs::path(FIVELINK_SOURCE_DIR) / rel).string();
+}
+
+}  // namespace
+
+StepTiming benchSteps(const Scenario& scenario, int batches, int steps_per_batch) {
+  if (batches < 3 || batches > 10000 || steps_per_batch < 10 || steps_per_batch > 100000)
+    throw std::invalid_argument(fmt::format(
+        "bench: batches = {} must be in [3, 10000], steps per batch = {} in [10, 100000]",
+        batches, steps_per_batch));
+  // Long enough that a batch never reaches the scenario's end.
+  Scenario s = scenario;
+  s.stop.duration = std::max(s.stop.duration, 1.0);
+  s.stop.max_steps = 0;
+
+  StepTiming out;
+  out.plant = s.plant.params + "_" + s.plant.contact;
+  out.scenario = s.name;
+  out.controller = s.controller.type;
+  out.steps_per_batch = steps_per_batch;
+  std::vector<double> bare_ns, harness_ns;
+  for (int b = 0; b < batches; ++b) {
+    Session session(s, /*record_trace=*/true, /*record_snapshots=*/false);
+    if (!session.step()) continue;  // ctrl now holds the controller's torques
+    engine::Plant bare(session.plant());
+    mjModel* m = bare.mutableModel();
+    mjData* d = bare.mutableData();
+
+    auto t0 = Clock::now();
+    for (int i = 0; i < steps_per_batch; ++i) mj_step(m, d);
+    auto t1 = Clock::now();
+    const double bare_batch = std::chrono::duration<double, std::nano>(t1 - t0).count();
+
+    int done = 0;
+    t0 = Clock::now();
+    while (done < steps_per_batch) {
+      ++done;
+      if (!session.step()) break;
+    }
+    t1 = Clock::now();
+    if (done < steps_per_batch) continue;  // the run ended (fell): not a steady batch
+    bare_ns.push_back(bare_batch / steps_per_batch);
+    harness_ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() /
+                         steps_per_batch);
+  }
+  if (harness_ns.size() < 3)
+    throw std::runtime_error(fmt::format(
+        "bench: scenario '{}' ({}) ends within {} steps of its start in {} of {} batches; "
+        "bench needs a scenario that holds for a batch",
+        s.name, s.source, steps_per_batch + 1, batches - static_cast<int>(harness_ns.size()),
+        batches));
+  out.batches = static_cast<int>(harness_ns.size());
+  out.mj_step_ns = median(bare_ns);
+  out.harness_step_ns = median(harness_ns);
+  out.ratio = out.harness_step_ns / out.mj_step_ns;
+  return out;
+}
+
+ThroughputTiming benchSweep(const std::string& scenario_path, int runs, double duration, int jobs) {
+  if (runs < 1 || runs > 100000)
+    throw std::invalid_argument(fmt::format("bench: sweep runs = {} must be in [1, 100000]", runs));
+  toml::table sweep;
+  sweep.insert("base", fs::absolute(scenario_path).string());
+  sweep.insert("name", "bench_throughput");
+  sweep.insert("seed", 1);
+  sweep.insert("set", toml::table{{"stop", toml::table{{"duration", duration}}}});
+  toml::array values;  // record.trace_every only matters when a trace is written
+  for (int i = 0; i < runs; ++i) values.push_back(1 + i);
+  toml::array axes;
+  axes.push_back(toml::table{{"key", "record.trace_every"}, {"values", values}});
+  sweep.insert("axis", axes);
+  const SweepSpec spec = parseSweep(sweep, "(bench sweep)");
+  SweepOptions o;
+  o.jobs = jobs;
+  o.progress = false;
+  const SweepOutcome r = runSweep(spec, o);
+  ThroughputTiming t;
+  t.jobs = r.jobs;
+  t.runs = static_cast<int64_t>(r.table.rows.size());
+  t.duration_s = duration;
+  t.wall_s = r.wall_s;
+  t.runs_per_s = r.wall_s > 0 ? static_cast<double>(t.runs) / r.wall_s : 0.0;
+  return t;
+}
+
+BenchReport runBench(const BenchOptions& options) {
+  std::vector<std::string> scenarios = options.scenarios;
+  if (scenarios.empty())
+    scenarios = {sourcePath("bench/scenarios/dehghani_stand.toml"),
+                 sourcePath("scenarios/baseline_muwu_stand.toml")};
+  BenchReport report;
+  for (const auto& path : scenarios)
+    report.steps.push_back(benchSteps(loadScenario(path), options.batches, options.steps_per_batch));
+  const std::string sweep_scenario = options.sweep_scenario.empty()
+                                         ? sourcePath("scenarios/baseline_muwu_stand.toml")
+                                         : options.sweep_scenario;
+  for (int jobs : options.jobs)
+    report.sweeps.push_back(
+        benchSweep(sweep_scenario, options.sweep_runs, options.sweep_duration, jobs));
+  return report;
+}
+
+nlohmann::json BenchReport::toJson() const {
+  nlohmann::json j;
+  j["plants"] = nlohmann::json::array();
+  for (const auto& s : steps)
+    j["plants"].push_back({{"plant", s.plant},
+                           {"scenario", s.scenario},
+                           {"controller", s.controller},
+                           {"mj_step_ns", s.mj_step_ns},
+                           {"harness_step_ns", s.harness_step_ns},
+                           {"ratio", s.ratio},
+                           {"target_ratio", 1.5},
+                           {"batches", s.batches},
+                           {"steps_per_batch", s.steps_per_batch}});
+  j["sweep_throughput"] = nlohmann::json::array();
+  for (const auto& t : sweeps)
+    j["sweep_throughput"].push_back({{"jobs", t.jobs},
+                                     {"runs", t.runs},
+                                     {"duration_s", t.duration_s},
+                                     {"wall_s", t.wall_s},
+                                     {"runs_per_s", t.runs_per_s}});
+  return j;
+}
+
+std::string BenchReport::text() const {
+  std::string out = fmt::format("{:<16} {:<12} {:>12} {:>16} {:>7}\n", "plant", "controller",
+                                "mj_step ns", "harness step ns", "ratio");
+  for (const auto& s : steps)
+    out += fmt::format("{:<16} {:<12} {:>12.0f} {:>16.0f} {:>7.3f}{}\n", s.plant, s.controller,
+                       s.mj_step_ns, s.harness_step_ns, s.ratio,
+                       s.ratio <= 1.5 ? "" : "  (target <= 1.5)");
+  for (const auto& t : sweeps)
+    out += fmt::format("sweep throughput, {} job{}: {:.1f} runs/s ({} runs of {} s in {:.2f} s)\n",
+                       t.jobs, t.jobs == 1 ? "" : "s", t.runs_per_s, t.runs, t.duration_s, t.wall_s);
+  return out;
+}
+
+}  // namespace fivelink::harness

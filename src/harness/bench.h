@@ -1,0 +1,69 @@
+#pragma once
+/// `fivelink bench`: per plant, the median wall time of a bare mj_step and of
+/// a harness step (Session::step(): state map, controller compute, torque
+/// write, mj_step, contact read, metrics, stop checks and trace-row
+/// recording — exactly what runScenario does per step), their ratio, and the
+/// sweep throughput (runs/s) with 1 and 2 jobs on a short scenario.
+///
+/// Method: each batch builds a fresh Session from the scenario's initial
+/// state (feet on the ground), takes one harness step (so ctrl holds the
+/// controller's torques), copies the plant, then times `steps_per_batch`
+/// bare mj_steps on the copy (ctrl held) and `steps_per_batch` harness steps
+/// on the session; the two are interleaved per batch so machine load hits
+/// both alike. The result is the median over batches of ns per step.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "harness/scenario.h"
+
+namespace fivelink::harness {
+
+struct StepTiming {
+  std::string plant;       ///< e.g. "muwu2004_rigid"
+  std::string scenario;    ///< scenario name driving the plant
+  std::string controller;  ///< controller type
+  double mj_step_ns = 0.0;       ///< median ns per bare mj_step
+  double harness_step_ns = 0.0;  ///< median ns per Session::step()
+  double ratio = 0.0;            ///< harness / bare
+  int batches = 0, steps_per_batch = 0;
+};
+
+struct ThroughputTiming {
+  int jobs = 1;
+  int64_t runs = 0;
+  double duration_s = 0.0;  ///< simulated seconds per run
+  double wall_s = 0.0;
+  double runs_per_s = 0.0;
+};
+
+struct BenchOptions {
+  /// One scenario per plant (default: bench/scenarios/dehghani_stand.toml and
+  /// scenarios/baseline_muwu_stand.toml).
+  std::vector<std::string> scenarios;
+  int batches = 41;           ///< [3, 10000]
+  int steps_per_batch = 100;  ///< [10, 100000]
+  /// Sweep throughput: `sweep_runs` runs of `sweep_duration` s of
+  /// `sweep_scenario` (default scenarios/baseline_muwu_stand.toml), per job count.
+  std::string sweep_scenario;
+  int sweep_runs = 16;
+  double sweep_duration = 0.25;
+  std::vector<int> jobs{1, 2};
+};
+
+struct BenchReport {
+  std::vector<StepTiming> steps;
+  std::vector<ThroughputTiming> sweeps;
+  nlohmann::json toJson() const;
+  std::string text() const;  ///< human-readable table
+};
+
+/// Step timings of one scenario (its plant and controller).
+StepTiming benchSteps(const Scenario& scenario, int batches, int steps_per_batch);
+/// Throughput of a sweep of `runs` identical runs (axis record.trace_every,
+/// which changes nothing when no files are written) of `duration` s.
+ThroughputTiming benchSweep(const std::string& scenario_path, int runs, double duration, int jobs);
+BenchReport runBench(const BenchOptions& options);
+
+}  // namespace fivelink::harness
