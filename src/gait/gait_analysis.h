@@ -82,7 +82,8 @@ void phi2OnGrid(const GaitDynamics& dyn, int panels, std::vector<double>& out);
 
 /// Conditions that `gait analyze` requires (Done-when of issue 4): Δζ² < 1,
 /// η* ∈ D_p, max |F_t|/F_n < μ, min F_n > 0, forward margin > 0, interior
-/// clearance > 0, knees in (0, π), periodic to 1e-6. Lists failures.
+/// clearance > 0, knees in (0, π), impact impulse inside the friction cone,
+/// old stance foot lifting off, periodic to 1e-6. Returns one line per failure.
 std::vector<std::string> gaitFailures(const GaitAnalysis& a, double mu);
 
 }  // namespace fivelink::gait
