@@ -46,6 +46,11 @@ TimeScaleState TimeScaleTracker::resetAtImpact(const model::ChainState& post,
   return cs;
 }
 
+model::ChainState TimeScaleTracker::desiredState(const TimeScaleState& cs) const {
+  const gait::TrajectoryPoint d = gait_.eval(cs.s);
+  return {d.q, d.dq * cs.sdot};
+}
+
 void TimeScaleTracker::advance(TimeScaleState& cs, double sddot, double dt) {
   cs.sdot += sddot * dt;
   cs.s += cs.sdot * dt;

@@ -55,6 +55,10 @@ class TimeScaleTracker {
   /// with ζ = B⊥Dθ̇ measured in the post-impact chain `new_stance`.
   TimeScaleState resetAtImpact(const model::ChainState& post, model::Leg new_stance) const;
 
+  /// The state on the gait at cs: θ = q_d(s), θ̇ = q_d'(s)ṡ (zero tracking
+  /// error), e.g. the initial state of a run started at s = 0 with ṡ = ṡ0.
+  model::ChainState desiredState(const TimeScaleState& cs) const;
+
   /// Semi-implicit Euler update of (s, ṡ) with s̈ over dt (s), for
   /// fixed-step plants: ṡ += s̈ dt; s += ṡ dt.
   static void advance(TimeScaleState& cs, double sddot, double dt);

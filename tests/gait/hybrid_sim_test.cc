@@ -93,7 +93,10 @@ TEST(HybridSim, TenStepsMatchThePoincarePrediction) {
     const double sdot0 = zeta0 / (g.model.chain(model::Leg::kLeft).massMatrix(p0.q) * p0.dq).sum();
     HybridSimOptions opt;
     opt.steps = 10;
-    const HybridSimResult r = simulateHybrid(g.model, tracker, onGait(g.file.trajectory, sdot0),
+    const model::ChainState x0 = tracker.desiredState({0.0, sdot0});
+    EXPECT_EQ(x0.theta, onGait(g.file.trajectory, sdot0).theta);
+    EXPECT_EQ(x0.dtheta, onGait(g.file.trajectory, sdot0).dtheta);
+    const HybridSimResult r = simulateHybrid(g.model, tracker, x0,
                                              model::Leg::kLeft, {0.0, sdot0}, opt);
     ASSERT_TRUE(r.ok) << r.failure;
     ASSERT_EQ(r.zeta0_after.size(), 10u);
