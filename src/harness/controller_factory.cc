@@ -8,6 +8,8 @@
 #include "controllers/dsp_analytic_loop.h"
 #include "controllers/dsp_factory.h"
 #include "controllers/dsp_harness_controller.h"
+#include "controllers/walking_harness_controller.h"
+#include "gait/gait_file.h"
 
 namespace fivelink::harness {
 namespace {
@@ -76,10 +78,39 @@ ControllerBuild buildDsp(BuildContext& ctx) {
   return b;
 }
 
+// Seed 002 law (40) walking on the time-scale gait (issues 4 and 6).
+ControllerBuild buildLaw40(BuildContext& ctx) {
+  auto& o = ctx.options;
+  controllers::WalkingOptions w;
+  w.gains.kv = o.number("kv", w.gains.kv, 0.0, 1e4, "1/s", true);
+  w.gains.kp = o.number("kp", w.gains.kp, 0.0, 1e6, "1/s^2", true);
+  w.arm_s = o.number("arm_s", w.arm_s, 0.05, 0.95, "(s fraction)");
+  w.analytic_steps = o.integer("analytic_steps", 0, 0, 1000);
+  w.zeta_scale = ctx.scenario.initial.zeta_scale;
+  if (ctx.scenario.initial.gait.empty())
+    throw ScenarioError(fmt::format("{}: controller.type = \"law40\" needs initial.gait (a gait JSON file)",
+                                    ctx.scenario.source));
+  const gait::GaitFile gait = gait::loadGaitFile(ctx.scenario.initial.gait);
+  // The true plant (with the scenario's plant scaling) for reporting ζ0.
+  model::Mismatch plant_scale = ctx.scenario.plant.scale;
+  const model::FiveLinkModel truth(model::applyMismatch(model::namedParams(ctx.scenario.plant.params), plant_scale));
+  auto c = std::make_unique<controllers::WalkingHarnessController>(truth, ctx.believed, gait,
+                                                                   ctx.initial.stance, w);
+  ControllerBuild b;
+  b.initial = ctx.initial;
+  const model::ChainState x0 = c->initialState();
+  b.initial.theta = x0.theta;
+  b.initial.dtheta = x0.dtheta;
+  b.initial.v_W_base.setZero();
+  b.controller = std::move(c);
+  return b;
+}
+
 const std::map<std::string, ControllerBuilder>& builders() {
   static const std::map<std::string, ControllerBuilder> table{
       {"passive", buildPassive},
       {"dsp", buildDsp},
+      {"law40", buildLaw40},
       {"posture_ct", buildPostureCt},
   };
   return table;
