@@ -7,6 +7,7 @@
 
 #include "command_registry.h"
 #include "harness/bench.h"
+#include "harness/sweep.h"
 
 namespace {
 
@@ -34,6 +35,7 @@ std::function<int()> setupBench(CLI::App& parent) {
                   "simulated seconds per throughput run")
       ->check(CLI::Range(0.01, 60.0));
   return [args]() {
+    fivelink::harness::tuneAllocatorForSweeps();  // as `fivelink sweep` does
     const fivelink::harness::BenchReport r = fivelink::harness::runBench(args->options);
     if (args->json)
       std::cout << r.toJson().dump(2) << "\n";

@@ -34,6 +34,7 @@ std::function<int()> setupSweep(CLI::App& parent) {
   return [args]() {
     using namespace fivelink::harness;
     const ShardSpec shard = ShardSpec::parse(args->shard);
+    tuneAllocatorForSweeps();
     const SweepSpec spec = loadSweep(args->sweep_file);
     SweepOptions options;
     options.out_dir = args->out_dir;

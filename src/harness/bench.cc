@@ -1,6 +1,8 @@
 // `fivelink bench`: bare mj_step vs harness step timings and sweep throughput.
 #include "harness/bench.h"
 
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -16,12 +18,49 @@ namespace fivelink::harness {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// CPU time of the calling thread, ns: unaffected by other processes
+/// preempting us on a shared machine (wall time is, by whole milliseconds).
+double threadNs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e9 * static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec);
+}
+
+/// Median ns per Session::step() over batches of a fresh session each, and
+/// (when `bare` is given) per bare mj_step on a copy of the session's plant.
+/// Batches in which the run ends are dropped.
+void timeBatches(const Scenario& s, int batches, int steps, std::vector<double>& harness_ns,
+                 std::vector<double>* bare_ns) {
+  for (int b = 0; b < batches; ++b) {
+    Session session(s, /*record_trace=*/true, /*record_snapshots=*/false);
+    if (!session.step()) continue;  // ctrl now holds the controller's torques
+    double bare_batch = 0.0;
+    if (bare_ns) {
+      engine::Plant bare(session.plant());
+      mjModel* m = bare.mutableModel();
+      mjData* d = bare.mutableData();
+      const double t0 = threadNs();
+      for (int i = 0; i < steps; ++i) mj_step(m, d);
+      bare_batch = (threadNs() - t0) / steps;
+    }
+    int done = 0;
+    const double t0 = threadNs();
+    while (done < steps) {
+      ++done;
+      if (!session.step()) break;
+    }
+    const double harness_batch = (threadNs() - t0) / steps;
+    if (done < steps) continue;  // the run ended (fell): not a steady batch
+    harness_ns.push_back(harness_batch);
+    if (bare_ns) bare_ns->push_back(bare_batch);
+  }
 }
 
 std::string sourcePath(const std::string& rel) {
@@ -46,30 +85,7 @@ StepTiming benchSteps(const Scenario& scenario, int batches, int steps_per_batch
   out.controller = s.controller.type;
   out.steps_per_batch = steps_per_batch;
   std::vector<double> bare_ns, harness_ns;
-  for (int b = 0; b < batches; ++b) {
-    Session session(s, /*record_trace=*/true, /*record_snapshots=*/false);
-    if (!session.step()) continue;  // ctrl now holds the controller's torques
-    engine::Plant bare(session.plant());
-    mjModel* m = bare.mutableModel();
-    mjData* d = bare.mutableData();
-
-    auto t0 = Clock::now();
-    for (int i = 0; i < steps_per_batch; ++i) mj_step(m, d);
-    auto t1 = Clock::now();
-    const double bare_batch = std::chrono::duration<double, std::nano>(t1 - t0).count();
-
-    int done = 0;
-    t0 = Clock::now();
-    while (done < steps_per_batch) {
-      ++done;
-      if (!session.step()) break;
-    }
-    t1 = Clock::now();
-    if (done < steps_per_batch) continue;  // the run ended (fell): not a steady batch
-    bare_ns.push_back(bare_batch / steps_per_batch);
-    harness_ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() /
-                         steps_per_batch);
-  }
+  timeBatches(s, batches, steps_per_batch, harness_ns, &bare_ns);
   if (harness_ns.size() < 3)
     throw std::runtime_error(fmt::format(
         "bench: scenario '{}' ({}) ends within {} steps of its start in {} of {} batches; "
@@ -80,6 +96,23 @@ StepTiming benchSteps(const Scenario& scenario, int batches, int steps_per_batch
   out.mj_step_ns = median(bare_ns);
   out.harness_step_ns = median(harness_ns);
   out.ratio = out.harness_step_ns / out.mj_step_ns;
+
+  // The same harness step with a zero-torque controller: the harness's own
+  // share (state map, contacts, metrics, stop checks, trace row).
+  Scenario passive = s;
+  passive.controller.type = "passive";
+  passive.controller.options = toml::table{};
+  {  // start where the real controller starts (a builder may choose the state)
+    const Session probe(s, false, false);
+    const model::Leg stance = s.initial.stance == "left" ? model::Leg::kLeft : model::Leg::kRight;
+    const model::FloatingState x0 = probe.plant().state(stance);
+    passive.initial.theta = x0.theta;
+    passive.initial.dtheta = x0.dtheta;
+    passive.initial.base_x = x0.p_W_base.x();
+  }
+  std::vector<double> passive_ns;
+  timeBatches(passive, batches, steps_per_batch, passive_ns, nullptr);
+  if (passive_ns.size() >= 3) out.passive_step_ns = median(passive_ns);
   return out;
 }
 
@@ -100,13 +133,17 @@ ThroughputTiming benchSweep(const std::string& scenario_path, int runs, double d
   SweepOptions o;
   o.jobs = jobs;
   o.progress = false;
+  timespec c0{}, c1{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
   const SweepOutcome r = runSweep(spec, o);
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
   ThroughputTiming t;
   t.jobs = r.jobs;
   t.runs = static_cast<int64_t>(r.table.rows.size());
   t.duration_s = duration;
   t.wall_s = r.wall_s;
   t.runs_per_s = r.wall_s > 0 ? static_cast<double>(t.runs) / r.wall_s : 0.0;
+  t.cpu_s = static_cast<double>(c1.tv_sec - c0.tv_sec) + 1e-9 * static_cast<double>(c1.tv_nsec - c0.tv_nsec);
   return t;
 }
 
@@ -137,6 +174,7 @@ nlohmann::json BenchReport::toJson() const {
                            {"mj_step_ns", s.mj_step_ns},
                            {"harness_step_ns", s.harness_step_ns},
                            {"ratio", s.ratio},
+                           {"passive_step_ns", s.passive_step_ns},
                            {"target_ratio", 1.5},
                            {"batches", s.batches},
                            {"steps_per_batch", s.steps_per_batch}});
@@ -146,20 +184,26 @@ nlohmann::json BenchReport::toJson() const {
                                      {"runs", t.runs},
                                      {"duration_s", t.duration_s},
                                      {"wall_s", t.wall_s},
-                                     {"runs_per_s", t.runs_per_s}});
+                                     {"runs_per_s", t.runs_per_s},
+                                     {"cpu_s", t.cpu_s},
+                                     {"cpus_used", t.wall_s > 0 ? t.cpu_s / t.wall_s : 0.0}});
   return j;
 }
 
 std::string BenchReport::text() const {
-  std::string out = fmt::format("{:<16} {:<12} {:>12} {:>16} {:>7}\n", "plant", "controller",
-                                "mj_step ns", "harness step ns", "ratio");
+  std::string out = fmt::format("{:<16} {:<12} {:>11} {:>16} {:>7} {:>18}\n", "plant",
+                                "controller", "mj_step ns", "harness step ns", "ratio",
+                                "passive step ns");
   for (const auto& s : steps)
-    out += fmt::format("{:<16} {:<12} {:>12.0f} {:>16.0f} {:>7.3f}{}\n", s.plant, s.controller,
-                       s.mj_step_ns, s.harness_step_ns, s.ratio,
+    out += fmt::format("{:<16} {:<12} {:>11.0f} {:>16.0f} {:>7.3f} {:>18.0f}{}\n", s.plant,
+                       s.controller, s.mj_step_ns, s.harness_step_ns, s.ratio, s.passive_step_ns,
                        s.ratio <= 1.5 ? "" : "  (target <= 1.5)");
   for (const auto& t : sweeps)
-    out += fmt::format("sweep throughput, {} job{}: {:.1f} runs/s ({} runs of {} s in {:.2f} s)\n",
-                       t.jobs, t.jobs == 1 ? "" : "s", t.runs_per_s, t.runs, t.duration_s, t.wall_s);
+    out += fmt::format(
+        "sweep throughput, {} job{}: {:.1f} runs/s ({} runs of {} s in {:.2f} s wall, {:.2f} s CPU = "
+        "{:.2f} CPUs busy)\n",
+        t.jobs, t.jobs == 1 ? "" : "s", t.runs_per_s, t.runs, t.duration_s, t.wall_s, t.cpu_s,
+        t.wall_s > 0 ? t.cpu_s / t.wall_s : 0.0);
   return out;
 }
 

@@ -10,7 +10,9 @@
 /// controller's torques), copies the plant, then times `steps_per_batch`
 /// bare mj_steps on the copy (ctrl held) and `steps_per_batch` harness steps
 /// on the session; the two are interleaved per batch so machine load hits
-/// both alike. The result is the median over batches of ns per step.
+/// both alike. Times are the calling thread's CPU time
+/// (CLOCK_THREAD_CPUTIME_ID), so other processes on a shared machine do not
+/// inflate them; the result is the median over batches of ns per step.
 #include <string>
 #include <vector>
 
@@ -27,6 +29,10 @@ struct StepTiming {
   double mj_step_ns = 0.0;       ///< median ns per bare mj_step
   double harness_step_ns = 0.0;  ///< median ns per Session::step()
   double ratio = 0.0;            ///< harness / bare
+  /// Median ns per Session::step() with controller.type = "passive" (zero
+  /// torque): the harness's own share without the controller; 0 if the
+  /// passive run falls within a batch in most batches.
+  double passive_step_ns = 0.0;
   int batches = 0, steps_per_batch = 0;
 };
 
@@ -36,6 +42,9 @@ struct ThroughputTiming {
   double duration_s = 0.0;  ///< simulated seconds per run
   double wall_s = 0.0;
   double runs_per_s = 0.0;
+  /// Process CPU time during the sweep (s). cpu_s / wall_s far below `jobs`
+  /// means the machine was busy with other work, not that the pool is serial.
+  double cpu_s = 0.0;
 };
 
 struct BenchOptions {

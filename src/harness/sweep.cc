@@ -9,6 +9,10 @@
 #include <optional>
 #include <thread>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include "harness/progress.h"
 
 namespace fivelink::harness {
@@ -99,6 +103,13 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options) {
   if (!options.out_dir.empty())
     writeSweepOutputs(options.out_dir, out.manifest, out.table, out.summary);
   return out;
+}
+
+void tuneAllocatorForSweeps() {
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+#endif
 }
 
 }  // namespace fivelink::harness

@@ -41,4 +41,13 @@ struct SweepOutcome {
 /// DIR/{results.csv, summary.json, sweep.json} when out_dir is set.
 SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options);
 
+/// Process-wide glibc malloc tuning for many short runs: every run makes an
+/// mjData whose multi-MB arena glibc would otherwise mmap and unmap each
+/// time, so each run paid ~400 fresh page faults + zeroing (60 % of the CPU
+/// time of a 0.01 s run, measured with perf). Keeping freed memory in the
+/// heap (mmap threshold 64 MB, trim threshold 256 MB) cut the CPU time of
+/// 64 such runs by 3x. Called by `fivelink sweep` and `fivelink bench`; a
+/// no-op elsewhere than glibc.
+void tuneAllocatorForSweeps();
+
 }  // namespace fivelink::harness
