@@ -1,9 +1,15 @@
-# Sweeps, merge, and the no-allocation check of the harness step (issue 3).
-# Needs the harness library.
+# Sweeps, merge, bench plumbing and the no-allocation check of the harness
+# step (issue 3). Needs the harness library.
 if(TARGET fivelink_harness)
   fivelink_add_test(sweep_test
     SOURCES sweep_spec_test.cc sweep_results_test.cc sweep_run_test.cc bench_test.cc
     LIBS fivelink_harness)
   # Own executable: it replaces the global operator new/delete.
   fivelink_add_test(harness_alloc_test SOURCES alloc_test.cc LIBS fivelink_harness)
+endif()
+# The command lines end to end (runs the built `fivelink`).
+if(TARGET fivelink)
+  fivelink_add_test(sweep_cli_test SOURCES sweep_cli_test.cc)
+  target_compile_definitions(sweep_cli_test PRIVATE FIVELINK_BINARY="$<TARGET_FILE:fivelink>")
+  add_dependencies(sweep_cli_test fivelink)
 endif()

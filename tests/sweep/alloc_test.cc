@@ -71,7 +71,12 @@ class HarnessStepAllocations : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(HarnessStepAllocations, NoneInTheControlStep) {
   const Scenario s = loadScenario(std::string(FIVELINK_SOURCE_DIR) + "/" + GetParam());
+  const long before = g_allocations.load();
+  g_counting = true;
   Session session(s, /*record_trace=*/true, /*record_snapshots=*/false);
+  g_counting = false;
+  // The replacement reaches the harness library: building a session allocates.
+  EXPECT_GT(g_allocations.load() - before, 10);
   const Count c = countSteps(session, 2000);  // 0.5 s at dt = 0.25 ms, 200 trace rows
   // The counted window must be a real one; a run that ends at once tests nothing.
   EXPECT_GE(c.steps, 100) << s.name << " ended after " << c.steps << " steps";
