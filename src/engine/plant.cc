@@ -377,6 +377,14 @@ void Plant::setStep(int k, double x_start, double length, double height) {
   mj_forward(m, d_.get());
 }
 
+int Plant::stepGeom(int k) const {
+  if (k < 0 || k >= num_steps_) {
+    throw std::out_of_range(
+        fmt::format("{}: step index {} outside [0, {})", name_, k, num_steps_));
+  }
+  return step_geoms_[k];
+}
+
 void Plant::disableStep(int k) {
   if (k < 0 || k >= num_steps_) {
     throw std::out_of_range(

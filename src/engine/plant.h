@@ -132,6 +132,14 @@ class Plant {
   bool nonFootGroundContact(int* geom_id = nullptr) const;
   /// Radius of the foot contact spheres (m): ground height of a standing foot tip.
   double footRadius() const { return foot_radius_; }
+  /// Foot contact sphere geom ids of `leg`: {heel, toe} (muwu2004) or
+  /// {sphere, -1} (dehghani). For custom contact (engine/hunt_crossley_ground.h).
+  std::array<int, 2> footGeoms(model::Leg leg) const {
+    return foot_geoms_[static_cast<int>(leg)];
+  }
+  int groundGeom() const { return ground_geom_; }  ///< the plane "ground"
+  /// Geom id of step box k; throws std::out_of_range outside [0, numSteps()).
+  int stepGeom(int k) const;
 
   // ---- runtime edits ----------------------------------------------------------
   /// Number of step boxes in the MJCF (step0..stepN-1; 4 in models/*.xml).

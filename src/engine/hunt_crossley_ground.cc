@@ -1,0 +1,181 @@
+#include "engine/hunt_crossley_ground.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace fivelink::engine {
+namespace {
+
+using model::Vec2;
+
+/// Nearest surface to a sphere centre c (world x, z): distance from c to the
+/// surface along the outward normal n (negative inside a box).
+struct Surface {
+  double dist = 0.0;
+  Vec2 normal{0.0, 1.0};
+};
+
+/// Axis-aligned box [x0, x1] × [z0, z1] in the x-z plane.
+Surface boxSurface(const Vec2& c, double x0, double x1, double z0, double z1) {
+  const double qx = c.x() - std::clamp(c.x(), x0, x1);
+  const double qz = c.y() - std::clamp(c.y(), z0, z1);
+  Surface s;
+  const double d = std::hypot(qx, qz);
+  if (d > 0.0) {
+    s.dist = d;
+    s.normal = Vec2(qx, qz) / d;
+    return s;
+  }
+  // Inside: leave through the nearest of top, left and right faces.
+  const double top = z1 - c.y(), left = c.x() - x0, right = x1 - c.x();
+  if (top <= left && top <= right) {
+    s.dist = -top;
+    s.normal = Vec2(0.0, 1.0);
+  } else if (left <= right) {
+    s.dist = -left;
+    s.normal = Vec2(-1.0, 0.0);
+  } else {
+    s.dist = -right;
+    s.normal = Vec2(1.0, 0.0);
+  }
+  return s;
+}
+
+}  // namespace
+
+HuntCrossleyGround::HuntCrossleyGround(Plant& plant, const HuntCrossleyParams& params,
+                                       ForcePoint where)
+    : params_(params), where_(where), bound_(plant.model()) {
+  params_.validate();
+  mjModel* m = plant.mutableModel();
+  for (int leg = 0; leg < 2; ++leg) {
+    const std::array<int, 2> g = plant.footGeoms(static_cast<model::Leg>(leg));
+    for (int k = 0; k < 2; ++k) {
+      Point& pt = points_[leg][k];
+      pt.geom = g[k];
+      if (g[k] < 0) continue;
+      if (m->geom_type[g[k]] != mjGEOM_SPHERE) {
+        throw std::runtime_error(fmt::format("{}: hunt_crossley: foot geom {} is not a sphere",
+                                             plant.name(), g[k]));
+      }
+      pt.body = m->geom_bodyid[g[k]];
+      radius_[leg][k] = m->geom_size[3 * g[k]];
+      m->geom_contype[g[k]] = 0;
+      m->geom_conaffinity[g[k]] = 0;
+    }
+    foot_body_[leg] = points_[leg][0].body;
+  }
+  plant.forward();  // refresh the contact list without the feet
+}
+
+void HuntCrossleyGround::reset() {
+  for (auto& leg : points_) {
+    for (Point& pt : leg) {
+      const int g = pt.geom, b = pt.body;
+      pt = Point{};
+      pt.geom = g;
+      pt.body = b;
+    }
+  }
+  contacts_ = {};
+}
+
+double HuntCrossleyGround::penetration(model::Leg leg) const {
+  const FootContact& c = contacts_[static_cast<int>(leg)];
+  return c.num_contacts > 0 ? std::max(0.0, -c.min_distance) : 0.0;
+}
+
+std::array<FootContact, 2> HuntCrossleyGround::apply(Plant& plant, double dt) {
+  if (plant.model() != bound_) {
+    throw std::invalid_argument(fmt::format(
+        "{}: HuntCrossleyGround::apply: plant is not the one this ground was bound to",
+        plant.name()));
+  }
+  if (!(dt > 0.0 && std::isfinite(dt))) {
+    throw std::invalid_argument(fmt::format("hunt_crossley: dt = {} outside (0, inf) s", dt));
+  }
+  const mjModel* m = plant.model();
+  mjData* d = plant.mutableData();
+  // Current kinematics and velocities (mj_step leaves xpos one step stale).
+  mj_kinematics(m, d);
+  mj_comPos(m, d);
+  mj_comVel(m, d);
+
+  // Surfaces: the ground plane and the enabled step boxes (axis-aligned).
+  const double z_ground = m->geom_pos[3 * plant.groundGeom() + 2];
+  for (int leg = 0; leg < 2; ++leg) {
+    for (const Point& pt : points_[leg]) {
+      if (pt.body >= 0) mju_zero(d->xfrc_applied + 6 * pt.body, 6);
+    }
+  }
+  contacts_ = {};
+  for (int leg = 0; leg < 2; ++leg) {
+    FootContact& fc = contacts_[leg];
+    for (int k = 0; k < 2; ++k) {
+      Point& pt = points_[leg][k];
+      if (pt.geom < 0) continue;
+      const double r = radius_[leg][k];
+      const mjtNum* c3 = d->geom_xpos + 3 * pt.geom;
+      const Vec2 c(c3[0], c3[2]);
+      Surface best{c.y() - z_ground, Vec2(0.0, 1.0)};
+      for (int s = 0; s < plant.numSteps(); ++s) {
+        const int g = plant.stepGeom(s);
+        if (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0) continue;
+        const mjtNum* p = m->geom_pos + 3 * g;
+        const mjtNum* h = m->geom_size + 3 * g;
+        const Surface b = boxSurface(c, p[0] - h[0], p[0] + h[0], p[2] - h[2], p[2] + h[2]);
+        if (b.dist < best.dist) best = b;
+      }
+      const Vec2& n = best.normal;
+      const Vec2 t(n.y(), -n.x());
+      pt.gap = best.dist - r;
+      pt.normal_W = n;
+      // Velocity of the material point (rot:lin at the geom centre, world frame).
+      mjtNum vel[6];
+      mj_objectVelocity(m, d, mjOBJ_GEOM, pt.geom, vel, 0);
+      mjtNum arm[3] = {0.0, 0.0, 0.0};  // p − c
+      if (where_ == ForcePoint::kContactPoint) {
+        arm[0] = -r * n.x();
+        arm[2] = -r * n.y();
+      }
+      mjtNum w_x_arm[3];
+      mju_cross(w_x_arm, vel, arm);
+      const Vec2 v_p(vel[3] + w_x_arm[0], vel[5] + w_x_arm[2]);
+      pt.point_W = c + Vec2(arm[0], arm[2]);
+      pt.gap_rate = v_p.dot(n);
+      pt.slip_velocity = v_p.dot(t);
+      pt.force = huntCrossleyLuGre(params_, pt.gap, pt.gap_rate, pt.slip_velocity, dt, &pt.lugre);
+      if (pt.gap >= 0.0) continue;
+      const Vec2 f = pt.force.normal * n + pt.force.tangential * t;
+      // Wrench at the body COM (xipos): force and (p − xipos) × F.
+      const mjtNum f3[3] = {f.x(), 0.0, f.y()};
+      const mjtNum* xi = d->xipos + 3 * pt.body;
+      const mjtNum lever[3] = {pt.point_W.x() - xi[0], c3[1] + arm[1] - xi[1],
+                               pt.point_W.y() - xi[2]};
+      mjtNum tq[3];
+      mju_cross(tq, lever, f3);
+      mjtNum* x = d->xfrc_applied + 6 * pt.body;
+      for (int i = 0; i < 3; ++i) {
+        x[i] += f3[i];
+        x[3 + i] += tq[i];
+      }
+      fc.force_W += f;
+      fc.min_distance = fc.num_contacts == 0 ? pt.gap : std::min(fc.min_distance, pt.gap);
+      ++fc.num_contacts;
+    }
+  }
+  return contacts_;
+}
+
+std::array<FootContact, 2> HuntCrossleyGround::step(Plant& plant, int n) {
+  for (int i = 0; i < n; ++i) {
+    apply(plant, plant.timestep());
+    plant.step();
+  }
+  return contacts_;
+}
+
+}  // namespace fivelink::engine

@@ -1,0 +1,259 @@
+// HuntCrossleyGround on the dehghani MuJoCo plant: static penetration of the
+// 15 kg robot on one foot (seed: about 3 mm), stick/slide against a push with
+// the friction sign, step boxes as ground height, native contact kept for the
+// non-foot geoms (fall detection), and the xfrc_applied-at-xipos semantics.
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "engine/hunt_crossley_ground.h"
+#include "engine_fixture.h"
+
+namespace fivelink::testing {
+namespace {
+
+using engine::HuntCrossleyGround;
+using engine::HuntCrossleyParams;
+using engine::Plant;
+using model::Leg;
+using model::Vec2;
+using model::Vec5;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kG = 9.81;
+
+/// Armature 1e8 on every DOF except root_z (and root_x if `free_x`): the robot
+/// is one rigid 15 kg body on its foot (as in contact_test.cc).
+void lock(Plant& plant, bool free_x) {
+  mjModel* m = plant.mutableModel();
+  const int dz = m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, "root_z")];
+  const int dx = m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, "root_x")];
+  for (int i = 0; i < m->nv; ++i) {
+    if (i == dz || (free_x && i == dx)) continue;
+    m->dof_armature[i] = 1e8;
+  }
+}
+
+/// Stance leg straight under an upright torso, swing leg folded; stance foot
+/// tip at (0, base_height).
+model::FloatingState onOneLeg(Leg stance, double base_height) {
+  model::FloatingState s;
+  s.stance = stance;
+  s.theta = Vec5(0.0, 0.0, 0.0, kPi + 0.5, kPi - 0.3);
+  s.p_W_base = Vec2(0.0, base_height);
+  return s;
+}
+
+/// Heavily damped Hunt-Crossley (δ_v = 1.2e7 N·s/m^2.5: 2000 N·s/m at 3 mm,
+/// damping ratio ~0.5 for 15 kg): the static penetration does not depend on δ_v.
+HuntCrossleyParams damped() {
+  HuntCrossleyParams p;
+  p.delta_v = 1.2e7;
+  return p;
+}
+
+class HuntCrossleyGroundTest : public EngineTest {};
+
+TEST_F(HuntCrossleyGroundTest, DisablesOnlyFootContact) {
+  Plant plant = Plant::fromNamed("dehghani", "rigid");
+  const mjModel* m = plant.model();
+  const int shank = mj_name2id(m, mjOBJ_GEOM, "l_shank");
+  const int shank_contype = m->geom_contype[shank];
+  HuntCrossleyGround ground(plant);
+  for (Leg leg : {Leg::kLeft, Leg::kRight}) {
+    const int g = plant.footGeoms(leg)[0];
+    EXPECT_EQ(m->geom_contype[g], 0);
+    EXPECT_EQ(m->geom_conaffinity[g], 0);
+  }
+  EXPECT_EQ(m->geom_contype[shank], shank_contype);
+  // Standing keyframe: no native foot contact, HC contacts on both feet.
+  plant.forward();
+  for (const auto& c : plant.footContacts()) EXPECT_FALSE(c.inContact());
+  // Sink the robot 12 mm: the shank capsule (its bottom 10 mm above the foot
+  // sphere's) touches the ground natively, so falls are still detected.
+  model::FloatingState s = onOneLeg(Leg::kLeft, plant.footRadius() - 0.012);
+  plant.setState(s);
+  int geom = -1;
+  EXPECT_TRUE(plant.nonFootGroundContact(&geom));
+  EXPECT_EQ(geom, shank);
+  const auto fc = ground.apply(plant, plant.timestep());
+  EXPECT_EQ(fc[0].num_contacts, 1);
+  EXPECT_NEAR(ground.penetration(Leg::kLeft), 0.012, 1e-9);  // geometry, exact
+  EXPECT_EQ(fc[1].num_contacts, 0);
+  // Another plant is refused.
+  Plant other = Plant::fromNamed("dehghani", "rigid");
+  EXPECT_THROW(ground.apply(other, 5e-4), std::invalid_argument);
+}
+
+TEST_F(HuntCrossleyGroundTest, StaticPenetrationOnOneFoot) {
+  Plant plant = Plant::fromNamed("dehghani", "soft");
+  lock(plant, false);
+  const double weight = plant.totalMass() * kG;
+  ASSERT_NEAR(weight, 147.15, 1e-6);
+  const double y_expected = engine::huntCrossleyStaticPenetration(HuntCrossleyParams{}, weight);
+  EXPECT_NEAR(y_expected, 3.012e-3, 1e-6);
+  for (Leg stance : {Leg::kLeft, Leg::kRight}) {
+    // Damped: settles to the static value.
+    {
+      plant.reset();
+      HuntCrossleyGround ground(plant, damped());
+      plant.setState(onOneLeg(stance, plant.footRadius()));  // touching, at rest
+      ASSERT_GT(plant.footPosition(model::other(stance)).y(), 0.05);
+      const auto fc = ground.step(plant, 2000);  // 1 s, ~15 damping time constants
+      // Observed residual < 1e-7 m (e^-15 decay); 1 µm.
+      std::printf("HC damped: penetration %.4f mm (expected %.4f), F_n %.3f N\n",
+                  1e3 * ground.penetration(stance), 1e3 * y_expected,
+                  fc[static_cast<int>(stance)].force_W.y());
+      EXPECT_NEAR(ground.penetration(stance), y_expected, 1e-6);
+      EXPECT_NEAR(fc[static_cast<int>(stance)].force_W.y(), weight, 0.05);  // 0.03%
+      // The armature lock leaks a little pitch under the folded leg's gravity
+      // torque; observed |F_x| 5e-4 N.
+      EXPECT_NEAR(fc[static_cast<int>(stance)].force_W.x(), 0.0, 5e-3);
+      EXPECT_EQ(fc[1 - static_cast<int>(stance)].num_contacts, 0);
+      expectNoWarnings(plant);
+    }
+    // Table 3 as is (δ_v|y|^1.5 = 0.76 N·s/m, damping ratio ~4e-4): dropped from
+    // touch it oscillates between 0 and (2.5 m g / k_v)^(2/3) = 5.55 mm; the
+    // time mean lies inside the brief's 2-4 mm band.
+    {
+      plant.reset();
+      HuntCrossleyGround ground(plant);
+      plant.setState(onOneLeg(stance, plant.footRadius()));
+      double sum = 0.0, deepest = 0.0;
+      const int n = 2000;
+      for (int i = 0; i < n; ++i) {
+        ground.step(plant);
+        sum += ground.penetration(stance);
+        deepest = std::max(deepest, ground.penetration(stance));
+      }
+      const double mean = sum / n;
+      std::printf("HC Table 3: mean penetration %.4f mm, deepest %.4f mm\n", 1e3 * mean,
+                  1e3 * deepest);
+      EXPECT_GT(mean, 2e-3);
+      EXPECT_LT(mean, 4e-3);
+      // Energy bound 5.55 mm; Euler's small energy error: 0.1 mm.
+      EXPECT_LT(deepest, 5.65e-3);
+      EXPECT_GT(deepest, 5.3e-3);
+      expectNoWarnings(plant);
+    }
+  }
+}
+
+TEST_F(HuntCrossleyGroundTest, PushedRobotSticksThenSlidesAgainstTheSlip) {
+  Plant plant = Plant::fromNamed("dehghani", "soft");
+  lock(plant, /*free_x=*/true);
+  const double mg = plant.totalMass() * kG;
+  const int torso = plant.bodyId(engine::Link::kTorso);
+  const HuntCrossleyParams p = damped();
+  // Stick: push 0.2 m g (< β m g). The step load presses the bristles
+  // dynamically (partly sliding: LuGre's |ẋ|ρ term), then they hold the load at
+  // ρ = 0.2 / α1 = 0.769 mm with no creep; bristle damping α2 F_n = 88 N·s/m,
+  // ~0.34 s decay.
+  {
+    plant.reset();
+    HuntCrossleyGround ground(plant, p);
+    plant.setState(onOneLeg(Leg::kLeft, plant.footRadius() - 0.003));
+    const double x0 = plant.footPosition(Leg::kLeft).x();
+    plant.mutableData()->xfrc_applied[6 * torso + 0] = 0.2 * mg;
+    auto fc = ground.step(plant, 8000);  // 4 s: e^-12 of the oscillation
+    const double x4 = plant.footPosition(Leg::kLeft).x();
+    std::printf("HC push 0.2 mg: pre-slide %.4f mm, rho %.4f mm\n", 1e3 * (x4 - x0),
+                1e3 * ground.point(Leg::kLeft, 0).lugre.rho);
+    EXPECT_GT(x4 - x0, 0.0);
+    EXPECT_LT(x4 - x0, 0.01);  // observed 3.3 mm of pre-sliding
+    EXPECT_NEAR(ground.point(Leg::kLeft, 0).lugre.rho, 0.2 / p.alpha1, 1e-6);  // 0.1%
+    EXPECT_NEAR(fc[0].force_W.x(), -0.2 * mg, 0.01 * mg);  // friction opposes the push
+    fc = ground.step(plant, 4000);  // 2 s more: no creep
+    EXPECT_LT(std::abs(plant.footPosition(Leg::kLeft).x() - x4), 1e-6);
+    EXPECT_LT(std::abs(plant.footVelocity(Leg::kLeft).x()), 1e-5);
+    expectNoWarnings(plant);
+  }
+  // Slide: push 0.8 m g. Friction on the foot −(β + α3 v) F_n, so the robot
+  // accelerates at (0.8 − β − α3 v) g ≈ 2.9 m/s^2 toward +x.
+  {
+    plant.reset();
+    HuntCrossleyGround ground(plant, p);
+    plant.setState(onOneLeg(Leg::kLeft, plant.footRadius() - 0.003));
+    plant.mutableData()->xfrc_applied[6 * torso + 0] = 0.8 * mg;
+    ground.step(plant, 600);  // 0.3 s: slip builds up, ρ saturates
+    const double v0 = plant.footVelocity(Leg::kLeft).x();
+    ASSERT_GT(v0, 0.1);
+    const auto fc = ground.step(plant, 400);  // 0.2 s more
+    const double v1 = plant.footVelocity(Leg::kLeft).x();
+    const double a = (v1 - v0) / 0.2;
+    const double v_mid = 0.5 * (v0 + v1);
+    EXPECT_NEAR(a, (0.8 - p.beta - p.alpha3 * v_mid) * kG, 0.03);  // 1%: α3 v variation
+    const double ratio = fc[0].force_W.x() / fc[0].force_W.y();
+    std::printf("HC push 0.8 mg: a %.4f m/s^2 (expected %.4f), F_x/F_z %.5f at v %.3f m/s\n", a,
+                (0.8 - p.beta - p.alpha3 * v_mid) * kG, ratio, v1);
+    EXPECT_NEAR(ratio, -(p.beta + p.alpha3 * v1), 2e-3);  // normal oscillation, F_n ripple
+    EXPECT_LT(ratio, 0.0);
+    expectNoWarnings(plant);
+  }
+}
+
+TEST_F(HuntCrossleyGroundTest, StandsOnAStepBox) {
+  Plant plant = Plant::fromNamed("dehghani", "soft");
+  lock(plant, false);
+  HuntCrossleyGround ground(plant, damped());
+  const double h = 0.02;
+  plant.setStep(0, -0.1, 0.2, h);
+  plant.setState(onOneLeg(Leg::kRight, h + plant.footRadius()));
+  const auto fc = ground.step(plant, 2000);
+  const double y = engine::huntCrossleyStaticPenetration(HuntCrossleyParams{}, plant.totalMass() * kG);
+  // Same settling as on the ground: 1 µm.
+  EXPECT_NEAR(plant.footPosition(Leg::kRight).y(), h + plant.footRadius() - y, 1e-6);
+  EXPECT_NEAR(fc[1].force_W.y(), plant.totalMass() * kG, 0.05);
+  EXPECT_FALSE(plant.nonFootGroundContact());
+  // Off the step (x = 0.3) the ground is the plane again.
+  plant.setState(onOneLeg(Leg::kRight, plant.footRadius() - 0.001));
+  model::FloatingState s = plant.state(Leg::kRight);
+  s.p_W_base.x() = 0.3;
+  plant.setState(s);
+  ground.apply(plant, plant.timestep());
+  EXPECT_NEAR(ground.penetration(Leg::kRight), 0.001, 1e-9);  // geometry, exact
+  // Next to the riser (centre 2 mm left of the box, 5 mm above the ground):
+  // the normal is horizontal (−x) and the gap is 2 mm − r = −3 mm.
+  s.p_W_base = Vec2(0.3 - 0.002, 0.005);
+  plant.setStep(0, 0.3, 0.2, h);
+  plant.setState(s);
+  ground.apply(plant, plant.timestep());
+  const auto& pt = ground.point(Leg::kRight, 0);
+  EXPECT_NEAR(pt.gap, 0.002 - plant.footRadius(), 1e-9);
+  EXPECT_NEAR(pt.normal_W.x(), -1.0, 1e-12);
+  EXPECT_LT(ground.contacts()[1].force_W.x(), 0.0);  // pushed back, off the riser
+}
+
+TEST_F(HuntCrossleyGroundTest, XfrcIsAppliedAtTheBodyComAsAssumed) {
+  // The same accelerations as applying the force at the contact point through
+  // mj_applyFT into qfrc_applied: confirms MuJoCo 2.2 applies xfrc_applied at
+  // xipos and the r × F moment.
+  Plant plant = Plant::fromNamed("dehghani", "soft");
+  HuntCrossleyGround ground(plant);
+  model::FloatingState s = onOneLeg(Leg::kLeft, plant.footRadius() - 0.002);
+  s.dtheta = Vec5(0.7, -0.3, 0.2, 0.5, -0.4);
+  s.v_W_base = Vec2(0.05, -0.02);
+  plant.setState(s);
+  ground.apply(plant, plant.timestep());
+  const auto& pt = ground.point(Leg::kLeft, 0);
+  ASSERT_GT(pt.force.normal, 10.0);
+  ASSERT_GT(std::abs(pt.force.tangential), 0.1);
+  Plant ref(plant);
+  mjData* d = plant.mutableData();
+  mjData* dr = ref.mutableData();
+  mj_forward(plant.model(), d);
+  mju_zero(dr->xfrc_applied, 6 * ref.model()->nbody);
+  const Vec2 f = pt.force.normal * pt.normal_W +
+                 pt.force.tangential * Vec2(pt.normal_W.y(), -pt.normal_W.x());
+  mjtNum force[3] = {f.x(), 0.0, f.y()}, torque[3] = {0, 0, 0};
+  mjtNum point[3] = {pt.point_W.x(), 0.0, pt.point_W.y()};
+  mj_applyFT(ref.model(), dr, force, torque, point, pt.body, dr->qfrc_applied);
+  mj_forward(ref.model(), dr);
+  for (int i = 0; i < plant.model()->nv; ++i) {
+    // Same arithmetic in another order: 1e-9 relative on qacc ~1e2.
+    EXPECT_NEAR(d->qacc[i], dr->qacc[i], 1e-7 * (1.0 + std::abs(dr->qacc[i]))) << i;
+  }
+}
+
+}  // namespace
+}  // namespace fivelink::testing
