@@ -12,6 +12,8 @@
 #include "command_registry.h"
 #include "harness/output_files.h"
 #include "harness/runner.h"
+#include "harness/sweep.h"
+#include "harness/sweep_spec.h"
 
 namespace fs = std::filesystem;
 
@@ -20,7 +22,8 @@ namespace {
 struct SuiteArgs {
   std::string out = "renders";
   std::string scenarios = std::string(FIVELINK_SOURCE_DIR) + "/scenarios";
-  bool no_render = false, quiet = false;
+  bool no_render = false, quiet = false, no_sweeps = false;
+  int jobs = 2;
 };
 
 std::function<int()> setupSuite(CLI::App& app) {
@@ -30,6 +33,8 @@ std::function<int()> setupSuite(CLI::App& app) {
   sub->add_option("--scenarios", args->scenarios, "Scenario directory")->check(CLI::ExistingDirectory);
   sub->add_flag("--no-render", args->no_render, "Skip frames and stick diagrams");
   sub->add_flag("--quiet", args->quiet, "Only the final table");
+  sub->add_flag("--no-sweeps", args->no_sweeps, "Skip scenarios/suite_sweeps/*.toml");
+  sub->add_option("--jobs", args->jobs, "Worker threads for the sweeps")->check(CLI::Range(1, 256));
   return [args]() {
     std::vector<fs::path> files;
     for (const auto& e : fs::directory_iterator(args->scenarios))
@@ -56,6 +61,34 @@ std::function<int()> setupSuite(CLI::App& app) {
       nlohmann::json row = r.summary();
       row["out_dir"] = opt.out_dir;
       table.push_back(row);
+    }
+    // The long sweeps of the main job: every scenarios/suite_sweeps/*.toml.
+    const fs::path sweep_dir = fs::path(args->scenarios) / "suite_sweeps";
+    std::vector<fs::path> sweeps;
+    if (fs::is_directory(sweep_dir))
+      for (const auto& e : fs::directory_iterator(sweep_dir))
+        if (e.is_regular_file() && e.path().extension() == ".toml") sweeps.push_back(e.path());
+    std::sort(sweeps.begin(), sweeps.end());
+    if (!sweeps.empty() && !args->no_sweeps) {
+      text += fmt::format("\n{:<34} {:>6} {:>6} {:>9} {:>8}  {}\n", "sweep", "runs", "fell", "survival",
+                          "wall [s]", "results");
+      for (const fs::path& f : sweeps) {
+        const fivelink::harness::SweepSpec spec = fivelink::harness::loadSweep(f.string());
+        if (!args->quiet) std::fprintf(stderr, "suite: sweep %s ...\n", spec.name.c_str());
+        fivelink::harness::SweepOptions so;
+        so.out_dir = (fs::path(args->out) / "sweeps" / spec.name).string();
+        so.jobs = args->jobs;
+        so.progress = !args->quiet;
+        const fivelink::harness::SweepOutcome out = fivelink::harness::runSweep(spec, so);
+        const nlohmann::json& sm = out.summary;
+        auto num = [&](const char* k) { return sm.contains(k) && sm[k].is_number() ? sm[k].get<double>() : -1.0; };
+        text += fmt::format("{:<34} {:>6} {:>6} {:>9.3f} {:>8.1f}  {}\n", spec.name, num("runs"), num("fell"),
+                            num("survival_rate"), out.wall_s, so.out_dir + "/results.csv");
+        nlohmann::json row = sm;
+        row["out_dir"] = so.out_dir;
+        row["wall_s"] = out.wall_s;
+        table.push_back(row);
+      }
     }
     fivelink::harness::writeJsonAtomic((fs::path(args->out) / "suite.json").string(), table);
     fivelink::harness::writeFileAtomic((fs::path(args->out) / "suite.txt").string(), text);
