@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "sweep/temp_path.h"
+
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -15,6 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+int g_calls = 0;
 
 struct Result {
   int code = -1;
@@ -23,7 +26,7 @@ struct Result {
 
 /// Runs `fivelink ARGS`, stderr captured (stdout discarded).
 Result fivelink(const std::string& args) {
-  const fs::path err = fs::temp_directory_path() / "fivelink_sweep_cli_test.err";
+  const fs::path err = fivelink::testing::tempPath("cli_" + std::to_string(++g_calls) + ".err");
   const std::string cmd =
       std::string("'") + FIVELINK_BINARY + "' " + args + " >/dev/null 2>'" + err.string() + "'";
   const int status = std::system(cmd.c_str());
@@ -46,7 +49,7 @@ std::string slurp(const fs::path& p) {
 const std::string kSweep = std::string(FIVELINK_SOURCE_DIR) + "/scenarios/sweeps/baseline_small.toml";
 
 TEST(SweepCli, TwoShardProcessesMergedEqualOneParallelProcess) {
-  const fs::path root = fs::temp_directory_path() / "fivelink_sweep_cli_test";
+  const fs::path root = fivelink::testing::tempPath("cli");
   fs::remove_all(root);
   ASSERT_EQ(fivelink("sweep '" + kSweep + "' --out '" + (root / "whole").string() + "' --jobs 2").code, 0);
   ASSERT_EQ(fivelink("sweep '" + kSweep + "' --out '" + (root / "s1").string() + "' --shard 1/2 --jobs 1").code, 0);
@@ -68,11 +71,11 @@ TEST(SweepCli, TwoShardProcessesMergedEqualOneParallelProcess) {
 }
 
 TEST(SweepCli, BadInputExitsOneWithAMessage) {
-  const std::string out = (fs::temp_directory_path() / "fivelink_sweep_cli_bad").string();
+  const std::string out = fivelink::testing::tempPath("cli_bad_out").string();
   const Result shard = fivelink("sweep '" + kSweep + "' --out '" + out + "' --shard 3/2");
   EXPECT_EQ(shard.code, 1);
   EXPECT_THAT(shard.err, HasSubstr("fivelink: error: --shard '3/2': expected K/N"));
-  const fs::path bad = fs::temp_directory_path() / "fivelink_sweep_cli_bad.toml";
+  const fs::path bad = fivelink::testing::tempPath("fivelink_sweep_cli_bad.toml");
   std::ofstream(bad) << "base = \"" << FIVELINK_SOURCE_DIR
                      << "/scenarios/baseline_muwu_stand.toml\"\nseed = 1\n[[axis]]\n"
                         "key = \"plant.friction\"\nvalues = [0.5, -1.0]\n";

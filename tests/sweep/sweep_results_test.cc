@@ -2,6 +2,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "sweep/temp_path.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -78,7 +80,7 @@ TEST(SweepResults, CsvRoundTripsQuotedCellsAndMissingMetrics) {
             "index,seed,plant.friction,fell,fall_reason,error,duration_s,steps,a.metric,z.metric\n"
             "0,8,1,0,,,0.2,0,1,3.5\n"
             "1,9,0.5,1,\"t = 0.1 s: hip \"\"low\"\", below 0.3\",\"line1\nline2\",0.1,0,,\n");
-  const fs::path path = fs::temp_directory_path() / "fivelink_sweep_results_test.csv";
+  const fs::path path = fivelink::testing::tempPath("results_test.csv");
   writeFileAtomic(path.string(), csv);
   const ResultTable back = readCsv(path.string(), t.fixed);
   ASSERT_EQ(back.rows.size(), 2u);

@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "sweep/temp_path.h"
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -21,7 +23,7 @@ using ::testing::HasSubstr;
 const std::string kSource = FIVELINK_SOURCE_DIR;
 
 fs::path tempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / "fivelink_sweep_run_test" / name;
+  const fs::path d = fivelink::testing::tempPath("run_test") / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

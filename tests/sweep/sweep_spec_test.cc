@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "sweep/temp_path.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -20,7 +22,7 @@ const std::string kBase = std::string(FIVELINK_SOURCE_DIR) + "/scenarios/baselin
 /// Writes `body` (after a base/name/seed header) into a temp sweep file.
 std::string writeSweep(const std::string& file, const std::string& body,
                        const std::string& header = "") {
-  const fs::path dir = fs::temp_directory_path() / "fivelink_sweep_spec_test";
+  const fs::path dir = fivelink::testing::tempPath("spec_test");
   fs::create_directories(dir);
   const fs::path path = dir / file;
   std::ofstream out(path);
