@@ -72,7 +72,11 @@
   COLLISION FILTER: links/feet contype=1 conaffinity=2, ground/steps contype=2
   conaffinity=1: link-link (self) collisions are impossible, every link geom can touch the
   ground (feet for contact, others for fall detection). Link capsules end 20 mm short of
-  the foot point so they never touch during normal stance.
+  the foot point so they never touch during normal stance; the shank capsules end 42 mm
+  short of the ankle (fromto to -0.29, radius 15 mm: its lowest point is 27 mm above the
+  ankle when vertical). At -0.312 a rear shank inclined ~26 deg over a pitching foot came
+  within ~3 mm of the ground and a soft-plant DSP run stopped on "geom 'r_shank' touches
+  the ground". Only the collision/visual extent changed; the inertial is unchanged.
 
   STEPS: MuJoCo 2.2 cannot add geoms at run time, so four boxes step0..step3 sit far away
   (x = 100 m) with contype = conaffinity = 0 and alpha 0; Plant::setStep() moves, resizes
@@ -130,7 +134,7 @@
         <body name="l_shank" pos="0 0 -0.302">
           <joint name="l_knee"/>
           <inertial pos="0 0 -0.14300000000000002" mass="2.23" diaginertia="0.033 0.033 3.3e-05"/>
-          <geom name="l_shank" type="capsule" fromto="0 0 0 0 0 -0.312" size="0.015" rgba="0.35 0.65 1 1"/>
+          <geom name="l_shank" type="capsule" fromto="0 0 0 0 0 -0.29" size="0.015" rgba="0.35 0.65 1 1"/>
           <site name="l_foot_tip" pos="0 0 -0.332" size="0.008" rgba="1 1 0 1"/>
           <body name="l_foot" pos="0 0 -0.332">
             <joint name="l_ankle"/>
@@ -148,7 +152,7 @@
         <body name="r_shank" pos="0 0 -0.302">
           <joint name="r_knee"/>
           <inertial pos="0 0 -0.14300000000000002" mass="2.23" diaginertia="0.033 0.033 3.3e-05"/>
-          <geom name="r_shank" type="capsule" fromto="0 0 0 0 0 -0.312" size="0.015" rgba="1 0.55 0.30 1"/>
+          <geom name="r_shank" type="capsule" fromto="0 0 0 0 0 -0.29" size="0.015" rgba="1 0.55 0.30 1"/>
           <site name="r_foot_tip" pos="0 0 -0.332" size="0.008" rgba="1 1 0 1"/>
           <body name="r_foot" pos="0 0 -0.332">
             <joint name="r_ankle"/>
