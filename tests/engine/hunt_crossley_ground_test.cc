@@ -3,6 +3,7 @@
 // the friction sign, step boxes as ground height, native contact kept for the
 // non-foot geoms (fall detection), and the xfrc_applied-at-xipos semantics.
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <vector>
 
@@ -137,6 +138,65 @@ TEST_F(HuntCrossleyGroundTest, StaticPenetrationOnOneFoot) {
       expectNoWarnings(plant);
     }
   }
+}
+
+TEST_F(HuntCrossleyGroundTest, Muwu2004FlatFootSharesTheLoadOnHeelAndToe) {
+  // Locked robot (pitch and ankles held by the armature): heel and toe sink
+  // equally, each carries m g / 2 and penetrates (m g / 2 k_v)^(2/3).
+  Plant plant = Plant::fromNamed("muwu2004", "soft");
+  lock(plant, false);
+  HuntCrossleyGround ground(plant, damped());
+  plant.setState(onOneLeg(Leg::kLeft, plant.footRadius()));
+  ASSERT_GT(plant.footPosition(Leg::kRight).y(), 0.03);
+  const auto fc = ground.step(plant, 2000);
+  const double weight = plant.totalMass() * kG;
+  const double y = engine::huntCrossleyStaticPenetration(HuntCrossleyParams{}, 0.5 * weight);
+  std::printf("HC muwu2004: heel %.4f toe %.4f mm (expected %.4f), F_n %.2f of %.2f N\n",
+              -1e3 * ground.point(Leg::kLeft, 0).gap, -1e3 * ground.point(Leg::kLeft, 1).gap,
+              1e3 * y, fc[0].force_W.y(), weight);
+  EXPECT_EQ(fc[0].num_contacts, 2);
+  for (int k = 0; k < 2; ++k) {
+    // Same settling as the dehghani case; the lock leaks a little pitch: 5 µm.
+    EXPECT_NEAR(-ground.point(Leg::kLeft, k).gap, y, 5e-6) << k;
+    EXPECT_EQ(ground.point(Leg::kLeft, k).body, ground.point(Leg::kLeft, 0).body);
+  }
+  EXPECT_NEAR(fc[0].force_W.y(), weight, 0.1);  // 0.03%
+  EXPECT_EQ(fc[1].num_contacts, 0);
+  expectNoWarnings(plant);
+}
+
+TEST_F(HuntCrossleyGroundTest, FreeRobotDroppedOnBothFeetStaysBounded) {
+  // Unlocked robot, joints held by a PD (kp 400 N·m/rad, kd 20 N·m·s/rad),
+  // dropped 20 mm onto both feet with Table 3 (light damping): the explicit
+  // force with the light shank masses must stay stable. Energy bound for a
+  // rigid drop: 2 k_v y^2.5 / 2.5 = m g (h + y) -> y ≈ 7.6 mm per foot.
+  Plant plant = Plant::fromNamed("dehghani", "soft");
+  HuntCrossleyGround ground(plant);
+  model::FloatingState s;
+  s.stance = Leg::kLeft;
+  s.theta = Vec5(0.0, 0.0, 0.0, kPi, kPi);
+  s.p_W_base = Vec2(0.0, plant.footRadius() + 0.02);
+  plant.setState(s);
+  double deepest = 0.0;
+  const mjModel* m = plant.model();
+  mjData* d = plant.mutableData();
+  for (int i = 0; i < 1000; ++i) {  // 0.5 s
+    for (int a = 0; a < m->nu; ++a) {  // PD on each motor's joint angle (0 = straight)
+      const int j = m->actuator_trnid[2 * a];
+      d->ctrl[a] = -400.0 * d->qpos[m->jnt_qposadr[j]] - 20.0 * d->qvel[m->jnt_dofadr[j]];
+    }
+    ground.step(plant);
+    deepest = std::max({deepest, ground.penetration(Leg::kLeft), ground.penetration(Leg::kRight)});
+  }
+  std::printf("HC free drop 20 mm: deepest %.3f mm, hip z %.4f m\n", 1e3 * deepest,
+              plant.hipPosition().y());
+  EXPECT_LT(deepest, 0.0095);  // 7.6 mm rigid-body bound + joint-PD sag
+  EXPECT_GT(deepest, 0.003);
+  // Table 3's damping (~4e-4 of critical) barely dissipates: the robot rebounds
+  // close to its drop height (observed hip 0.924 m at 0.5 s, dropped from 0.925).
+  EXPECT_GT(plant.hipPosition().y(), 0.85);
+  EXPECT_FALSE(plant.nonFootGroundContact());
+  expectNoWarnings(plant);
 }
 
 TEST_F(HuntCrossleyGroundTest, PushedRobotSticksThenSlidesAgainstTheSlip) {
