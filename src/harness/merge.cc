@@ -21,7 +21,10 @@ void expectSame(const std::string& what, const std::string& a, const std::string
 
 std::string join(const std::vector<std::string>& v) {
   std::string out;
-  for (const auto& s : v) out += (out.empty() ? "" : ",") + s;
+  for (const auto& s : v) {
+    if (!out.empty()) out += ',';
+    out += s;
+  }
   return out;
 }
 

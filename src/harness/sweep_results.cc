@@ -186,7 +186,10 @@ std::string toCsv(ResultTable table) {
             [](const ResultRow& a, const ResultRow& b) { return a.index < b.index; });
   const auto cols = table.columns();
   std::string out;
-  for (size_t c = 0; c < cols.size(); ++c) out += (c ? "," : "") + quoteCell(cols[c]);
+  for (size_t c = 0; c < cols.size(); ++c) {
+    if (c) out += ',';
+    out += quoteCell(cols[c]);
+  }
   out += '\n';
   for (const auto& row : table.rows) {
     for (size_t c = 0; c < cols.size(); ++c) {
@@ -258,7 +261,10 @@ ResultTable readCsv(const std::string& path, const std::vector<std::string>& fix
   const auto& header = records[0];
   if (header.size() < fixed.size() || !std::equal(fixed.begin(), fixed.end(), header.begin())) {
     std::string want;
-    for (const auto& f : fixed) want += (want.empty() ? "" : ",") + f;
+    for (const auto& f : fixed) {
+      if (!want.empty()) want += ',';
+      want += f;
+    }
     throw std::runtime_error(path + ":1: header does not start with the manifest columns " +
                              want);
   }

@@ -41,7 +41,10 @@ void checkKeys(const toml::table& table, const std::set<std::string>& allowed,
     const std::string key(k.str());
     if (allowed.count(key)) continue;
     std::string list;
-    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    for (const auto& a : allowed) {
+      if (!list.empty()) list += ", ";
+      list += a;
+    }
     throw SweepError(at(source, &v) + ": unknown key '" + prefix + key + "' (allowed: " + list +
                      ")");
   }
@@ -426,8 +429,10 @@ Scenario runScenarioOf(const SweepSpec& spec, const SweepRun& run) {
   } catch (const ScenarioError& e) {
     std::string params;
     const auto keys = spec.paramKeys();
-    for (size_t i = 0; i < keys.size(); ++i)
-      params += (i ? ", " : "") + keys[i] + " = " + formatValue(run.values[i]);
+    for (size_t i = 0; i < keys.size(); ++i) {
+      if (i) params += ", ";
+      params += keys[i] + " = " + formatValue(run.values[i]);
+    }
     throw SweepError(spec.source + ": run " + std::to_string(run.index) + " (" + params +
                      "): " + e.what());
   }
