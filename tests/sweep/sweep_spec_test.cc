@@ -213,14 +213,20 @@ values = [0.5]
 }
 
 TEST(SweepSpec, ExampleSweepFilesLoad) {
-  for (const auto& entry :
-       fs::directory_iterator(std::string(FIVELINK_SOURCE_DIR) + "/scenarios/sweeps")) {
-    if (entry.path().extension() != ".toml") continue;
-    SCOPED_TRACE(entry.path().string());
-    const SweepSpec spec = loadSweep(entry.path().string());
-    EXPECT_GT(spec.runCount(), 0);
-    EXPECT_NO_THROW(validateSweepValues(spec));
+  int files = 0;
+  for (const char* dir : {"/scenarios/sweeps", "/scenarios/suite_sweeps"}) {
+    const fs::path root = std::string(FIVELINK_SOURCE_DIR) + dir;
+    if (!fs::is_directory(root)) continue;
+    for (const auto& entry : fs::directory_iterator(root)) {
+      if (entry.path().extension() != ".toml") continue;
+      SCOPED_TRACE(entry.path().string());
+      ++files;
+      const SweepSpec spec = loadSweep(entry.path().string());
+      EXPECT_GT(spec.runCount(), 0);
+      EXPECT_NO_THROW(validateSweepValues(spec));
+    }
   }
+  EXPECT_GE(files, 2);  // at least scenarios/sweeps/baseline_small.toml and muwu_mismatch_mc.toml
 }
 
 /// The error message of loading (and validating) a sweep body.
