@@ -28,6 +28,8 @@ ResultRow errorRow(const SweepSpec& spec, const SweepRun& run, const std::string
 }  // namespace
 
 SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options) {
+  static std::once_flag tuned;
+  std::call_once(tuned, tuneAllocatorForSweeps);
   validateSweepValues(spec);
   const std::vector<int64_t> indices = shardIndices(spec, options.shard);
   const RunFunction run_fn = options.run ? options.run : RunFunction(runScenario);

@@ -38,7 +38,8 @@ struct SweepOutcome {
 /// (fell / error); a ScenarioError (a bad swept value, e.g. a controller gain
 /// the factory rejects) stops the sweep and throws SweepError naming the
 /// sweep file, the run, its parameters and the value. Writes
-/// DIR/{results.csv, summary.json, sweep.json} when out_dir is set.
+/// DIR/{results.csv, summary.json, sweep.json} when out_dir is set. Calls
+/// tuneAllocatorForSweeps() once per process.
 SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options);
 
 /// Process-wide glibc malloc tuning for many short runs: every run makes an
@@ -46,8 +47,8 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options);
 /// time, so each run paid ~400 fresh page faults + zeroing (60 % of the CPU
 /// time of a 0.01 s run, measured with perf). Keeping freed memory in the
 /// heap (mmap threshold 64 MB, trim threshold 256 MB) cut the CPU time of
-/// 64 such runs by 3x. Called by `fivelink sweep` and `fivelink bench`; a
-/// no-op elsewhere than glibc.
+/// 64 such runs by 3x. runSweep() calls it once per process (so do
+/// `fivelink sweep` and `fivelink bench`); a no-op elsewhere than glibc.
 void tuneAllocatorForSweeps();
 
 }  // namespace fivelink::harness
