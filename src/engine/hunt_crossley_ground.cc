@@ -89,6 +89,18 @@ double HuntCrossleyGround::penetration(model::Leg leg) const {
 }
 
 std::array<FootContact, 2> HuntCrossleyGround::apply(Plant& plant, double dt) {
+  contacts_ = evaluate(plant, dt, true, points_);
+  return contacts_;
+}
+
+std::array<FootContact, 2> HuntCrossleyGround::measure(Plant& plant) const {
+  std::array<std::array<Point, 2>, 2> scratch = points_;
+  // dt → 0: ρ̄ = ρ and (ρ(t+dt) − ρ)/dt → ρ̇ = ẋ − (α1/β)|ẋ|ρ, to O(dt).
+  return evaluate(plant, 1e-9, false, scratch);
+}
+
+std::array<FootContact, 2> HuntCrossleyGround::evaluate(
+    Plant& plant, double dt, bool commit, std::array<std::array<Point, 2>, 2>& points) const {
   if (plant.model() != bound_) {
     throw std::invalid_argument(fmt::format(
         "{}: HuntCrossleyGround::apply: plant is not the one this ground was bound to",
@@ -106,16 +118,18 @@ std::array<FootContact, 2> HuntCrossleyGround::apply(Plant& plant, double dt) {
 
   // Surfaces: the ground plane and the enabled step boxes (axis-aligned).
   const double z_ground = m->geom_pos[3 * plant.groundGeom() + 2];
-  for (int leg = 0; leg < 2; ++leg) {
-    for (const Point& pt : points_[leg]) {
-      if (pt.body >= 0) mju_zero(d->xfrc_applied + 6 * pt.body, 6);
+  if (commit) {
+    for (int leg = 0; leg < 2; ++leg) {
+      for (const Point& pt : points[leg]) {
+        if (pt.body >= 0) mju_zero(d->xfrc_applied + 6 * pt.body, 6);
+      }
     }
   }
-  contacts_ = {};
+  std::array<FootContact, 2> out{};
   for (int leg = 0; leg < 2; ++leg) {
-    FootContact& fc = contacts_[leg];
+    FootContact& fc = out[leg];
     for (int k = 0; k < 2; ++k) {
-      Point& pt = points_[leg][k];
+      Point& pt = points[leg][k];
       if (pt.geom < 0) continue;
       const double r = radius_[leg][k];
       const mjtNum* c3 = d->geom_xpos + 3 * pt.geom;
@@ -157,17 +171,19 @@ std::array<FootContact, 2> HuntCrossleyGround::apply(Plant& plant, double dt) {
                                pt.point_W.y() - xi[2]};
       mjtNum tq[3];
       mju_cross(tq, lever, f3);
-      mjtNum* x = d->xfrc_applied + 6 * pt.body;
-      for (int i = 0; i < 3; ++i) {
-        x[i] += f3[i];
-        x[3 + i] += tq[i];
+      if (commit) {
+        mjtNum* x = d->xfrc_applied + 6 * pt.body;
+        for (int i = 0; i < 3; ++i) {
+          x[i] += f3[i];
+          x[3 + i] += tq[i];
+        }
       }
       fc.force_W += f;
       fc.min_distance = fc.num_contacts == 0 ? pt.gap : std::min(fc.min_distance, pt.gap);
       ++fc.num_contacts;
     }
   }
-  return contacts_;
+  return out;
 }
 
 std::array<FootContact, 2> HuntCrossleyGround::step(Plant& plant, int n) {

@@ -80,6 +80,10 @@ class HuntCrossleyGround {
   /// n times: apply(plant, plant.timestep()) then plant.step(). Returns the
   /// contacts of the last apply.
   std::array<FootContact, 2> step(Plant& plant, int n = 1);
+  /// The contacts apply() would return at the current state (with ρ frozen,
+  /// as for an infinitesimal step), without writing xfrc_applied or changing
+  /// any state of this object: e.g. for the first observation of a run.
+  std::array<FootContact, 2> measure(Plant& plant) const;
 
   /// Contacts of the last apply() (zero before the first).
   const std::array<FootContact, 2>& contacts() const { return contacts_; }
@@ -93,6 +97,11 @@ class HuntCrossleyGround {
   void reset();
 
  private:
+  /// apply()/measure(): with `commit` the points, ρ, contacts_ and
+  /// xfrc_applied are updated; without, `points` is a scratch copy.
+  std::array<FootContact, 2> evaluate(Plant& plant, double dt, bool commit,
+                                      std::array<std::array<Point, 2>, 2>& points) const;
+
   HuntCrossleyParams params_;
   ForcePoint where_;
   const mjModel* bound_ = nullptr;

@@ -284,6 +284,29 @@ TEST_F(HuntCrossleyGroundTest, StandsOnAStepBox) {
   EXPECT_LT(ground.contacts()[1].force_W.x(), 0.0);  // pushed back, off the riser
 }
 
+TEST_F(HuntCrossleyGroundTest, MeasureChangesNothing) {
+  Plant plant = Plant::fromNamed("dehghani", "rigid");
+  HuntCrossleyGround ground(plant);
+  model::FloatingState s = onOneLeg(Leg::kLeft, plant.footRadius() - 0.002);
+  s.v_W_base = Vec2(0.01, 0.0);  // sliding: ρ moves on apply()
+  plant.setState(s);
+  const auto m1 = ground.measure(plant);
+  EXPECT_EQ(ground.point(Leg::kLeft, 0).lugre.rho, 0.0);
+  EXPECT_EQ(ground.contacts()[0].num_contacts, 0);
+  for (int i = 0; i < 6 * plant.model()->nbody; ++i) EXPECT_EQ(plant.data()->xfrc_applied[i], 0.0);
+  const auto a1 = ground.apply(plant, plant.timestep());
+  EXPECT_GT(ground.point(Leg::kLeft, 0).lugre.rho, 0.0);
+  EXPECT_EQ(m1[0].num_contacts, a1[0].num_contacts);
+  EXPECT_EQ(m1[0].force_W.y(), a1[0].force_W.y());  // same normal law and state
+  // Friction: measure() has ρ̄ = ρ = 0 and ρ̇ = ẋ, apply() the step means
+  // ρ̄ = ẋ dt / 2 and ρ̇ = ẋ (1 − c dt / 2) (from rest, to first order in c dt):
+  // they differ by (α1 − α2 c) ẋ dt / 2 · F_n (5% here); second order 1e-3 of it.
+  const HuntCrossleyParams p;
+  const double c = p.alpha1 / p.beta * 0.01;
+  const double diff = -(p.alpha1 - p.alpha2 * c) * 0.01 * plant.timestep() / 2 * a1[0].force_W.y();
+  EXPECT_NEAR(a1[0].force_W.x() - m1[0].force_W.x(), diff, 0.01 * std::abs(diff));
+}
+
 TEST_F(HuntCrossleyGroundTest, XfrcIsAppliedAtTheBodyComAsAssumed) {
   // The same accelerations as applying the force at the contact point through
   // mj_applyFT into qfrc_applied: confirms MuJoCo 2.2 applies xfrc_applied at
