@@ -40,6 +40,13 @@ std::function<int()> setupRun(CLI::App& app) {
       if (!r.fall_reason.empty()) std::fprintf(stderr, "  %s\n", r.fall_reason.c_str());
       if (!r.error.empty()) std::fprintf(stderr, "  %s\n", r.error.c_str());
     }
+    // A fall or divergence is a result (outputs are written) but the run did
+    // not succeed: one line on stderr and exit code 3.
+    if (r.fell) {
+      std::fprintf(stderr, "fivelink: %s: scenario '%s' %s: %s\n", args->scenario.c_str(), r.name.c_str(),
+                   r.error.empty() ? "fell" : "diverged", (r.error.empty() ? r.fall_reason : r.error).c_str());
+      return 3;
+    }
     return 0;
   };
 }

@@ -93,7 +93,10 @@ std::function<int()> setupSuite(CLI::App& app) {
     fivelink::harness::writeJsonAtomic((fs::path(args->out) / "suite.json").string(), table);
     fivelink::harness::writeFileAtomic((fs::path(args->out) / "suite.txt").string(), text);
     std::cout << text;
-    return errors ? 1 : 0;
+    // Falls and divergences are results of the suite (the table says which);
+    // only bad input (an exception) makes the main job fail.
+    if (errors && !args->quiet) std::fprintf(stderr, "suite: %d run(s) diverged, see the table\n", errors);
+    return 0;
   };
 }
 

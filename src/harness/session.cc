@@ -60,6 +60,9 @@ Session::Session(const Scenario& s, bool record_trace, bool record_snapshots)
     }
   }
   foot_radius_ = plant_.footRadius();
+  // Seed 002 eq. (41)-(42), Table 3: the harness computes the ground force of
+  // each foot and applies it through xfrc_applied; MuJoCo's foot contact is off.
+  if (s.plant.contact == "hunt_crossley") hunt_crossley_ = std::make_unique<engine::HuntCrossleyGround>(plant_);
 
   {
     const mjModel* m = plant_.model();
@@ -183,6 +186,14 @@ void Session::updateMetrics() {
       max_friction_ratio_ = std::max(max_friction_ratio_, ratio);
       current_step_.max_friction_ratio = std::max(current_step_.max_friction_ratio, ratio);
     }
+    // Penetration of a loaded foot (mm): MuJoCo's contact distance, or the
+    // Hunt-Crossley gap; mean over loaded steps approximates the static value.
+    if (loaded) {
+      const double pen = 1e3 * std::max(0.0, -fc.min_distance);
+      max_pen_mm_[k] = std::max(max_pen_mm_[k], pen);
+      sum_pen_mm_[k] += pen;
+      ++n_pen_[k];
+    }
     const double x = plant_.footPosition(leg).x();
     if (loaded && !was_in_contact_[k]) contact_anchor_x_[k] = x;
     if (loaded) slip_mm_[k] = std::max(slip_mm_[k], 1e3 * std::abs(x - contact_anchor_x_[k]));
@@ -268,6 +279,7 @@ bool Session::step() {
     return false;
   }
   plant_.setJointTorques(controller_->stance(), tau_);
+  if (hunt_crossley_) contacts_ = hunt_crossley_->apply(plant_, dt);
   plant_.step();
   ++engine_steps_;
   const engine::WarningReport w = plant_.warnings();
@@ -276,7 +288,7 @@ bool Session::step() {
     fell_ = finished_ = true;
     return false;
   }
-  contacts_ = plant_.footContacts();
+  if (!hunt_crossley_) contacts_ = plant_.footContacts();
   observe();
   if (!obs_.state.theta.allFinite() || !obs_.state.dtheta.allFinite()) {
     error_ = fmt::format("t = {:.3f} s: state became non-finite", plant_.time());
@@ -331,6 +343,9 @@ RunResult Session::result(double wall_s) const {
   m["foot_slip_mm"] = {{"left", slip_mm_[0]}, {"right", slip_mm_[1]}};
   if (!controller_->walks()) m["foot_lift_mm"] = {{"left", lift_mm_[0]}, {"right", lift_mm_[1]}};
   m["min_hip_height"] = min_hip_height_;
+  m["max_penetration_mm"] = {{"left", max_pen_mm_[0]}, {"right", max_pen_mm_[1]}};
+  m["mean_loaded_penetration_mm"] = {{"left", n_pen_[0] ? sum_pen_mm_[0] / n_pen_[0] : 0.0},
+                                     {"right", n_pen_[1] ? sum_pen_mm_[1] / n_pen_[1] : 0.0}};
   m["max_torso_deviation_rad"] = max_torso_dev_;
   if (controller_->walks()) {
     nlohmann::json steps = nlohmann::json::array();

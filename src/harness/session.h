@@ -10,6 +10,7 @@
 
 #include "controllers/controller.h"
 #include "engine/plant.h"
+#include "engine/hunt_crossley_ground.h"
 #include "engine/touchdown.h"
 #include "harness/runner.h"
 #include "harness/scenario.h"
@@ -57,6 +58,7 @@ class Session {
 
   const Scenario& scenario_;
   engine::Plant plant_;
+  std::unique_ptr<engine::HuntCrossleyGround> hunt_crossley_;  ///< plant.contact = "hunt_crossley"
   std::unique_ptr<controllers::Controller> controller_;
   controllers::Observation obs_;
   model::Vec5 tau_ = model::Vec5::Zero();
@@ -83,6 +85,8 @@ class Session {
   std::array<double, 2> contact_anchor_x_{0.0, 0.0};
   std::array<bool, 2> was_in_contact_{false, false};
   std::array<double, 2> foot_y0_{0.0, 0.0}, lift_mm_{0.0, 0.0};
+  std::array<double, 2> max_pen_mm_{0.0, 0.0}, sum_pen_mm_{0.0, 0.0};
+  std::array<long, 2> n_pen_{0, 0};
   // walking
   std::vector<StepRecord> step_records_;
   StepRecord current_step_;
