@@ -1,0 +1,74 @@
+// Issue 5 CI closed-loop test on the engine: the seed 000 sliding-mode
+// controller tracks the 0.1 s walking double-support phase on the rigid
+// muwu2004 MuJoCo plant, nominal and with the seed's model mismatch, and
+// keeps both feet planted.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "harness/harness_fixture.h"
+
+namespace fivelink::harness::test {
+namespace {
+
+struct DspNumbers {
+  double x_h, y_h, theta3, slip_l, slip_r, lift_l, lift_r;
+  bool fell;
+};
+
+DspNumbers runDsp(const std::string& file, const std::string& overrides = "") {
+  const Scenario s = loadWithOverrides(sourcePath(file), overrides);
+  const RunResult r = runQuiet(s);
+  EXPECT_TRUE(r.error.empty()) << r.error;
+  const nlohmann::json& m = r.metrics;
+  DspNumbers n{m["max_abs_error"]["x_h"].get<double>(),  m["max_abs_error"]["y_h"].get<double>(),
+               m["max_abs_error"]["theta3"].get<double>(), m["foot_slip_mm"]["left"].get<double>(),
+               m["foot_slip_mm"]["right"].get<double>(),  m["foot_lift_mm"]["left"].get<double>(),
+               m["foot_lift_mm"]["right"].get<double>(),  r.fell};
+  std::printf("%s %s [%s]: max |e| x_h %.3f mm, y_h %.3f mm, theta3 %.4f rad; slip L %.4f R %.4f mm; "
+              "lift L %.4f R %.4f mm; fell=%d\n",
+              file.c_str(), overrides.c_str(), m["controller"].get<std::string>().c_str(), 1e3 * n.x_h,
+              1e3 * n.y_h, n.theta3, n.slip_l, n.slip_r, n.lift_l, n.lift_r, r.fell);
+  return n;
+}
+
+// Bounds of the CI test (issue 5): 2 mm hip, 0.01 rad torso, 1 mm foot slip
+// and lift; the mismatch run gets twice those (a +40 % inertia, +10 %
+// dimension model error is rejected by the switching term only up to its
+// boundary layer). Observed (printed by runDsp): nominal 0.011/0.022 mm hip,
+// <1e-4 rad torso, slip 0.12/0.20 mm, no lift; mismatch 0.018/0.35 mm hip,
+// slip 0.15/0.20 mm, no lift. The bounds are the issue's, 6-100x above.
+constexpr double kHipErr = 2e-3, kTorsoErr = 0.01, kFootMm = 1.0;
+
+void expectWithin(const DspNumbers& n, double factor) {
+  EXPECT_FALSE(n.fell);
+  EXPECT_LT(n.x_h, factor * kHipErr);
+  EXPECT_LT(n.y_h, factor * kHipErr);
+  EXPECT_LT(n.theta3, factor * kTorsoErr);
+  EXPECT_LT(n.slip_l, factor * kFootMm);
+  EXPECT_LT(n.slip_r, factor * kFootMm);
+  EXPECT_LT(n.lift_l, factor * kFootMm);
+  EXPECT_LT(n.lift_r, factor * kFootMm);
+}
+
+TEST(DspOnEngine, NominalModelTracksAndKeepsFeetPlanted) {
+  expectWithin(runDsp("scenarios/muwu_dsp_nominal.toml"), 1.0);
+}
+
+TEST(DspOnEngine, MismatchModelWithinTwiceTheNominalBounds) {
+  expectWithin(runDsp("scenarios/muwu_dsp_mismatch.toml"), 2.0);
+}
+
+TEST(DspOnEngine, SlidingModeBeatsEquivalentControlUnderMismatch) {
+  const DspNumbers smc = runDsp("scenarios/muwu_dsp_mismatch.toml");
+  const DspNumbers eq = runDsp("scenarios/muwu_dsp_mismatch.toml", "controller.options.kind = \"equivalent\"");
+  // Seed 000's claim: the switching term rejects the model error that the
+  // equivalent (model-based) control alone leaves in the vertical hip motion.
+  // Observed 0.35 mm (SMC) vs 3.58 mm (equivalent): a factor 10; demand 2.
+  EXPECT_LT(smc.y_h, 0.5 * eq.y_h);
+  EXPECT_FALSE(eq.fell);
+}
+
+}  // namespace
+}  // namespace fivelink::harness::test
