@@ -128,12 +128,12 @@ ControllerBuild buildController(const Scenario& s, const engine::Plant& plant,
                                 const model::FloatingState& initial) {
   const auto it = builders().find(s.controller.type);
   if (it == builders().end()) {
-    throw ScenarioError(fmt::format("{}: key 'controller.type' = \"{}\" is not one of: {}", s.source,
+    throw ScenarioError(fmt::format("{} = \"{}\" is not one of: {}", s.controller.type_where,
                                     s.controller.type, fmt::join(controllerTypes(), ", ")));
   }
   const model::FiveLinkModel believed(
       model::applyMismatch(model::namedParams(s.controller.believed_params), s.controller.mismatch));
-  TomlReader options(s.controller.options, s.source, "controller.options.");
+  TomlReader options(s.controller.options, s.source, "controller.options.", s.controller.option_lines);
   BuildContext ctx{s, plant, believed, initial, options};
   ControllerBuild build = it->second(ctx);
   options.finish();

@@ -155,9 +155,13 @@ Scenario parseScenario(const toml::table& table, const std::string& source) {
   {
     TomlReader c = r.sub("controller");
     s.controller.type = c.string("type", "passive");
+    s.controller.type_where = c.where("type");
     s.controller.believed_params = c.string("believed_params", s.plant.params, model::namedParamsList());
     s.controller.mismatch = readMismatch(c.sub("mismatch"), true);
-    if (const toml::table* opts = c.rawTable("options")) s.controller.options = *opts;
+    if (const toml::table* opts = c.rawTable("options")) {
+      s.controller.options = *opts;
+      for (const auto& [k, v] : *opts) s.controller.option_lines[std::string(k.str())] = v.source().begin.line;
+    }
     s.controller.source = source;
     c.finish();
   }

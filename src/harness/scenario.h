@@ -5,6 +5,7 @@
 ///
 /// Loading goes through a toml::table so a sweep can set any dotted key
 /// (setKey) before the scenario is parsed and validated.
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -46,7 +47,9 @@ struct ControllerSpec {
   std::string believed_params;         ///< defaults to plant.params
   model::Mismatch mismatch;            ///< model (belief) factors (1+E), [0.2, 5]
   toml::table options;                 ///< controller-specific keys, validated by the factory
+  std::map<std::string, uint32_t> option_lines;  ///< source line of each option key
   std::string source;                  ///< file name, for error messages
+  std::string type_where;              ///< "FILE:LINE: key 'controller.type'"
 };
 
 struct InitialSpec {

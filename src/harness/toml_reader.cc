@@ -7,21 +7,30 @@
 
 namespace fivelink::harness {
 
-TomlReader::TomlReader(const toml::table& table, std::string source, std::string prefix)
-    : table_(table), source_(std::move(source)), prefix_(std::move(prefix)) {}
+namespace {
+const toml::table& emptyTable() {
+  static const toml::table empty;
+  return empty;
+}
+}  // namespace
+
+TomlReader::TomlReader(const toml::table& table, std::string source, std::string prefix,
+                       std::map<std::string, uint32_t> lines)
+    : table_(&table), lines_(std::move(lines)), source_(std::move(source)), prefix_(std::move(prefix)) {}
 
 std::string TomlReader::where(const std::string& key) const {
-  const toml::node* n = table_.get(key);
-  const auto line = n ? n->source().begin.line : table_.source().begin.line;
+  const toml::node* n = table_->get(key);
+  auto line = n ? n->source().begin.line : table_->source().begin.line;
+  if (line == 0 && lines_.count(key)) line = lines_.at(key);
   return fmt::format("{}:{}: key '{}'", source_, line, dotted(key));
 }
 
 const toml::node* TomlReader::get(const std::string& key) {
   read_.insert(key);
-  return table_.get(key);
+  return table_->get(key);
 }
 
-bool TomlReader::has(const std::string& key) const { return table_.contains(key); }
+bool TomlReader::has(const std::string& key) const { return table_->contains(key); }
 
 double TomlReader::number(const std::string& key, double fallback, double lo, double hi,
                           const std::string& unit, bool lo_open) {
@@ -108,7 +117,7 @@ std::vector<double> TomlReader::numbers(const std::string& key, const std::vecto
 
 TomlReader TomlReader::sub(const std::string& key) {
   const toml::node* n = get(key);
-  if (!n) return TomlReader(toml::table{}, source_, dotted(key) + ".");
+  if (!n) return TomlReader(emptyTable(), source_, dotted(key) + ".");
   const toml::table* t = n->as_table();
   if (!t) throw ScenarioError(fmt::format("{} must be a table", where(key)));
   return TomlReader(*t, source_, dotted(key) + ".");
@@ -123,11 +132,12 @@ const toml::table* TomlReader::rawTable(const std::string& key) {
 }
 
 void TomlReader::finish() const {
-  for (const auto& [k, v] : table_) {
+  for (const auto& [k, v] : *table_) {
     const std::string key(k.str());
     if (!read_.count(key)) {
-      throw ScenarioError(fmt::format("{}:{}: unknown key '{}'", source_, v.source().begin.line,
-                                      dotted(key)));
+      auto line = v.source().begin.line;
+      if (line == 0 && lines_.count(key)) line = lines_.at(key);
+      throw ScenarioError(fmt::format("{}:{}: unknown key '{}'", source_, line, dotted(key)));
     }
   }
 }

@@ -2,6 +2,7 @@
 /// Strict reading of one TOML table: every key must be read (unknown keys
 /// are errors), every value has a type, a unit and a range. Errors name the
 /// file, the line, the dotted key and the allowed range.
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -14,7 +15,11 @@ namespace fivelink::harness {
 
 class TomlReader {
  public:
-  TomlReader(const toml::table& table, std::string source, std::string prefix = "");
+  /// `table` must outlive the reader (it is referenced, not copied: a toml++
+  /// copy loses the source lines). `lines` optionally maps keys to lines for
+  /// a table that was copied (e.g. controller options).
+  TomlReader(const toml::table& table, std::string source, std::string prefix = "",
+             std::map<std::string, uint32_t> lines = {});
 
   double number(const std::string& key, double fallback, double lo, double hi,
                 const std::string& unit, bool lo_open = false);
@@ -44,7 +49,8 @@ class TomlReader {
   const toml::node* get(const std::string& key);
   std::string dotted(const std::string& key) const { return prefix_ + key; }
 
-  toml::table table_;
+  const toml::table* table_;
+  std::map<std::string, uint32_t> lines_;
   std::string source_, prefix_;
   std::set<std::string> read_;
 };
