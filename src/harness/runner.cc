@@ -28,6 +28,12 @@ nlohmann::json RunResult::summary() const {
   j["wall_time_s"] = wall_s;
   j["real_time_factor"] = real_time_factor;
   j["metrics"] = metrics;
+  // Issue 6 top-level keys of a walking run (copied from the metrics).
+  for (const char* k : {"zeta0", "zeta0_predicted", "zeta0_converged", "zeta0_offset", "steps_to_converge",
+                        "zeta0_engine_vs_analytic_max_rel", "zeta0_analytic", "per_step",
+                        "max_friction_ratio", "min_normal_force"}) {
+    if (metrics.contains(k) && (metrics.contains("zeta0"))) j[k] = metrics[k];
+  }
   return j;
 }
 
