@@ -27,9 +27,18 @@ std::pair<std::string, std::string> runError(const std::string& file, const std:
   return {path, scenarioErrorOf([&] { runQuiet(s); })};
 }
 
+/// The error of loading and then running `text`, whichever stage throws.
+std::pair<std::string, std::string> anyStageError(const std::string& file, const std::string& text) {
+  const std::string path = writeScenarioFile(file, text);
+  return {path, scenarioErrorOf([&] {
+            const Scenario s = loadScenario(path);
+            runQuiet(s);
+          })};
+}
+
 // ---- parser errors -------------------------------------------------------
 
-TEST(ScenarioErrors, UnknownTopLevelKeyNamesFileLineAndKey) {
+TEST(ScenarioErrors, UnknownTopLevelKeyNamesFileAndKey) {
   const auto [path, msg] = loadError("unknown_top.toml",
                                      "name = \"t\"\n"          // 1
                                      "durationn = 3.0\n");     // 2
@@ -149,8 +158,9 @@ const char* kMuwuDspHead =
     "[controller]\n";            // 4
 
 TEST(ScenarioErrors, UnknownControllerTypeListsTheTypes) {
-  const auto [path, msg] = runError("bad_type.toml", std::string(kMuwuDspHead) +
-                                                         "type = \"walkk\"\n");  // 5
+  // Raised by the builder today; by parseScenario once it validates the type.
+  const auto [path, msg] = anyStageError("bad_type.toml", std::string(kMuwuDspHead) +
+                                                              "type = \"walkk\"\n");  // 5
   EXPECT_THAT(msg, AllOf(HasSubstr(path), HasSubstr("'controller.type' = \"walkk\""),
                          HasSubstr("dsp, law40, passive, posture_ct")));
 }
@@ -195,25 +205,17 @@ TEST(ScenarioErrors, WalkingControllerNeedsAGait) {
   EXPECT_THAT(msg, AllOf(HasSubstr(path), HasSubstr("initial.gait")));
 }
 
-// ---- FILE:LINE of the offending value ------------------------------------
+// ---- FILE:LINE of the offending value -------------------------------------
 // Issue 3: every error names the line. Checked separately from the key and
-// range above so that a lost line number shows up as its own failure (see
-// the report: toml++ does not copy source regions when a table is copied).
+// range above so that a lost line number shows up as its own failure:
+// toml++ does not copy source regions when a table is copied, so a reader
+// or a scenario that copies a table must carry the lines itself.
 
 struct LineCase {
   const char* file;
   std::string text;
   int line;
 };
-
-/// The error of loading and then running `text`, whichever stage throws.
-std::pair<std::string, std::string> anyStageError(const std::string& file, const std::string& text) {
-  const std::string path = writeScenarioFile(file, text);
-  return {path, scenarioErrorOf([&] {
-            const Scenario s = loadScenario(path);
-            runQuiet(s);
-          })};
-}
 
 TEST(ScenarioErrorLines, ParserErrorsNameTheLineOfTheValue) {
   const std::vector<LineCase> cases{
