@@ -59,6 +59,12 @@ TEST(Walking, NominalSixStepsMatchTheAnalyticReplay) {
     EXPECT_LT(len, 0.40) << "step " << k;
   }
 
+  // Issue 6: summary.json carries the walking keys at the top level.
+  const nlohmann::json summary = r.summary();
+  for (const char* key : {"fell", "steps", "zeta0", "zeta0_predicted", "zeta0_converged", "zeta0_offset",
+                          "steps_to_converge", "max_friction_ratio", "min_normal_force"})
+    EXPECT_TRUE(summary.contains(key)) << "summary.json lacks top-level '" << key << "'";
+
   // Friction needed while the stance foot is loaded: observed 0.26 on every
   // step. The plants' μ is 1 (no sustained sliding below it); seed 002 claims
   // μ = 0.5 suffices for this gait, which the engine confirms with 2x margin.
