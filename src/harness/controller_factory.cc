@@ -60,8 +60,8 @@ ControllerBuild buildDsp(BuildContext& ctx) {
     ref = gait::makeDspReference(ref_name);
   }
   if (ctx.scenario.stop.duration > ref->duration() + 1e-9)
-    throw ScenarioError(fmt::format("{}: key 'stop.duration' = {} s exceeds the '{}' reference's {} s",
-                                    ctx.scenario.source, ctx.scenario.stop.duration, ref_name,
+    throw ScenarioError(fmt::format("{} = {} s exceeds the '{}' reference's {} s",
+                                    ctx.scenario.stop.duration_where, ctx.scenario.stop.duration, ref_name,
                                     ref->duration()));
   // Start on the reference, on the TRUE plant geometry.
   const model::FiveLinkModel truth(model::namedParams(ctx.scenario.plant.params));

@@ -17,16 +17,6 @@ constexpr double kScaleLo = 0.2, kScaleHi = 5.0;  // factors (1 + E)
 const std::array<std::string, 5> kLinkKeys{"torso", "left_thigh", "left_shank", "right_thigh",
                                            "right_shank"};
 
-model::LinkScale& linkScale(model::Mismatch& mm, int k) {
-  switch (k) {
-    case 0: return mm.torso;
-    case 1: return mm.thigh[0];
-    case 2: return mm.shank[0];
-    case 3: return mm.thigh[1];
-    default: return mm.shank[1];
-  }
-}
-
 // Keys: <link>_<field> per link, and <field> for every link (multiplied).
 model::Mismatch readMismatch(TomlReader r, bool allow_length) {
   model::Mismatch mm;
@@ -36,7 +26,7 @@ model::Mismatch readMismatch(TomlReader r, bool allow_length) {
     const double all = r.number(f, 1.0, kScaleLo, kScaleHi, "(factor 1+E)");
     for (int k = 0; k < 5; ++k) {
       const double v = r.number(kLinkKeys[k] + "_" + f, 1.0, kScaleLo, kScaleHi, "(factor 1+E)") * all;
-      model::LinkScale& s = linkScale(mm, k);
+      model::LinkScale& s = mm.link(k);
       if (f == "mass") s.mass = v;
       else if (f == "inertia") s.inertia = v;
       else if (f == "com") s.com = v;
@@ -49,8 +39,7 @@ model::Mismatch readMismatch(TomlReader r, bool allow_length) {
 
 void writeMismatch(toml::table& t, const model::Mismatch& mm, bool with_length) {
   for (int k = 0; k < 5; ++k) {
-    model::Mismatch copy = mm;
-    const model::LinkScale& s = linkScale(copy, k);
+    const model::LinkScale& s = mm.link(k);
     t.insert_or_assign(kLinkKeys[k] + "_mass", s.mass);
     t.insert_or_assign(kLinkKeys[k] + "_inertia", s.inertia);
     t.insert_or_assign(kLinkKeys[k] + "_com", s.com);
@@ -184,6 +173,7 @@ Scenario parseScenario(const toml::table& table, const std::string& source) {
   {
     TomlReader t = r.sub("stop");
     s.stop.duration = t.number("duration", 2.0, 0.0, 600.0, "s", true);
+    s.stop.duration_where = t.where("duration");
     s.stop.max_steps = t.integer("max_steps", 0, 0, 10000);
     s.stop.min_hip_height = t.number("min_hip_height", 0.25, 0.0, 2.0, "m");
     s.stop.max_torso_angle = t.number("max_torso_angle", 1.0, 0.0, 3.2, "rad", true);

@@ -67,6 +67,7 @@ struct StopSpec {
   double min_hip_height = 0.25;   ///< m above the base-foot ground, [0, 2]
   double max_torso_angle = 1.0;   ///< rad from upright, (0, 3.2]
   bool non_foot_contact = true;   ///< a fall when any non-foot geom touches ground
+  std::string duration_where;     ///< "FILE:LINE: key 'stop.duration'" for messages
 };
 
 struct RecordSpec {

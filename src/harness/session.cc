@@ -16,15 +16,6 @@ engine::Link linkOf(int k) {
   return links[k];
 }
 
-const model::LinkScale& scaleOf(const model::Mismatch& mm, int k) {
-  switch (k) {
-    case 0: return mm.torso;
-    case 1: return mm.thigh[0];
-    case 2: return mm.shank[0];
-    case 3: return mm.thigh[1];
-    default: return mm.shank[1];
-  }
-}
 
 // Friction ratios are only meaningful once the foot carries load: below 5% of
 // the robot's weight the ratio is dominated by touch-down/lift-off noise.
@@ -37,7 +28,7 @@ Session::Session(const Scenario& s, bool record_trace, bool record_snapshots)
       record_snapshots_(record_snapshots) {
   // ---- plant edits (unknown to the controller) ----
   for (int k = 0; k < 5; ++k) {
-    const model::LinkScale& f = scaleOf(s.plant.scale, k);
+    const model::LinkScale& f = s.plant.scale.link(k);
     if (f.mass != 1.0 || f.inertia != 1.0 || f.com != 1.0) plant_.scaleLink(linkOf(k), f.mass, f.inertia, f.com);
   }
   if (s.plant.contact_stiffness || s.plant.contact_damping) {

@@ -22,6 +22,8 @@ std::string TomlReader::where(const std::string& key) const {
   const toml::node* n = table_->get(key);
   auto line = n ? n->source().begin.line : table_->source().begin.line;
   if (line == 0 && lines_.count(key)) line = lines_.at(key);
+  // Keys set by a sweep (setKey) have no source line.
+  if (line == 0) return fmt::format("{}: key '{}'", source_, dotted(key));
   return fmt::format("{}:{}: key '{}'", source_, line, dotted(key));
 }
 
@@ -137,6 +139,7 @@ void TomlReader::finish() const {
     if (!read_.count(key)) {
       auto line = v.source().begin.line;
       if (line == 0 && lines_.count(key)) line = lines_.at(key);
+      if (line == 0) throw ScenarioError(fmt::format("{}: unknown key '{}'", source_, dotted(key)));
       throw ScenarioError(fmt::format("{}:{}: unknown key '{}'", source_, line, dotted(key)));
     }
   }

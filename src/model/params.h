@@ -55,6 +55,18 @@ struct Mismatch {
   LinkScale torso;
   std::array<LinkScale, 2> thigh;
   std::array<LinkScale, 2> shank;
+  /// Physical link k: 0 torso, 1 left thigh, 2 left shank, 3 right thigh,
+  /// 4 right shank (the order of engine::Link and of scenario keys).
+  LinkScale& link(int k) {
+    switch (k) {
+      case 0: return torso;
+      case 1: return thigh[0];
+      case 2: return shank[0];
+      case 3: return thigh[1];
+      default: return shank[1];
+    }
+  }
+  const LinkScale& link(int k) const { return const_cast<Mismatch*>(this)->link(k); }
 };
 /// Returns params with every field multiplied by its factor, then validated.
 PhysicalParams applyMismatch(const PhysicalParams& params, const Mismatch& mismatch);
