@@ -76,9 +76,9 @@ Session::Session(const Scenario& s, bool record_trace, bool record_snapshots)
   plant_.setState(build.initial);
   observe();
   controller_->reset(obs_);
-  for (int k = 0; k < 2; ++k) foot_y0_[k] = plant_.footPosition(static_cast<model::Leg>(k)).y();
+  for (int k = 0; k < 2; ++k) foot_y0_[k] = foot_W_[k].y();
   contacts_ = plant_.footContacts();
-  step_start_x_ = plant_.footPosition(controller_->stance()).x();
+  step_start_x_ = foot_W_[static_cast<int>(controller_->stance())].x();
 
   // ---- trace layout ----
   columns_ = {"t", "stance"};
@@ -116,9 +116,8 @@ Session::Session(const Scenario& s, bool record_trace, bool record_snapshots)
 
 void Session::observe() {
   obs_.t = plant_.time();
-  obs_.state = plant_.state(controller_ ? controller_->stance() : scenario_.initial.stance == "left"
-                                                                      ? model::Leg::kLeft
-                                                                      : model::Leg::kRight);
+  obs_.state = plant_.state(controller_->stance());
+  for (int k = 0; k < 2; ++k) foot_W_[k] = plant_.footPosition(static_cast<model::Leg>(k));
   const mjData* d = plant_.data();
   obs_.p_W_hip = model::Vec2(d->qpos[hip_qpos_[0]], d->qpos[hip_qpos_[1]]);
   obs_.v_W_hip = model::Vec2(d->qvel[hip_dof_[0]], d->qvel[hip_dof_[1]]);
@@ -141,7 +140,7 @@ void Session::recordRow() {
   row_[c++] = static_cast<double>(static_cast<int>(controller_->stance()));
   for (int i = 0; i < 5; ++i) row_[c++] = obs_.state.theta(i);
   for (int i = 0; i < 5; ++i) row_[c++] = obs_.state.dtheta(i);
-  const model::Vec2 hip = plant_.hipPosition();
+  const model::Vec2& hip = obs_.p_W_hip;
   row_[c++] = hip.x();
   row_[c++] = hip.y();
   for (int a : actuator_ids_) row_[c++] = d->ctrl[a];
@@ -185,23 +184,22 @@ void Session::updateMetrics() {
       sum_pen_mm_[k] += pen;
       ++n_pen_[k];
     }
-    const double x = plant_.footPosition(leg).x();
+    const double x = foot_W_[k].x();
     if (loaded && !was_in_contact_[k]) contact_anchor_x_[k] = x;
     if (loaded) slip_mm_[k] = std::max(slip_mm_[k], 1e3 * std::abs(x - contact_anchor_x_[k]));
     was_in_contact_[k] = loaded;
     // Double support: how far a foot tip rose above where it started (a
     // heel-off or tip-over breaks the seed 000 constraint (1)).
     if (!controller_->walks())
-      lift_mm_[k] = std::max(lift_mm_[k], 1e3 * (plant_.footPosition(leg).y() - foot_y0_[k]));
+      lift_mm_[k] = std::max(lift_mm_[k], 1e3 * (foot_W_[k].y() - foot_y0_[k]));
   }
-  const model::Vec2 hip = plant_.hipPosition();
-  const double low_foot = std::min(plant_.footPosition(model::Leg::kLeft).y(),
-                                   plant_.footPosition(model::Leg::kRight).y());
-  min_hip_height_ = std::min(min_hip_height_, hip.y() - low_foot);
+  // Hip height above the lower foot: the fall criterion of checkStop().
+  hip_height_ = obs_.p_W_hip.y() - std::min(foot_W_[0].y(), foot_W_[1].y());
+  min_hip_height_ = std::min(min_hip_height_, hip_height_);
   max_torso_dev_ = std::max(max_torso_dev_, std::abs(obs_.state.theta(2)));
   if (controller_->walks()) {
     const model::Leg swing = model::other(stance);
-    const double h = plant_.footPosition(swing).y() - plant_.footPosition(stance).y();
+    const double h = foot_W_[static_cast<int>(swing)].y() - foot_W_[static_cast<int>(stance)].y();
     current_step_.peak_swing_height = std::max(current_step_.peak_swing_height, h);
     const engine::FootContact& st = contacts_[static_cast<int>(stance)];
     current_step_.min_normal_force = std::min(current_step_.min_normal_force,
@@ -218,7 +216,7 @@ void Session::handleTouchdown() {
   const double t = plant_.time();
   current_step_.t_touchdown = t;
   current_step_.duration = t - step_start_t_;
-  const double x_new = plant_.footPosition(new_stance).x();
+  const double x_new = foot_W_[static_cast<int>(new_stance)].x();
   current_step_.length = x_new - step_start_x_;
   step_records_.push_back(current_step_);
   current_step_ = StepRecord{};
@@ -235,17 +233,14 @@ void Session::checkStop() {
   if (t >= scenario_.stop.duration - 0.5 * plant_.timestep()) finished_ = true;
   if (scenario_.stop.max_steps > 0 && static_cast<int>(step_records_.size()) >= scenario_.stop.max_steps)
     finished_ = true;
-  const model::Vec2 hip = plant_.hipPosition();
-  const double low_foot = std::min(plant_.footPosition(model::Leg::kLeft).y(),
-                                   plant_.footPosition(model::Leg::kRight).y());
   auto fall = [&](std::string why) {
     fell_ = true;
     finished_ = true;
     fall_reason_ = fmt::format("t = {:.3f} s: {}", t, why);
   };
-  if (hip.y() - low_foot < scenario_.stop.min_hip_height) {
+  if (hip_height_ < scenario_.stop.min_hip_height) {
     fall(fmt::format("hip {:.3f} m above the lower foot, below stop.min_hip_height = {} m",
-                     hip.y() - low_foot, scenario_.stop.min_hip_height));
+                     hip_height_, scenario_.stop.min_hip_height));
   } else if (std::abs(obs_.state.theta(2)) > scenario_.stop.max_torso_angle) {
     fall(fmt::format("torso at {:.3f} rad from upright, beyond stop.max_torso_angle = {} rad",
                      obs_.state.theta(2), scenario_.stop.max_torso_angle));
@@ -261,7 +256,8 @@ void Session::checkStop() {
 bool Session::step() {
   if (finished_) return false;
   const double dt = plant_.timestep();
-  observe();
+  // obs_ already holds the current state: the constructor and the previous
+  // step (or its touchdown relabelling) observed it.
   controller_->compute(obs_, dt, tau_);
   if (!tau_.allFinite()) {
     error_ = fmt::format("t = {:.3f} s: controller '{}' returned a non-finite torque", plant_.time(),

@@ -63,6 +63,8 @@ class Session {
   controllers::Observation obs_;
   model::Vec5 tau_ = model::Vec5::Zero();
   std::array<engine::FootContact, 2> contacts_{};
+  std::array<model::Vec2, 2> foot_W_{};  ///< foot-tip positions at obs_, world (x, z), m
+  double hip_height_ = 0.0;              ///< hip above the lower foot at obs_, m
   engine::TouchdownDetector touchdown_{20.0, 3};
   double ground_y_ = 0.0;        ///< height of the ground under the base at start
   double foot_radius_ = 0.0;
