@@ -45,14 +45,27 @@
     k_N = 49.0 kN/m: Hunt-Crossley of seed 002 Table 3 (k_v = 8.9e5 N/m^1.5) carries
     146 N = 15 kg * g at 3.0 mm, i.e. the same secant stiffness 49 kN/m there.
     In double support each foot carries about half: ~1.5 mm.
-  - b = 38 1/s: constraint-space damping ratio b/(2 sqrt k) = 0.5. Hunt-Crossley damping
-    at 3 mm is very light and rebounds; critical damping bleeds energy at touchdown
-    (MUJOCO-NOTES). 0.5 is a compromise; Plant::setContactSoftness() changes it.
+  - b = 200 1/s (constraint-space damping ratio b/(2 sqrt k) = 2.6, overdamped normal).
+    Why so much: MuJoCo 2.2 has no separate friction solref, and a friction row's
+    reference acceleration is aref = -B v_t with B = b / d, so a sliding foot's
+    tangential velocity decays like exp(-B t) and a foot touching down at v_t slides
+    about v_t / B before it sticks, even far inside the friction cone
+    (tests/engine/friction_decay_test.cc). The law (40) gait touches down at
+    v_t = 1.4 m/s. Measured on scenarios/dehghani_soft_native.toml (20 steps,
+    main-job sweep scenarios/suite_sweeps/dehghani_soft_damping_sweep.toml):
+        b = 38 (ratio 0.5):  30 mm slip per step, zeta0 decays, falls after 8 steps
+        b = 100:             13 mm per step, walks, zeta0 -7.5 %
+        b = 200:              7 mm per step, walks, zeta0 -1.0 %
+        b = 400 / 800:      3.7 / 2.3 mm per step, walks, zeta0 +2 %
+    b = 200 brings the slip near the Hunt-Crossley/LuGre ground's 6 mm per step. The
+    static penetration is set by k alone and stays 3.0 mm; the overdamped normal
+    settles with time constant b/k = 0.14 s, so a walking stance foot averages ~2.7 mm.
+    Plant::setContactSoftness() (scenario key plant.contact_damping) changes b.
   - Why not the minimum impedance d = 0.0001 (a "pure spring" per MUJOCO-NOTES)? Tried:
     with d -> 0 the friction rows go soft too (2.2 has no separate friction solref)
     and the standing robot chattered (dehghani) or blew up within 1 ms at the light
     muwu2004 feet (BADQACC); d = 0.9 stands still in both.
-  - dt = 0.5 ms: sqrt(k)*dt = 0.02, b*dt = 0.02.
+  - dt = 0.5 ms: sqrt(k)*dt = 0.02, b*dt = 0.1.
 
   GROUND: the plane and the step boxes carry the same solref/solimp/friction as the feet
   (equal priority mixes parameters: solimp averaged, direct solref element-wise min), and
@@ -98,7 +111,7 @@
     <material name="grid" texture="grid" texrepeat="40 4" reflectance="0.05"/>
   </asset>
   <default>
-    <geom contype="1" conaffinity="2" condim="3" friction="1 0.005 0.0001" solref="-1456 -38" solimp="0.9 0.9 0.001 0.5 2"/>
+    <geom contype="1" conaffinity="2" condim="3" friction="1 0.005 0.0001" solref="-1456 -200" solimp="0.9 0.9 0.001 0.5 2"/>
     <joint type="hinge" axis="0 1 0" damping="0" armature="0"/>
     <motor gear="1" ctrllimited="false"/>
     <default class="ground">

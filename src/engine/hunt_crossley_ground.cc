@@ -179,6 +179,8 @@ std::array<FootContact, 2> HuntCrossleyGround::evaluate(
         }
       }
       fc.force_W += f;
+      fc.contact_normal += pt.force.normal;
+      fc.contact_tangential += std::abs(pt.force.tangential);
       fc.min_distance = fc.num_contacts == 0 ? pt.gap : std::min(fc.min_distance, pt.gap);
       ++fc.num_contacts;
     }

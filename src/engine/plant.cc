@@ -328,6 +328,8 @@ std::array<FootContact, 2> Plant::footContacts() const {
     }
     FootContact& fc = out[leg];
     fc.force_W += sign * Vec2(f_W[0], f_W[2]);
+    fc.contact_normal += f[0];
+    fc.contact_tangential += std::hypot(f[1], f[2]);
     fc.min_distance = fc.num_contacts == 0 ? c.dist : std::min(fc.min_distance, c.dist);
     ++fc.num_contacts;
   }

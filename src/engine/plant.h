@@ -35,8 +35,17 @@ struct FootContact {
   model::Vec2 force_W = model::Vec2::Zero();  ///< force ON the foot FROM the ground, world (x, z), N
   int num_contacts = 0;                       ///< active MuJoCo contacts on this foot
   double min_distance = 0.0;                  ///< most negative contact dist (penetration < 0), m
+  /// Sums over the foot's contacts of the force components in each contact's own
+  /// frame (normal along the surface normal: up on a tread, horizontal on a riser), N.
+  double contact_normal = 0.0;
+  double contact_tangential = 0.0;  ///< sum of |tangential| per contact, N
   bool inContact() const { return num_contacts > 0; }
   double normalForce() const { return force_W.y(); }  ///< vertical component, N (flat ground)
+  /// |F_t| / F_n in the contact frames: the friction coefficient this foot uses
+  /// (<= mu of a Coulomb cone); 0 without normal load.
+  double frictionRatio() const {
+    return contact_normal > 1e-9 ? contact_tangential / contact_normal : 0.0;
+  }
 };
 
 /// Softness of every contact geom (feet, links, ground, steps), MuJoCo format.

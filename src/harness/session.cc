@@ -53,7 +53,12 @@ Session::Session(const Scenario& s, bool record_trace, bool record_snapshots)
   foot_radius_ = plant_.footRadius();
   // Seed 002 eq. (41)-(42), Table 3: the harness computes the ground force of
   // each foot and applies it through xfrc_applied; MuJoCo's foot contact is off.
-  if (s.plant.contact == "hunt_crossley") hunt_crossley_ = std::make_unique<engine::HuntCrossleyGround>(plant_);
+  // plant.friction is the LuGre Coulomb coefficient beta there (Table 3: 0.5).
+  if (s.plant.contact == "hunt_crossley") {
+    engine::HuntCrossleyParams hc;
+    if (s.plant.friction) hc.beta = *s.plant.friction;
+    hunt_crossley_ = std::make_unique<engine::HuntCrossleyGround>(plant_, hc);
+  }
 
   {
     const mjModel* m = plant_.model();
@@ -148,10 +153,7 @@ void Session::recordRow() {
     row_[c++] = contacts_[k].force_W.x();
     row_[c++] = contacts_[k].force_W.y();
   }
-  for (int k = 0; k < 2; ++k) {
-    const double fn = contacts_[k].force_W.y();
-    row_[c++] = fn > 1e-9 ? std::abs(contacts_[k].force_W.x()) / fn : 0.0;
-  }
+  for (int k = 0; k < 2; ++k) row_[c++] = contacts_[k].frictionRatio();
   controller_->traceValues(row_.data() + c);
   trace_.insert(trace_.end(), row_.begin(), row_.end());
 }
@@ -165,14 +167,14 @@ void Session::updateMetrics() {
   const bool settled = plant_.time() >= scenario_.record.settle_time;
   for (int k = 0; k < 2 && settled; ++k) {
     const engine::FootContact& fc = contacts_[k];
-    const bool loaded = fc.inContact() && fc.normalForce() > kLoadedFraction * weight;
+    const bool loaded = fc.inContact() && fc.contact_normal > kLoadedFraction * weight;
     const model::Leg leg = static_cast<model::Leg>(k);
     // Min normal force: over the steps a foot is expected on the ground (the
     // stance foot when walking, both feet in double support).
     if (!controller_->walks() || leg == stance)
       min_normal_[k] = std::min(min_normal_[k], fc.inContact() ? fc.normalForce() : 0.0);
     if (loaded) {
-      const double ratio = std::abs(fc.force_W.x()) / fc.normalForce();
+      const double ratio = fc.frictionRatio();
       max_friction_ratio_ = std::max(max_friction_ratio_, ratio);
       current_step_.max_friction_ratio = std::max(current_step_.max_friction_ratio, ratio);
     }
@@ -187,6 +189,7 @@ void Session::updateMetrics() {
     const double x = foot_W_[k].x();
     if (loaded && !was_in_contact_[k]) contact_anchor_x_[k] = x;
     if (loaded) slip_mm_[k] = std::max(slip_mm_[k], 1e3 * std::abs(x - contact_anchor_x_[k]));
+    max_slip_mm_[k] = std::max(max_slip_mm_[k], slip_mm_[k]);
     was_in_contact_[k] = loaded;
     // Double support: how far a foot tip rose above where it started (a
     // heel-off or tip-over breaks the seed 000 constraint (1)).
@@ -327,7 +330,7 @@ RunResult Session::result(double wall_s) const {
   m["min_normal_force"] = {{"left", min_normal_[0] > 1e299 ? 0.0 : min_normal_[0]},
                            {"right", min_normal_[1] > 1e299 ? 0.0 : min_normal_[1]}};
   m["max_friction_ratio"] = max_friction_ratio_;
-  m["foot_slip_mm"] = {{"left", slip_mm_[0]}, {"right", slip_mm_[1]}};
+  m["foot_slip_mm"] = {{"left", max_slip_mm_[0]}, {"right", max_slip_mm_[1]}};
   if (!controller_->walks()) m["foot_lift_mm"] = {{"left", lift_mm_[0]}, {"right", lift_mm_[1]}};
   m["min_hip_height"] = min_hip_height_;
   m["max_penetration_mm"] = {{"left", max_pen_mm_[0]}, {"right", max_pen_mm_[1]}};

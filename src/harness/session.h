@@ -83,7 +83,8 @@ class Session {
   std::vector<double> max_abs_ctrl_;
   std::array<double, 2> min_normal_{1e300, 1e300};
   double max_friction_ratio_ = 0.0, min_hip_height_ = 1e300, max_torso_dev_ = 0.0;
-  std::array<double, 2> slip_mm_{0.0, 0.0};
+  std::array<double, 2> slip_mm_{0.0, 0.0};      ///< since the foot was loaded (walking: this step)
+  std::array<double, 2> max_slip_mm_{0.0, 0.0};  ///< over the run: metrics foot_slip_mm
   std::array<double, 2> contact_anchor_x_{0.0, 0.0};
   std::array<bool, 2> was_in_contact_{false, false};
   std::array<double, 2> foot_y0_{0.0, 0.0}, lift_mm_{0.0, 0.0};

@@ -73,3 +73,44 @@ TEST(Walking, NominalSixStepsMatchTheAnalyticReplay) {
 
 }  // namespace
 }  // namespace fivelink::harness::test
+
+namespace fivelink::harness::test {
+namespace {
+
+// Issue 6 "Done when": both compliant-ground runs walk at least 15 steps, with
+// about 3 mm of penetration under a loaded foot. Runs the suite scenarios as
+// shipped (about 0.3 s each), only without the analytic replay.
+class CompliantWalk : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CompliantWalk, WalksFifteenStepsAtAboutThreeMillimetres) {
+  const Scenario s = loadWithOverrides(sourcePath(std::string("scenarios/") + GetParam() + ".toml"),
+                                       "stop.max_steps = 15\ncontroller.options.analytic_steps = 0\n");
+  const RunResult r = runQuiet(s);
+  const nlohmann::json& m = r.metrics;
+  ASSERT_FALSE(r.fell) << r.fall_reason << r.error;
+  EXPECT_EQ(r.steps, 15);
+  // Mean penetration of a loaded foot. Observed: Hunt-Crossley 2.94 mm (static
+  // formula 3.01 mm); MuJoCo soft 2.64 mm (static 3.0 mm; its overdamped normal
+  // settles with b/k = 0.14 s, so a walking foot stays a little above it). The
+  // issue's band is 2-4 mm.
+  for (const char* leg : {"left", "right"}) {
+    const double pen = m["mean_loaded_penetration_mm"][leg].get<double>();
+    std::printf("%s: %s foot mean loaded penetration %.3f mm, slip %.2f mm\n", GetParam(), leg, pen,
+                m["foot_slip_mm"][leg].get<double>());
+    EXPECT_GT(pen, 2.0) << leg;
+    EXPECT_LT(pen, 4.0) << leg;
+  }
+  // The walk stays near the rigid-impact fixed point ζ0* (10.91): observed
+  // -1.0 % (MuJoCo soft, b = 200) and +7.5 % (Hunt-Crossley, 15 steps). A
+  // decaying walk (b = 38 in the soft plant: 8.3 after 8 steps, -24 %) or a
+  // wrong ζ measurement falls outside ±12 %.
+  const double offset = m["zeta0_offset"].get<double>();
+  std::printf("%s: zeta0_offset %.4f\n", GetParam(), offset);
+  EXPECT_LT(std::abs(offset), 0.12);
+}
+
+INSTANTIATE_TEST_SUITE_P(Grounds, CompliantWalk,
+                         ::testing::Values("dehghani_soft_native", "dehghani_hunt_crossley"));
+
+}  // namespace
+}  // namespace fivelink::harness::test
