@@ -61,7 +61,14 @@ toml::table resolvedTable(const Scenario& s) {
   toml::table plant{{"params", s.plant.params}, {"contact", s.plant.contact}, {"mjcf", s.plant.mjcf}};
   if (s.plant.contact_stiffness) plant.insert("contact_stiffness", *s.plant.contact_stiffness);
   if (s.plant.contact_damping) plant.insert("contact_damping", *s.plant.contact_damping);
-  if (s.plant.friction) plant.insert("friction", *s.plant.friction);
+  // On hunt_crossley ground the resolved friction is hunt_crossley.beta.
+  if (s.plant.friction && s.plant.contact != "hunt_crossley") plant.insert("friction", *s.plant.friction);
+  if (s.plant.contact == "hunt_crossley") {
+    const engine::HuntCrossleyParams& h = s.plant.hunt_crossley;
+    plant.insert("hunt_crossley", toml::table{{"k_v", h.k_v}, {"delta_v", h.delta_v}, {"n", h.n},
+                                              {"alpha1", h.alpha1}, {"alpha2", h.alpha2},
+                                              {"alpha3", h.alpha3}, {"beta", h.beta}});
+  }
   plant.insert("step", toml::table{{"enabled", s.plant.step.enabled},
                                    {"x_start", s.plant.step.x_start},
                                    {"height", s.plant.step.height},
@@ -105,6 +112,32 @@ std::string resolvePath(const std::string& p, const std::string& source) {
   return (fs::path(FIVELINK_SOURCE_DIR) / path).lexically_normal().string();
 }
 
+
+/// [plant.hunt_crossley]: seed 002 eqs. (41)-(42) constants (Table 3 defaults).
+/// plant.friction is the LuGre beta when hunt_crossley.beta is not given.
+engine::HuntCrossleyParams readHuntCrossley(TomlReader& plant, const PlantSpec& spec) {
+  engine::HuntCrossleyParams h;
+  if (spec.contact != "hunt_crossley") {
+    if (plant.has("hunt_crossley"))
+      throw ScenarioError(fmt::format("{} needs plant.contact = \"hunt_crossley\" (is \"{}\")",
+                                      plant.where("hunt_crossley"), spec.contact));
+    return h;
+  }
+  TomlReader r = plant.sub("hunt_crossley");
+  h.k_v = r.number("k_v", h.k_v, 0.0, 1e9, "N/m^n", true);
+  h.delta_v = r.number("delta_v", h.delta_v, 0.0, 1e8, "N s/m^(n+1)");
+  h.n = r.number("n", h.n, 1.0, 3.0, "(exponent)");
+  h.alpha1 = r.number("alpha1", h.alpha1, 0.0, 1e6, "1/m (bristle stiffness)", true);
+  h.alpha2 = r.number("alpha2", h.alpha2, 0.0, 1e3, "s/m (bristle damping)");
+  h.alpha3 = r.number("alpha3", h.alpha3, 0.0, 10.0, "s/m (viscous friction)");
+  if (r.has("beta") && spec.friction)
+    throw ScenarioError(fmt::format("{}: give the LuGre beta once, as plant.friction or as {}",
+                                    r.where("beta"), "plant.hunt_crossley.beta"));
+  h.beta = r.number("beta", spec.friction ? *spec.friction : h.beta, 0.0, 5.0, "(Coulomb)", true);
+  r.finish();
+  return h;
+}
+
 }  // namespace
 
 Scenario parseScenario(const toml::table& table, const std::string& source) {
@@ -139,6 +172,7 @@ Scenario parseScenario(const toml::table& table, const std::string& source) {
     if (s.plant.step.enabled && s.plant.step.height == 0.0) s.plant.step.enabled = false;
     st.finish();
     s.plant.scale = readMismatch(p.sub("scale"), false);
+    s.plant.hunt_crossley = readHuntCrossley(p, s.plant);
     p.finish();
   }
   {

@@ -12,6 +12,7 @@
 
 #include <toml++/toml.h>
 
+#include "engine/hunt_crossley.h"
 #include "model/params.h"
 #include "model/types.h"
 
@@ -38,7 +39,10 @@ struct PlantSpec {
   StepSpec step;
   std::optional<double> contact_stiffness;  ///< direct solref K (1/s²), [1e2, 1e8]
   std::optional<double> contact_damping;    ///< direct solref B (1/s), [0, 1e5]
-  std::optional<double> friction;           ///< sliding μ, [0, 5]
+  std::optional<double> friction;           ///< sliding μ, [0, 5]; the LuGre β on hunt_crossley
+  /// Seed 002 eqs. (41)-(42) constants, Table 3 by default; [plant.hunt_crossley],
+  /// only with contact = "hunt_crossley".
+  engine::HuntCrossleyParams hunt_crossley;
   model::Mismatch scale;  ///< plant mass/inertia/com factors, [0.2, 5]; length fixed at 1
 };
 

@@ -53,12 +53,8 @@ Session::Session(const Scenario& s, bool record_trace, bool record_snapshots)
   foot_radius_ = plant_.footRadius();
   // Seed 002 eq. (41)-(42), Table 3: the harness computes the ground force of
   // each foot and applies it through xfrc_applied; MuJoCo's foot contact is off.
-  // plant.friction is the LuGre Coulomb coefficient beta there (Table 3: 0.5).
-  if (s.plant.contact == "hunt_crossley") {
-    engine::HuntCrossleyParams hc;
-    if (s.plant.friction) hc.beta = *s.plant.friction;
-    hunt_crossley_ = std::make_unique<engine::HuntCrossleyGround>(plant_, hc);
-  }
+  if (s.plant.contact == "hunt_crossley")
+    hunt_crossley_ = std::make_unique<engine::HuntCrossleyGround>(plant_, s.plant.hunt_crossley);
 
   {
     const mjModel* m = plant_.model();

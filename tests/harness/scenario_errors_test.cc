@@ -299,3 +299,40 @@ TEST(SetKey, OutOfRangeOverrideIsRejectedByParseScenario) {
 
 }  // namespace
 }  // namespace fivelink::harness::test
+
+namespace fivelink::harness::test {
+namespace {
+
+// [plant.hunt_crossley] (seed 002 Table 3 constants): only on that ground,
+// within range, and the LuGre beta given once.
+TEST(ScenarioErrors, HuntCrossleyKeys) {
+  const auto [path, msg] = loadError("hc_on_rigid.toml",
+                                     "[plant]\n"                  // 1
+                                     "contact = \"rigid\"\n"      // 2
+                                     "[plant.hunt_crossley]\n"    // 3
+                                     "delta_v = 1e6\n");          // 4
+  EXPECT_THAT(msg, AllOf(HasSubstr(path + ":"), HasSubstr("'plant.hunt_crossley'"),
+                         HasSubstr("needs plant.contact = \"hunt_crossley\"")));
+  const auto [path2, msg2] = loadError("hc_range.toml",
+                                       "[plant]\n"                     // 1
+                                       "contact = \"hunt_crossley\"\n" // 2
+                                       "[plant.hunt_crossley]\n"       // 3
+                                       "n = 4\n");                     // 4
+  EXPECT_THAT(msg2, AllOf(HasSubstr(path2 + ":4:"), HasSubstr("'plant.hunt_crossley.n' = 4"),
+                          HasSubstr("outside [1, 3]")));
+  const auto [path3, msg3] = loadError("hc_beta_twice.toml",
+                                       "[plant]\n"                     // 1
+                                       "contact = \"hunt_crossley\"\n" // 2
+                                       "friction = 0.4\n"              // 3
+                                       "[plant.hunt_crossley]\n"       // 4
+                                       "beta = 0.5\n");                // 5
+  EXPECT_THAT(msg3, AllOf(HasSubstr(path3 + ":5:"), HasSubstr("give the LuGre beta once")));
+  // plant.friction is beta on this ground; the other constants keep Table 3.
+  const Scenario s = loadScenario(writeScenarioFile("hc_friction.toml",
+                                                    "[plant]\ncontact = \"hunt_crossley\"\nfriction = 0.3\n"));
+  EXPECT_DOUBLE_EQ(s.plant.hunt_crossley.beta, 0.3);
+  EXPECT_DOUBLE_EQ(s.plant.hunt_crossley.k_v, 8.9e5);
+}
+
+}  // namespace
+}  // namespace fivelink::harness::test
