@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "cli_options.h"
 #include "command_registry.h"
 #include "engine/dynamics_crosscheck.h"
 
@@ -53,9 +54,7 @@ FIVELINK_REGISTER_COMMAND("check-dynamics", [](CLI::App& parent) {
       "check-dynamics",
       "Compare the analytic floating model with the MuJoCo plant (mass matrix, bias, "
       "accelerations) at random states; exit non-zero if any max relative error > 1e-8");
-  sub->add_option("--model", opts->model, "parameter set")
-      ->required()
-      ->check(CLI::IsMember({"dehghani", "muwu2004"}));
+  fivelink::apps::addModelOption(sub, opts->model);
   sub->add_option("--samples", opts->samples, "number of random states")
       ->check(CLI::Range(1, 1000000));
   sub->add_option("--seed", opts->seed, "random seed");

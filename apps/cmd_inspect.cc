@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "cli_options.h"
 #include "command_registry.h"
 #include "model/chain_model.h"
 #include "model/params.h"
@@ -109,9 +110,7 @@ FIVELINK_REGISTER_COMMAND("inspect", [](CLI::App& parent) {
       "inspect",
       "Print D, C(theta,dtheta)dtheta, G, energies, zeta, COM, swing foot and hip of the "
       "analytic chain (stance foot at the origin, absolute angles of SEED-NOTES.md)");
-  sub->add_option("--model", opts->model, "parameter set")
-      ->required()
-      ->check(CLI::IsMember({"dehghani", "muwu2004"}));
+  fivelink::apps::addModelOption(sub, opts->model);
   sub->add_option("--theta", opts->theta, "5 absolute angles, rad: a,b,c,d,e")->required();
   sub->add_option("--dtheta", opts->dtheta, "5 absolute rates, rad/s: a,b,c,d,e")->required();
   sub->add_flag("--json", opts->json, "print one JSON object");
