@@ -54,14 +54,41 @@
     k_N = 49.1 kN/m per contact: for comparison, Hunt-Crossley of seed 002 Table 3 (k_v = 8.9e5 N/m^1.5) carries
     146 N = 15 kg * g at 3.0 mm, i.e. the same secant stiffness 49 kN/m there.
     In double support each foot carries about half: ~1.5 mm.
-  - b = 74 1/s: constraint-space damping ratio b/(2 sqrt k) = 0.5. Hunt-Crossley damping
-    at 3 mm is very light and rebounds; critical damping bleeds energy at touchdown
-    (MUJOCO-NOTES). 0.5 is a compromise; Plant::setContactSoftness() changes it.
+  - b = 800 1/s (constraint-space damping ratio b/(2 sqrt k) = 5.4, overdamped normal).
+    Why so much: MuJoCo 2.2 has no separate friction solref; a friction row's reference
+    acceleration is aref = -B v_t with the normal row's B = b / d, so under the DSP's
+    steady tangential foot loads (15-45 N per foot) the feet creep, slip ~ 1/b
+    (tests/engine/friction_decay_test.cc has the decay law; b x slip ~ 150 mm/s below).
+    With b = 74 the creeping rear foot loses its toe contact, reaches mu = 1 on the heel
+    (friction ratio 1 in 129 of 300 steps), slides and the SMC diverges. Measured with
+    scenarios/muwu_dsp_{nominal,mismatch}_soft.toml (dt = 0.25 ms, k and d as here;
+    slip = metrics foot_slip_mm, lead/rear):
+        b = 74 (ratio 0.5): nominal diverges at 75 ms, rear foot slid 22 mm by 50 ms
+                            (at dt 0.5 ms: falls at 21 ms); mismatch: 2.5/2.9 mm,
+                            rear foot lifts 0.2 mm and unloads, friction ratio 1.0
+        b = 100:            1.5/1.9 mm and 1.9/2.3 mm, friction ratio 1.0 (cone reached)
+        b = 300:            0.4/0.5 mm both, friction ratio 0.52 / 0.67
+        b = 800:            0.17/0.17 mm and 0.22/0.18 mm, ratio 0.48 / 0.50, no lift
+    Monte Carlo (200 worlds, each inertia E in [-0.4, 0.4] and each dimension E in
+    [-0.1, 0.1] per link, seed 2004 as scenarios/suite_sweeps/muwu_dsp_mc.toml, on this
+    plant), smc_tanh survivors: b = 74: 139, 200: 188, 300: 194, 400: 199, 500: 200
+    (3 lift a foot, 9 reach mu), 700: 200 (1 reaches mu), 800: 200 with no lift, no
+    friction-cone saturation and no foot below 1 N; slip p50/max 0.17/0.22 mm. b = 800 is
+    the smallest tried value with that clean result (the rigid plant's b is 900).
+    The static penetration is set by k alone and stays 3.0 mm (contact_test); the
+    overdamped normal settles with time constant b/k = 0.15 s, so a 0.1 s DSP starting
+    at zero penetration reaches 0.9 mm (lead) and 0.65 mm (rear) by its end.
+    Plant::setContactSoftness() (scenario key plant.contact_damping) changes b.
   - Why not the minimum impedance d = 0.0001 (a "pure spring" per MUJOCO-NOTES)? Tried:
     with d -> 0 the friction rows go soft too (2.2 has no separate friction solref)
     and the standing robot chattered (dehghani) or blew up within 1 ms at the light
     muwu2004 feet (BADQACC); d = 0.9 stands still in both.
-  - dt = 0.5 ms: sqrt(k)*dt = 0.04, b*dt = 0.04.
+  - dt = 0.25 ms (was 0.5 ms): sqrt(k)*dt = 0.018, b*dt = 0.2. The contact alone would
+    run at 0.5 ms, but the controllers act once per engine step, and seed 000's SMC under
+    the seed's mismatch (+40 % inertia, +10 % dimensions) is unstable when sampled at
+    0.5 ms: torques alternate in sign and triple every step from t = 1 ms, divergence at
+    ~5 ms for every b in 74..1000, and the same on the RIGID plant set to 0.5 ms (while
+    the nominal model survives at 0.5 ms). At 0.25 ms (the rigid plant's step) it tracks.
 
   GROUND: the plane and the step boxes carry the same solref/solimp/friction as the feet
   (equal priority mixes parameters: solimp averaged, direct solref element-wise min), and
@@ -71,7 +98,8 @@
   under a steady tangential load creeps. Measured with a 0.2 m g push on a locked
   robot (tests/engine): pyramidal cone 2 mm/s (rigid) and 4-8 cm/s (soft); elliptic
   cone with impratio = 100 (friction impedance 100x the normal one, normal untouched)
-  0.01 mm/s (rigid) and 0.2-0.4 mm/s (soft). Hence cone="elliptic" impratio="100".
+  0.01 mm/s (rigid) and 0.2-0.4 mm/s (soft, b = 74). Hence cone="elliptic" impratio="100".
+  With b = 800 and dt = 0.25 ms the same push creeps 0.04 mm/s (contact_test).
   SOLVER: Newton, 50 iterations, tolerance 1e-10; integrator Euler (semi-implicit).
   Tests switch a model copy to RK4 for passive-swing comparisons.
 
@@ -98,7 +126,7 @@
 -->
 <mujoco model="fivelink_muwu2004_soft">
   <compiler angle="radian" inertiafromgeom="false" autolimits="false"/>
-  <option timestep="0.0005" gravity="0 0 -9.81" integrator="Euler" solver="Newton"
+  <option timestep="0.00025" gravity="0 0 -9.81" integrator="Euler" solver="Newton"
           iterations="50" tolerance="1e-10" cone="elliptic" impratio="100"/>
   <size nconmax="64" njmax="400" nstack="200000"/>
   <visual>
@@ -111,7 +139,7 @@
     <material name="grid" texture="grid" texrepeat="40 4" reflectance="0.05"/>
   </asset>
   <default>
-    <geom contype="1" conaffinity="2" condim="3" friction="1 0.005 0.0001" solref="-5417 -74" solimp="0.9 0.9 0.001 0.5 2"/>
+    <geom contype="1" conaffinity="2" condim="3" friction="1 0.005 0.0001" solref="-5417 -800" solimp="0.9 0.9 0.001 0.5 2"/>
     <joint type="hinge" axis="0 1 0" damping="0" armature="0"/>
     <motor gear="1" ctrllimited="false"/>
     <default class="ground">
