@@ -4,6 +4,8 @@
 // DIR/suite.json. Exit code 1 when a run errors (divergence / bad input);
 // falls are results, and each scenario may say whether it is expected to fall.
 #include <algorithm>
+#include <cmath>
+#include <map>
 #include <filesystem>
 #include <iostream>
 
@@ -14,10 +16,41 @@
 #include "harness/runner.h"
 #include "harness/sweep.h"
 #include "harness/sweep_spec.h"
+#include "render/plot_script.h"
 
 namespace fs = std::filesystem;
 
 namespace {
+
+/// Means over the walked steps of per_step[key]; NaN without steps.
+double stepMean(const nlohmann::json& summary, const char* key) {
+  const nlohmann::json* steps = summary.contains("metrics") && summary["metrics"].contains("per_step")
+                                    ? &summary["metrics"]["per_step"]
+                                    : nullptr;
+  if (!steps || steps->empty()) return std::nan("");
+  double sum = 0.0;
+  for (const auto& st : *steps) sum += st.value(key, 0.0);
+  return sum / static_cast<double>(steps->size());
+}
+
+/// The numbers behind seed 002 Fig. 12: touchdown force peaks, slip and
+/// penetration of `run` next to `other` (e.g. the rigid run).
+nlohmann::json groundForceComparison(const nlohmann::json& run, const nlohmann::json& other,
+                                     const std::string& other_name) {
+  nlohmann::json c;
+  c["other"] = other_name;
+  c["peak_normal_force_mean_N"] = stepMean(run, "peak_normal_force");
+  c["other_peak_normal_force_mean_N"] = stepMean(other, "peak_normal_force");
+  c["stance_slip_mean_mm"] = stepMean(run, "stance_slip_mm");
+  c["other_stance_slip_mean_mm"] = stepMean(other, "stance_slip_mm");
+  c["max_friction_ratio_mean"] = stepMean(run, "max_friction_ratio");
+  c["other_max_friction_ratio_mean"] = stepMean(other, "max_friction_ratio");
+  c["text"] = fmt::format("touchdown peak Fn {:.0f} N vs {:.0f} N, slip {:.1f} vs {:.1f} mm per step",
+                          c["peak_normal_force_mean_N"].get<double>(),
+                          c["other_peak_normal_force_mean_N"].get<double>(),
+                          c["stance_slip_mean_mm"].get<double>(), c["other_stance_slip_mean_mm"].get<double>());
+  return c;
+}
 
 struct SuiteArgs {
   std::string out = "renders";
@@ -45,9 +78,12 @@ std::function<int()> setupSuite(CLI::App& app) {
     int errors = 0;
     std::string text = fmt::format("{:<34} {:>6} {:>9} {:>6} {:>8}  {}\n", "scenario", "fell",
                                    "sim [s]", "steps", "RTF", "note");
+    std::map<std::string, size_t> row_of;                      // scenario name -> table row
+    std::vector<std::pair<std::string, std::string>> compares;  // (run, record.compare_with)
     for (const fs::path& f : files) {
       const fivelink::harness::Scenario s = fivelink::harness::loadScenario(f.string());
       if (!s.suite) continue;
+      if (!s.record.compare_with.empty()) compares.emplace_back(s.name, s.record.compare_with);
       if (!args->quiet) std::fprintf(stderr, "suite: running %s ...\n", s.name.c_str());
       fivelink::harness::RunOptions opt;
       opt.out_dir = (fs::path(args->out) / s.name).string();
@@ -60,7 +96,23 @@ std::function<int()> setupSuite(CLI::App& app) {
                           r.duration_s, r.steps, r.real_time_factor, note);
       nlohmann::json row = r.summary();
       row["out_dir"] = opt.out_dir;
+      row_of[s.name] = table.size();
       table.push_back(row);
+    }
+    // Ground forces of a run next to another's (seed 002 Fig. 12: compliant vs rigid).
+    for (const auto& [name, other] : compares) {
+      if (!row_of.count(other)) {
+        std::fprintf(stderr, "suite: %s: record.compare_with = \"%s\" is not a suite scenario; skipped\n",
+                     name.c_str(), other.c_str());
+        continue;
+      }
+      nlohmann::json& row = table[row_of[name]];
+      row["grf_vs"] = groundForceComparison(table[row_of[name]], table[row_of[other]], other);
+      const int rc = fivelink::render::runPlotScript(
+          row["out_dir"].get<std::string>(), args->quiet, fivelink::render::defaultPlotScript(),
+          {"--compare", table[row_of[other]]["out_dir"].get<std::string>()});
+      if (rc != 0) row["grf_vs"]["plot_error"] = fmt::format("scripts/plots.py exited with {}", rc);
+      text += fmt::format("{:<34} GRF vs {}: {}\n", name, other, row["grf_vs"]["text"].get<std::string>());
     }
     // The long sweeps of the main job: every scenarios/suite_sweeps/*.toml.
     const fs::path sweep_dir = fs::path(args->scenarios) / "suite_sweeps";

@@ -382,6 +382,50 @@ def plot_zeta_return_map(summary, out_dir, written):
 
 # ----------------------------------------------------------------------------- main
 
+def touchdown_window(summary, k):
+    """(t_touchdown, t_end) of walked step k (clamped to the last one), or None."""
+    steps = summary.get("metrics", {}).get("per_step") or summary.get("per_step") or []
+    if len(steps) < 2:
+        return None
+    k = min(k, len(steps) - 2)
+    return steps[k]["t_touchdown"], steps[k + 1]["t_touchdown"]
+
+
+def plot_grf_comparison(run_dir, other_dir, out_dir, written, step=5):
+    """Seed 002 Fig. 12: total ground force of this run around one touchdown,
+    overlaid on another run's (e.g. the rigid one), time from touchdown."""
+    runs = []
+    for d in (run_dir, other_dir):
+        trace = os.path.join(d, "trace.csv")
+        if not os.path.isfile(trace):
+            raise PlotError(f"{trace} is missing (--compare needs two run directories)")
+        names, cols = load_trace(trace)
+        summary = load_summary(os.path.join(d, "summary.json"))
+        win = touchdown_window(summary, step)
+        if win is None:
+            raise PlotError(f"{d}: fewer than 2 walked steps, nothing to compare")
+        runs.append((summary.get("scenario", os.path.basename(os.path.normpath(d))), names, cols, win))
+    fig, axes = plt.subplots(2, 1, sharex=True, figsize=(8, 6.4))
+    for label, names, cols, (t0, t1) in runs:
+        t, _ = time_axis(names, cols)
+        ft = feet(names)
+        fn = sum(cols[v["fn"]] for v in ft.values() if v["fn"])
+        tang = sum(cols[v["ft"]] for v in ft.values() if v["ft"])
+        sel = (t >= t0 - 0.05) & (t <= t1)
+        axes[0].plot(t[sel] - t0, fn[sel], label=label)
+        axes[1].plot(t[sel] - t0, tang[sel], label=label)
+    axes[0].set_ylabel("vertical ground force, both feet (N)")
+    axes[1].set_ylabel("horizontal ground force, both feet (N)")
+    axes[1].set_xlabel(f"t since touchdown {step + 1} (s)")
+    for ax in axes:
+        ax.axvline(0.0, color="k", ls=":", lw=0.8)
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="best", fontsize=8)
+    axes[0].set_title(f"Ground reaction forces over one step (seed 002 Fig. 12)\n{runs[0][0]} vs {runs[1][0]}")
+    fig.tight_layout()
+    save(fig, out_dir, "grf_vs_" + runs[1][0], written)
+
+
 def make_plots(run_dir, out_dir=None):
     """Writes every figure the data allows; returns the list of paths written."""
     if not os.path.isdir(run_dir):
@@ -407,9 +451,20 @@ def main(argv=None):
     ap = argparse.ArgumentParser(prog="plots.py", description="PNG plots of a fivelink run directory.")
     ap.add_argument("run_dir", help="directory holding trace.csv and (optionally) summary.json")
     ap.add_argument("--out", help="output directory (default RUN_DIR/plots)")
+    ap.add_argument("--compare", metavar="OTHER_RUN_DIR",
+                    help="only write plots/grf_vs_<other>.png: this run's ground forces over one step "
+                         "next to another run's (seed 002 Fig. 12)")
     args = ap.parse_args(argv)
     try:
-        for p in make_plots(args.run_dir, args.out):
+        if args.compare:
+            out_dir = args.out or os.path.join(args.run_dir, "plots")
+            os.makedirs(out_dir, exist_ok=True)
+            written = []
+            plot_grf_comparison(args.run_dir, args.compare, out_dir, written)
+            paths = written
+        else:
+            paths = make_plots(args.run_dir, args.out)
+        for p in paths:
             print(p)
     except PlotError as e:
         sys.stderr.write(f"plots.py: error: {e}\n")

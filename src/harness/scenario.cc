@@ -99,6 +99,7 @@ toml::table resolvedTable(const Scenario& s) {
                                  {"width", s.record.width},
                                  {"height", s.record.height},
                                  {"settle_time", s.record.settle_time}});
+  if (!s.record.compare_with.empty()) t["record"].as_table()->insert("compare_with", s.record.compare_with);
   return t;
 }
 
@@ -222,6 +223,10 @@ Scenario parseScenario(const toml::table& table, const std::string& source) {
     s.record.width = rec.integer("width", 960, 64, 4096);
     s.record.height = rec.integer("height", 540, 64, 4096);
     s.record.settle_time = rec.number("settle_time", 0.005, 0.0, 1.0, "s");
+    s.record.compare_with = rec.string("compare_with", "");
+    if (!s.record.compare_with.empty() && !std::regex_match(s.record.compare_with, std::regex("[A-Za-z0-9_-]+")))
+      throw ScenarioError(fmt::format("{} = \"{}\" must name a scenario ([A-Za-z0-9_-]+)",
+                                      rec.where("compare_with"), s.record.compare_with));
     rec.finish();
   }
   r.finish();

@@ -83,6 +83,9 @@ struct RecordSpec {
   /// slip, lift) ignore t < settle_time, the transient of feet placed at
   /// zero penetration at t = 0 (reported separately in the trace).
   double settle_time = 0.005;
+  /// Name of another suite scenario whose ground forces `fivelink suite`
+  /// overlays on this run's (seed 002 Fig. 12: compliant vs rigid); "" = none.
+  std::string compare_with;
 };
 
 struct Scenario {

@@ -203,6 +203,9 @@ void Session::updateMetrics() {
     const engine::FootContact& st = contacts_[static_cast<int>(stance)];
     current_step_.min_normal_force = std::min(current_step_.min_normal_force,
                                               st.inContact() ? st.normalForce() : 0.0);
+    if (settled)
+      for (const engine::FootContact& fc : contacts_)
+        current_step_.peak_normal_force = std::max(current_step_.peak_normal_force, fc.contact_normal);
     for (int j = 0; j < 5; ++j)
       current_step_.peak_torque[j] = std::max(current_step_.peak_torque[j], std::abs(tau_(j)));
     current_step_.stance_slip_mm = slip_mm_[static_cast<int>(stance)];
@@ -343,6 +346,7 @@ RunResult Session::result(double wall_s) const {
                        {"max_friction_ratio", s.max_friction_ratio},
                        {"min_normal_force", s.min_normal_force > 1e299 ? 0.0 : s.min_normal_force},
                        {"stance_slip_mm", s.stance_slip_mm},
+                       {"peak_normal_force", s.peak_normal_force},
                        {"peak_torque", s.peak_torque}});
     }
     m["per_step"] = steps;

@@ -23,6 +23,7 @@ struct StepRecord {
   double peak_swing_height = 0.0;  ///< m above the stance foot's ground
   double max_friction_ratio = 0.0, min_normal_force = 0.0;
   double stance_slip_mm = 0.0;
+  double peak_normal_force = 0.0;  ///< N, either foot (the touchdown impact peak), after settle
   std::array<double, 5> peak_torque{};  ///< |τ| per joint (chain order of the step)
 };
 

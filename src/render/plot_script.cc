@@ -25,12 +25,17 @@ std::filesystem::path defaultPlotScript() {
   return std::filesystem::path(FIVELINK_SOURCE_DIR) / "scripts" / "plots.py";
 }
 
-int runPlotScript(const std::filesystem::path& run_dir, bool quiet, const std::filesystem::path& script) {
+int runPlotScript(const std::filesystem::path& run_dir, bool quiet, const std::filesystem::path& script,
+                  const std::vector<std::string>& extra_args) {
   if (!std::filesystem::is_regular_file(script)) {
     throw std::invalid_argument(fmt::format("runPlotScript: plot script {} not found", script.string()));
   }
   const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
   std::string cmd = fmt::format("{} {} {}", python, shellQuote(script.string()), shellQuote(run_dir.string()));
+  for (const std::string& a : extra_args) {
+    cmd += ' ';
+    cmd += shellQuote(a);
+  }
   if (quiet) cmd += " > /dev/null";
   const int status = std::system(cmd.c_str());
   if (status == -1) return 127;

@@ -2,6 +2,8 @@
 /// Runs scripts/plots.py (matplotlib) on a run directory from C++, so
 /// `fivelink run` can produce its plots without the user calling Python.
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace fivelink::render {
 
@@ -13,7 +15,9 @@ std::filesystem::path defaultPlotScript();
 /// status (0 = plots written into RUN_DIR/plots/). The script's one-line error
 /// goes to stderr; with `quiet` its stdout list of written files is discarded.
 /// Throws std::invalid_argument if `script` does not exist.
+/// `extra_args` follow RUN_DIR (e.g. {"--compare", OTHER_RUN_DIR}).
 int runPlotScript(const std::filesystem::path& run_dir, bool quiet = true,
-                  const std::filesystem::path& script = defaultPlotScript());
+                  const std::filesystem::path& script = defaultPlotScript(),
+                  const std::vector<std::string>& extra_args = {});
 
 }  // namespace fivelink::render

@@ -114,6 +114,29 @@ class PlotsScript(unittest.TestCase):
         self.assertIn("no data rows", r.stderr)
 
 
+    def test_compare_writes_only_the_grf_overlay(self):
+        runs = {}
+        for name in ("soft", "rigid"):
+            d = os.path.join(self.dir, name)
+            write_trace(d, ["t", "fx_l", "fz_l", "fx_r", "fz_r"])
+            steps = [{"t_touchdown": 0.4 * k + 0.1} for k in range(4)]
+            with open(os.path.join(d, "summary.json"), "w") as f:
+                json.dump({"scenario": name, "metrics": {"per_step": steps}}, f)
+            runs[name] = d
+        r = run(runs["soft"], "--compare", runs["rigid"])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        out = os.path.join(runs["soft"], "plots")
+        self.assertEqual(os.listdir(out), ["grf_vs_rigid.png"])
+        self.assert_real_png(os.path.join(out, "grf_vs_rigid.png"))
+        # A run without two walked steps cannot be compared: one-line error.
+        with open(os.path.join(runs["rigid"], "summary.json"), "w") as f:
+            json.dump({"scenario": "rigid"}, f)
+        r = run(runs["soft"], "--compare", runs["rigid"])
+        self.assertNotEqual(r.returncode, 0)
+        self.assertEqual(len(r.stderr.strip().splitlines()), 1, r.stderr)
+        self.assertIn("fewer than 2 walked steps", r.stderr)
+
+
 class PlotsNaming(unittest.TestCase):
     """Column-name conventions, checked on the module's own helpers."""
 
