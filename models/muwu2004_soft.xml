@@ -86,9 +86,10 @@
   - dt = 0.25 ms (was 0.5 ms): sqrt(k)*dt = 0.018, b*dt = 0.2. The contact alone would
     run at 0.5 ms, but the controllers act once per engine step, and seed 000's SMC under
     the seed's mismatch (+40 % inertia, +10 % dimensions) is unstable when sampled at
-    0.5 ms: torques alternate in sign and triple every step from t = 1 ms, divergence at
-    ~5 ms for every b in 74..1000, and the same on the RIGID plant set to 0.5 ms (while
-    the nominal model survives at 0.5 ms). At 0.25 ms (the rigid plant's step) it tracks.
+    0.5 ms: from t = 1 ms the lead-hip torque flips sign every step (-89, +133, -501 N m)
+    and then grows ~3x per step, divergence at ~5 ms for every b in 74..1000, and the same
+    on the RIGID plant set to 0.5 ms (while the nominal model survives at 0.5 ms). At
+    0.25 ms (the rigid plant's step) it tracks.
 
   GROUND: the plane and the step boxes carry the same solref/solimp/friction as the feet
   (equal priority mixes parameters: solimp averaged, direct solref element-wise min), and
