@@ -161,18 +161,28 @@ void Session::updateMetrics() {
   const double weight = plant_.totalMass() * 9.81;
   const model::Leg stance = controller_->stance();
   const bool settled = plant_.time() >= scenario_.record.settle_time;
+  const bool walking = controller_->walks();
+  // Walking single support: the swing foot touches nothing. The transfer from
+  // the swing foot's first contact to the touchdown detection is not: there
+  // the old stance foot unloads by design (a rigid impact empties it at once).
+  const bool single_support = walking && !contacts_[static_cast<int>(model::other(stance))].inContact();
   for (int k = 0; k < 2 && settled; ++k) {
     const engine::FootContact& fc = contacts_[k];
     const bool loaded = fc.inContact() && fc.contact_normal > kLoadedFraction * weight;
     const model::Leg leg = static_cast<model::Leg>(k);
-    // Min normal force: over the steps a foot is expected on the ground (the
-    // stance foot when walking, both feet in double support).
-    if (!controller_->walks() || leg == stance)
-      min_normal_[k] = std::min(min_normal_[k], fc.inContact() ? fc.normalForce() : 0.0);
+    // Min normal force where a foot is expected on the ground: the stance
+    // foot in single support when walking, both feet in double support.
+    if (!walking || (leg == stance && single_support))
+      min_normal_[k] = std::min(min_normal_[k], fc.inContact() ? fc.contact_normal : 0.0);
     if (loaded) {
       const double ratio = fc.frictionRatio();
       max_friction_ratio_ = std::max(max_friction_ratio_, ratio);
-      current_step_.max_friction_ratio = std::max(current_step_.max_friction_ratio, ratio);
+      if (single_support) {
+        max_friction_ratio_ss_ = std::max(max_friction_ratio_ss_, ratio);
+        current_step_.max_friction_ratio = std::max(current_step_.max_friction_ratio, ratio);
+      } else if (walking) {
+        current_step_.max_friction_ratio_transfer = std::max(current_step_.max_friction_ratio_transfer, ratio);
+      }
     }
     // Penetration of a loaded foot (mm): MuJoCo's contact distance, or the
     // Hunt-Crossley gap; mean over loaded steps approximates the static value.
@@ -201,8 +211,9 @@ void Session::updateMetrics() {
     const double h = foot_W_[static_cast<int>(swing)].y() - foot_W_[static_cast<int>(stance)].y();
     current_step_.peak_swing_height = std::max(current_step_.peak_swing_height, h);
     const engine::FootContact& st = contacts_[static_cast<int>(stance)];
-    current_step_.min_normal_force = std::min(current_step_.min_normal_force,
-                                              st.inContact() ? st.normalForce() : 0.0);
+    if (settled && single_support)
+      current_step_.min_normal_force = std::min(current_step_.min_normal_force,
+                                                st.inContact() ? st.contact_normal : 0.0);
     if (settled)
       for (const engine::FootContact& fc : contacts_)
         current_step_.peak_normal_force = std::max(current_step_.peak_normal_force, fc.contact_normal);
@@ -329,6 +340,7 @@ RunResult Session::result(double wall_s) const {
   m["min_normal_force"] = {{"left", min_normal_[0] > 1e299 ? 0.0 : min_normal_[0]},
                            {"right", min_normal_[1] > 1e299 ? 0.0 : min_normal_[1]}};
   m["max_friction_ratio"] = max_friction_ratio_;
+  if (controller_->walks()) m["max_friction_ratio_single_support"] = max_friction_ratio_ss_;
   m["foot_slip_mm"] = {{"left", max_slip_mm_[0]}, {"right", max_slip_mm_[1]}};
   if (!controller_->walks()) m["foot_lift_mm"] = {{"left", lift_mm_[0]}, {"right", lift_mm_[1]}};
   m["min_hip_height"] = min_hip_height_;
@@ -344,6 +356,7 @@ RunResult Session::result(double wall_s) const {
                        {"length", s.length},
                        {"peak_swing_height", s.peak_swing_height},
                        {"max_friction_ratio", s.max_friction_ratio},
+                       {"max_friction_ratio_transfer", s.max_friction_ratio_transfer},
                        {"min_normal_force", s.min_normal_force > 1e299 ? 0.0 : s.min_normal_force},
                        {"stance_slip_mm", s.stance_slip_mm},
                        {"peak_normal_force", s.peak_normal_force},

@@ -21,7 +21,10 @@ namespace fivelink::harness {
 struct StepRecord {
   double t_touchdown = 0.0, duration = 0.0, length = 0.0;
   double peak_swing_height = 0.0;  ///< m above the stance foot's ground
+  /// Stance foot in single support (swing foot off the ground), after settle.
   double max_friction_ratio = 0.0, min_normal_force = 0.0;
+  /// Either loaded foot from the swing foot's first contact to the detection.
+  double max_friction_ratio_transfer = 0.0;
   double stance_slip_mm = 0.0;
   double peak_normal_force = 0.0;  ///< N, either foot (the touchdown impact peak), after settle
   std::array<double, 5> peak_torque{};  ///< |τ| per joint (chain order of the step)
@@ -83,6 +86,7 @@ class Session {
   // harness metrics
   std::vector<double> max_abs_ctrl_;
   std::array<double, 2> min_normal_{1e300, 1e300};
+  double max_friction_ratio_ss_ = 0.0;  ///< walking, single support only
   double max_friction_ratio_ = 0.0, min_hip_height_ = 1e300, max_torso_dev_ = 0.0;
   std::array<double, 2> slip_mm_{0.0, 0.0};      ///< since the foot was loaded (walking: this step)
   std::array<double, 2> max_slip_mm_{0.0, 0.0};  ///< over the run: metrics foot_slip_mm
