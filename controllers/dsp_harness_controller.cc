@@ -35,6 +35,8 @@ void DspHarnessController::reset(const Observation& obs) {
   max_abs_e_.setZero();
   sum_sq_e_.setZero();
   tv_ = max_force_diff_ = sum_sq_force_diff_ = 0.0;
+  force_diff_hist_ = ForceHistogram{};
+  force_steps_without_contact_ = 0;
   n_ = 0;
   t_first_ = t_last_ = obs.t;
 }
@@ -51,9 +53,17 @@ void DspHarnessController::compute(const Observation& obs, double dt, model::Vec
   if (n_ > 0) {
     meas_lead_ = obs.foot_force_W[lead];
     meas_rear_ = obs.foot_force_W[rear];
-    const double diff = std::max((meas_lead_ - pred_lead_).norm(), (meas_rear_ - pred_rear_).norm());
-    max_force_diff_ = std::max(max_force_diff_, diff);
-    sum_sq_force_diff_ += diff * diff;
+    // (12b) assumes both feet on the ground: a step where MuJoCo has no
+    // contact on a foot (the first one, feet placed at zero penetration) is
+    // counted, not compared.
+    if (obs.foot_contact[lead] && obs.foot_contact[rear]) {
+      const double diff = std::max((meas_lead_ - pred_lead_).norm(), (meas_rear_ - pred_rear_).norm());
+      max_force_diff_ = std::max(max_force_diff_, diff);
+      sum_sq_force_diff_ += diff * diff;
+      force_diff_hist_.add(diff);
+    } else {
+      ++force_steps_without_contact_;
+    }
     tv_ += (last_.tau_joint - prev_tau_).cwiseAbs().sum();
   }
   const model::DspFootForces f = estimated_.footForces(m.theta, m.dtheta, last_.T);
@@ -92,11 +102,18 @@ void DspHarnessController::metrics(nlohmann::json& out) const {
   const double T = t_last_ - t_first_;
   out["chattering"] = T > 0 ? tv_ / T : 0.0;
   out["reference_duration_s"] = reference_->duration();
+  const long compared = force_diff_hist_.count;
   out["force_engine_vs_analytic"] = {
       {"max_N", max_force_diff_},
-      {"rms_N", n_ > 1 ? std::sqrt(sum_sq_force_diff_ / (n - 1)) : 0.0},
-      {"note", "max over feet of |F_mujoco - F_(12b)| in N; residual from the 0.1 kg feet, "
-               "the ankle 5 mm above the contacts and contact softness"}};
+      {"rms_N", compared > 0 ? std::sqrt(sum_sq_force_diff_ / static_cast<double>(compared)) : 0.0},
+      {"median_N", force_diff_hist_.quantile(0.5)},
+      {"p99_N", force_diff_hist_.quantile(0.99)},
+      {"steps_over_10N", force_diff_hist_.over(10.0)},
+      {"steps_compared", compared},
+      {"steps_without_contact", force_steps_without_contact_},
+      {"note", "per step, max over the feet of |F_mujoco - F_(12b)| (N). The max comes from "
+               "single steps where a loaded toe contact leaves MuJoCo's contact set; elsewhere "
+               "about the 0.98 N weight of each 0.1 kg foot"}};
 }
 
 }  // namespace fivelink::controllers

@@ -13,6 +13,7 @@
 #include "controllers/controller.h"
 #include "controllers/dsp_controller.h"
 #include "controllers/dsp_factory.h"
+#include "controllers/force_histogram.h"
 #include "gait/dsp_reference.h"
 #include "model/five_link_model.h"
 
@@ -62,6 +63,8 @@ class DspHarnessController final : public Controller {
   Vec5 prev_tau_ = Vec5::Zero();
   double tv_ = 0.0, t_first_ = 0.0, t_last_ = 0.0;
   double max_force_diff_ = 0.0, sum_sq_force_diff_ = 0.0;
+  ForceHistogram force_diff_hist_;
+  long force_steps_without_contact_ = 0;
   long n_ = 0;
 };
 

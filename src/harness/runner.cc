@@ -79,13 +79,15 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
     const RenderStats rs = writeRenders(session, scenario, options.out_dir);
     summary["renders"] = {{"frames", rs.frames}, {"stick", rs.stick_path}};
   }
-  // summary.json goes first so plots can read it; it is rewritten at the end
-  // with the plot list, each write atomic.
+  // summary.json goes first so plots can read it; only a plot failure
+  // rewrites it (to record the error). Each write is atomic.
   writeJsonAtomic((dir / "summary.json").string(), summary);
   if (options.plots) {
     const int rc = render::runPlotScript(options.out_dir, options.quiet);
-    if (rc != 0) summary["plots_error"] = fmt::format("scripts/plots.py exited with {}", rc);
-    writeJsonAtomic((dir / "summary.json").string(), summary);
+    if (rc != 0) {
+      summary["plots_error"] = fmt::format("scripts/plots.py exited with {}", rc);
+      writeJsonAtomic((dir / "summary.json").string(), summary);
+    }
   }
   return result;
 }

@@ -20,6 +20,7 @@ engine::Link linkOf(int k) {
 // Friction ratios are only meaningful once the foot carries load: below 5% of
 // the robot's weight the ratio is dominated by touch-down/lift-off noise.
 constexpr double kLoadedFraction = 0.05;
+constexpr double kEventWindow = 5e-3;  // s after a contact make/break the _steady metrics skip
 
 }  // namespace
 
@@ -166,17 +167,31 @@ void Session::updateMetrics() {
   // the swing foot's first contact to the touchdown detection is not: there
   // the old stance foot unloads by design (a rigid impact empties it at once).
   const bool single_support = walking && !contacts_[static_cast<int>(model::other(stance))].inContact();
+  // Contact events: the number of contacts on a foot changed (a heel or toe
+  // sphere entered or left MuJoCo's contact set). The "steady" metrics skip
+  // kEventWindow after each, on both feet: a single-step dropout of a loaded
+  // toe moves that foot's load to its heel for one step, and the rebound
+  // shifts load between the feet for a few ms (measured on muwu_dsp_nominal).
+  for (int k = 0; k < 2; ++k) {
+    if (contacts_[k].num_contacts != prev_num_contacts_[k]) last_contact_event_t_ = plant_.time();
+    prev_num_contacts_[k] = contacts_[k].num_contacts;
+  }
+  const bool steady = plant_.time() - last_contact_event_t_ > kEventWindow;
   for (int k = 0; k < 2 && settled; ++k) {
     const engine::FootContact& fc = contacts_[k];
     const bool loaded = fc.inContact() && fc.contact_normal > kLoadedFraction * weight;
     const model::Leg leg = static_cast<model::Leg>(k);
     // Min normal force where a foot is expected on the ground: the stance
     // foot in single support when walking, both feet in double support.
-    if (!walking || (leg == stance && single_support))
-      min_normal_[k] = std::min(min_normal_[k], fc.inContact() ? fc.contact_normal : 0.0);
+    if (!walking || (leg == stance && single_support)) {
+      const double fn = fc.inContact() ? fc.contact_normal : 0.0;
+      min_normal_[k] = std::min(min_normal_[k], fn);
+      if (steady) min_normal_steady_[k] = std::min(min_normal_steady_[k], fn);
+    }
     if (loaded) {
       const double ratio = fc.frictionRatio();
       max_friction_ratio_ = std::max(max_friction_ratio_, ratio);
+      if (steady) max_friction_ratio_steady_ = std::max(max_friction_ratio_steady_, ratio);
       if (single_support) {
         max_friction_ratio_ss_ = std::max(max_friction_ratio_ss_, ratio);
         current_step_.max_friction_ratio = std::max(current_step_.max_friction_ratio, ratio);
@@ -280,11 +295,14 @@ bool Session::step() {
   }
   plant_.setJointTorques(controller_->stance(), tau_);
   if (hunt_crossley_) contacts_ = hunt_crossley_->apply(plant_, dt);
+  const double t_before = plant_.time();
   plant_.step();
   ++engine_steps_;
   const engine::WarningReport w = plant_.warnings();
   if (w.any()) {
-    error_ = fmt::format("t = {:.3f} s: MuJoCo diverged: {}", plant_.time(), w.describe());
+    // MuJoCo 2.2 resets mjData (time included) on BADQACC: report the step's time.
+    diverged_at_ = t_before + dt;
+    error_ = fmt::format("t = {:.4f} s: MuJoCo diverged: {}", diverged_at_, w.describe());
     fell_ = finished_ = true;
     return false;
   }
@@ -326,7 +344,7 @@ RunResult Session::result(double wall_s) const {
   r.fell = fell_;
   r.fall_reason = fall_reason_;
   r.error = error_;
-  r.duration_s = plant_.time();
+  r.duration_s = diverged_at_ >= 0.0 ? diverged_at_ : plant_.time();
   r.steps = static_cast<int>(step_records_.size());
   r.engine_steps = engine_steps_;
   r.wall_s = wall_s;
@@ -340,6 +358,10 @@ RunResult Session::result(double wall_s) const {
   m["min_normal_force"] = {{"left", min_normal_[0] > 1e299 ? 0.0 : min_normal_[0]},
                            {"right", min_normal_[1] > 1e299 ? 0.0 : min_normal_[1]}};
   m["max_friction_ratio"] = max_friction_ratio_;
+  m["max_friction_ratio_steady"] = max_friction_ratio_steady_;
+  m["min_normal_force_steady"] = {{"left", min_normal_steady_[0] > 1e299 ? 0.0 : min_normal_steady_[0]},
+                                  {"right", min_normal_steady_[1] > 1e299 ? 0.0 : min_normal_steady_[1]}};
+  m["steady_note"] = "the _steady metrics skip 5 ms after each change of either foot's contact count";
   if (controller_->walks()) m["max_friction_ratio_single_support"] = max_friction_ratio_ss_;
   m["foot_slip_mm"] = {{"left", max_slip_mm_[0]}, {"right", max_slip_mm_[1]}};
   if (!controller_->walks()) m["foot_lift_mm"] = {{"left", lift_mm_[0]}, {"right", lift_mm_[1]}};

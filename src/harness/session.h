@@ -86,6 +86,11 @@ class Session {
   // harness metrics
   std::vector<double> max_abs_ctrl_;
   std::array<double, 2> min_normal_{1e300, 1e300};
+  std::array<int, 2> prev_num_contacts_{0, 0};
+  double last_contact_event_t_ = 0.0;  ///< s, last change of either foot's contact count
+  std::array<double, 2> min_normal_steady_{1e300, 1e300};
+  double max_friction_ratio_steady_ = 0.0;
+  double diverged_at_ = -1.0;  ///< s, end time of a diverged run (mjData was reset)
   double max_friction_ratio_ss_ = 0.0;  ///< walking, single support only
   double max_friction_ratio_ = 0.0, min_hip_height_ = 1e300, max_torso_dev_ = 0.0;
   std::array<double, 2> slip_mm_{0.0, 0.0};      ///< since the foot was loaded (walking: this step)
