@@ -72,3 +72,39 @@ TEST(DspOnEngine, SlidingModeBeatsEquivalentControlUnderMismatch) {
 
 }  // namespace
 }  // namespace fivelink::harness::test
+
+namespace fivelink::harness::test {
+namespace {
+
+// The soft plant (models/muwu2004_soft.xml, b = 800, dt 0.25 ms) tracks too:
+// observed 0.009/0.027 mm nominal and 0.018/0.36 mm mismatch, slip <= 0.22 mm.
+TEST(DspOnEngine, SoftPlantWithinTheRigidBounds) {
+  expectWithin(runDsp("scenarios/muwu_dsp_nominal_soft.toml"), 1.0);
+  expectWithin(runDsp("scenarios/muwu_dsp_mismatch_soft.toml"), 2.0);
+}
+
+// Engine vs (12b) and the friction the DSP needs, away from contact events.
+TEST(DspOnEngine, SteadyContactMatchesEquation12b) {
+  const RunResult r = runQuiet(loadScenario(sourcePath("scenarios/muwu_dsp_nominal.toml")));
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  const nlohmann::json& m = r.metrics;
+  const nlohmann::json& f = m["force_engine_vs_analytic"];
+  std::printf("force residual: median %.2f N, p99 %.1f N, max %.1f N, %d steps over 10 N of %d; "
+              "steady needed mu %.3f, steady min Fn rear %.1f N\n",
+              f["median_N"].get<double>(), f["p99_N"].get<double>(), f["max_N"].get<double>(),
+              f["steps_over_10N"].get<int>(), f["steps_compared"].get<int>(),
+              m["max_friction_ratio_steady"].get<double>(), m["min_normal_force_steady"]["right"].get<double>());
+  // Median residual: observed 1.25 N (the 0.98 N weight of each foot, absent
+  // from the massless-foot model, at 0.25 N histogram resolution); 3 N would
+  // catch a frame or sign error (those give tens of N).
+  EXPECT_LT(f["median_N"].get<double>(), 3.0);
+  // The first step has no contact (feet placed at zero penetration).
+  EXPECT_EQ(f["steps_without_contact"].get<int>(), 1);
+  // Seed 000: mu > 0.4 suffices. Observed 0.20 in steady contact.
+  EXPECT_LT(m["max_friction_ratio_steady"].get<double>(), 0.4);
+  // (12b) predicts ~150 N on the rear foot; observed >= 133 N in steady contact.
+  EXPECT_GT(m["min_normal_force_steady"]["right"].get<double>(), 100.0);
+}
+
+}  // namespace
+}  // namespace fivelink::harness::test
