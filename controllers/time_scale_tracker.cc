@@ -9,8 +9,9 @@
 namespace fivelink::controllers {
 
 TimeScaleTracker::TimeScaleTracker(const model::FiveLinkModel& believed,
-                                   const gait::TimeScaleTrajectory& gait, TimeScaleGains gains)
-    : model_(believed), gait_(gait), gains_(gains) {
+                                   const gait::TimeScaleTrajectory& gait, TimeScaleGains gains,
+                                   PastEnd past_end)
+    : model_(believed), gait_(gait), gains_(gains), past_end_(past_end) {
   if (!(std::isfinite(gains.kv) && gains.kv > 0.0 && std::isfinite(gains.kp) && gains.kp > 0.0)) {
     throw std::invalid_argument(fmt::format(
         "time-scale tracker: gains kv = {}, kp = {} must be finite and > 0", gains.kv, gains.kp));
@@ -22,7 +23,7 @@ TimeScaleTracker::TimeScaleTracker(const model::FiveLinkModel& believed,
 TimeScaleCommand TimeScaleTracker::step(const model::ChainState& x, model::Leg stance,
                                         const TimeScaleState& cs) const {
   const model::ChainModel& chain = model_.chain(stance);
-  const gait::TrajectoryPoint d = gait_.eval(cs.s);
+  const gait::TrajectoryPoint d = desired(cs.s);
   TimeScaleCommand out;
   out.error = d.q - x.theta;
   const model::Vec5 de = d.dq * cs.sdot - x.dtheta;
@@ -47,8 +48,19 @@ TimeScaleState TimeScaleTracker::resetAtImpact(const model::ChainState& post,
 }
 
 model::ChainState TimeScaleTracker::desiredState(const TimeScaleState& cs) const {
-  const gait::TrajectoryPoint d = gait_.eval(cs.s);
+  const gait::TrajectoryPoint d = desired(cs.s);
   return {d.q, d.dq * cs.sdot};
+}
+
+gait::TrajectoryPoint TimeScaleTracker::desired(double s) const {
+  if (s <= 1.0 || past_end_ == PastEnd::kQuintic) return gait_.eval(s);
+  // Second-order Taylor continuation at s = 1: q_d, q_d', q_d'' stay
+  // continuous there (no torque jump at a touchdown detected just past 1).
+  gait::TrajectoryPoint end = gait_.eval(1.0);
+  const double ds = s - 1.0;
+  end.q += end.dq * ds + 0.5 * end.ddq * (ds * ds);
+  end.dq += end.ddq * ds;
+  return end;
 }
 
 void TimeScaleTracker::advance(TimeScaleState& cs, double sddot, double dt) {

@@ -31,6 +31,15 @@ struct TimeScaleGains {
   double kp = 350.0;
 };
 
+/// q_d(s) past s = 1 (a late touchdown: the ground is lower than planned).
+/// Not in the seed, whose gait ends at the impact at s = 1.
+enum class PastEnd {
+  kQuintic,  ///< the quintic (34) extrapolated: its s⁴, s⁵ terms grow fast
+  kQuadratic,  ///< second-order Taylor series at s = 1,
+               ///< q_d(1) + q_d'(1)(s − 1) + ½q_d''(1)(s − 1)²: q_d, q_d', q_d''
+               ///< stay continuous at s = 1 and nothing grows faster than (s − 1)²
+};
+
 struct TimeScaleCommand {
   /// Joint torques (N·m) in model::jointTorqueMap() order: 0 stance ankle
   /// (always 0), 1 stance knee, 2 stance hip, 3 swing hip, 4 swing knee.
@@ -44,7 +53,10 @@ class TimeScaleTracker {
   /// `believed` is the controller's model (it may differ from the plant).
   /// Throws std::invalid_argument if gains are not positive and finite.
   TimeScaleTracker(const model::FiveLinkModel& believed, const gait::TimeScaleTrajectory& gait,
-                   TimeScaleGains gains = {});
+                   TimeScaleGains gains = {}, PastEnd past_end = PastEnd::kQuintic);
+
+  /// q_d, q_d', q_d'' at s: the gait on [0, 1], beyond 1 per PastEnd.
+  gait::TrajectoryPoint desired(double s) const;
 
   /// Law (40) for the measured pinned-chain state x of the chain rooted at
   /// `stance`, and controller state cs. No allocation.
@@ -71,6 +83,7 @@ class TimeScaleTracker {
   model::FiveLinkModel model_;
   gait::TimeScaleTrajectory gait_;
   TimeScaleGains gains_;
+  PastEnd past_end_;
   Eigen::Matrix<double, 4, 5> s14_pinv_;
 };
 

@@ -12,7 +12,7 @@ WalkingHarnessController::WalkingHarnessController(const model::FiveLinkModel& t
                                                    const gait::GaitFile& gait, model::Leg stance0,
                                                    const WalkingOptions& options)
     : truth_(truth), believed_(believed), gait_(gait),
-      tracker_(believed_, gait.trajectory, options.gains), options_(options), stance_(stance0),
+      tracker_(believed_, gait.trajectory, options.gains, options.past_end), options_(options), stance_(stance0),
       stance0_(stance0) {
   if (!(options.arm_s > 0.0 && options.arm_s < 1.0))
     throw std::invalid_argument("law40: arm_s must be in (0, 1)");

@@ -7,9 +7,13 @@
 ///    with ζ the angular momentum about the NEW stance foot including the
 ///    foot-velocity term (FloatingModel::angularMomentumAbout), which is
 ///    continuous through the impact (MUJOCO-NOTES.md).
-///  - Late touchdown (s reaches 1 with no contact): the quintic q_d(s) is
-///    continued (extrapolated) past s = 1 until the foot lands or the fall
-///    detector stops the run. A premature one (up-step) resets at any s > arm_s.
+///  - Late touchdown (s reaches 1 with no contact, e.g. a down-step): q_d(s)
+///    continues past s = 1 until the foot lands or the fall detector stops the
+///    run; by default as the quadratic Taylor series of q_d at s = 1
+///    (PastEnd::kQuadratic), or as the extrapolated quintic (option
+///    late_touchdown = "quintic", whose s⁴, s⁵ terms make ṡ blow up: a fall
+///    from a −30 mm step, BADQACC beyond −60 mm). A premature one
+///    (up-step) resets at any s > arm_s.
 ///  - s, ṡ are explicit controller state, advanced with semi-implicit Euler at
 ///    the engine step.
 /// Metrics: ζ0 per step from the true plant model (the engine state, not the
@@ -28,6 +32,7 @@ struct WalkingOptions {
   double arm_s = 0.6;         ///< touchdown accepted once s > arm_s, (0, 1)
   double zeta_scale = 1.0;    ///< start with ζ0 = k·ζ0*, i.e. ṡ0 scaled by k
   int analytic_steps = 0;     ///< steps of the analytic replay (0 = none)
+  PastEnd past_end = PastEnd::kQuadratic;  ///< q_d past s = 1 (late touchdown)
 };
 
 class WalkingHarnessController final : public Controller {

@@ -85,6 +85,10 @@ ControllerBuild buildLaw40(BuildContext& ctx) {
   w.gains.kv = o.number("kv", w.gains.kv, 0.0, 1e4, "1/s", true);
   w.gains.kp = o.number("kp", w.gains.kp, 0.0, 1e6, "1/s^2", true);
   w.arm_s = o.number("arm_s", w.arm_s, 0.05, 0.95, "(s fraction)");
+  // q_d past s = 1 when the foot lands late (walking_harness_controller.h).
+  w.past_end = o.string("late_touchdown", "quadratic", {"quadratic", "quintic"}) == "quintic"
+                   ? controllers::PastEnd::kQuintic
+                   : controllers::PastEnd::kQuadratic;
   w.analytic_steps = o.integer("analytic_steps", 0, 0, 1000);
   w.zeta_scale = ctx.scenario.initial.zeta_scale;
   if (ctx.scenario.initial.gait.empty())
