@@ -23,6 +23,18 @@ Vec5 jointTorquesFromGeneralised(const Vec5& T) {
   return kSinv * T;
 }
 
+DspControlOutput trackingErrors(const DspMeasurement& m, const DspReferencePoint& r) {
+  DspControlOutput out;
+  out.e = m.p - r.p;
+  out.de = m.dp - r.dp;
+  return out;
+}
+
+void finishStep(DspControlOutput& out, double dt, DspControllerState& state) {
+  out.tau_joint = jointTorquesFromGeneralised(out.T);
+  state.integral_e += out.e * dt;
+}
+
 model::Mat53 pseudoInverse(const model::Mat35& C) {
   const model::Mat3 CCt = C * C.transpose();
   return C.transpose() * CCt.inverse();

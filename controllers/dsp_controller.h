@@ -65,6 +65,15 @@ class DspController {
 /// model; the base velocity is ignored, the foot is planted).
 DspMeasurement measureDsp(const model::FloatingState& s, const model::DspModel& geometry);
 
+/// The output of one step with its tracking errors e = p − p_d, ė = ṗ − ṗ_d
+/// filled in (the start of every DspController::compute).
+DspControlOutput trackingErrors(const DspMeasurement& m, const DspReferencePoint& r);
+
+/// The end of every DspController::compute: τ_joint = S⁻¹ T from out.T, and
+/// ∫e advanced by e·dt (state of the integral surface (14); diagnostics for
+/// the baselines).
+void finishStep(DspControlOutput& out, double dt, DspControllerState& state);
+
 /// Joint torques from generalised forces, τ_joint = S⁻¹ T (S = jointTorqueMap()).
 Vec5 jointTorquesFromGeneralised(const Vec5& T);
 

@@ -33,9 +33,7 @@ DspJointPdController::DspJointPdController(const model::DspModel& estimated,
 DspControlOutput DspJointPdController::compute(const DspMeasurement& m,
                                                const DspReferencePoint& r, double dt,
                                                DspControllerState& state) const {
-  DspControlOutput out;
-  out.e = m.p - r.p;
-  out.de = m.dp - r.dp;
+  DspControlOutput out = trackingErrors(m, r);
   const Vec5 th_d = model_.inverseKinematicsClamped(r.p);
   const Vec5 dth_d = model_.dthetaFromDp(th_d, r.dp);
   Vec5 tau = Vec5::Zero();

@@ -83,9 +83,7 @@ void DspSlidingModeController::reset(const DspMeasurement& m, const DspReference
 DspControlOutput DspSlidingModeController::compute(const DspMeasurement& m,
                                                    const DspReferencePoint& r, double dt,
                                                    DspControllerState& state) const {
-  DspControlOutput out;
-  out.e = m.p - r.p;
-  out.de = m.dp - r.dp;
+  DspControlOutput out = trackingErrors(m, r);
   const Vec3& L = gains_.bandwidth;
   Vec3 u;
   if (gains_.integral_surface) {
@@ -112,8 +110,7 @@ DspControlOutput DspSlidingModeController::compute(const DspMeasurement& m,
     w(i) = K(i) * phi;
   }
   out.T = shareLoad(model_, est, m.theta, m.dtheta, That - Cp * w, u, gains_.load_sharing);
-  out.tau_joint = jointTorquesFromGeneralised(out.T);
-  state.integral_e += out.e * dt;
+  finishStep(out, dt, state);
   return out;
 }
 
@@ -128,16 +125,13 @@ DspEquivalentController::DspEquivalentController(const model::DspModel& estimate
 DspControlOutput DspEquivalentController::compute(const DspMeasurement& m,
                                                   const DspReferencePoint& r, double dt,
                                                   DspControllerState& state) const {
-  DspControlOutput out;
-  out.e = m.p - r.p;
-  out.de = m.dp - r.dp;
+  DspControlOutput out = trackingErrors(m, r);
   const Vec3& L = bandwidth_;
   const Vec3 u = r.ddp - 2.0 * L.cwiseProduct(out.de) - L.cwiseProduct(L).cwiseProduct(out.e);
   const model::DspTerms est = model_.terms(m.theta, m.dtheta);
   out.T = shareLoad(model_, est, m.theta, m.dtheta, equivalentControl(est, m.dp, u), u,
                     load_sharing_);
-  out.tau_joint = jointTorquesFromGeneralised(out.T);
-  state.integral_e += out.e * dt;  // kept for diagnostics only
+  finishStep(out, dt, state);  // ∫e kept for diagnostics only
   return out;
 }
 

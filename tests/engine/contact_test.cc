@@ -17,29 +17,7 @@ using model::Vec5;
 
 constexpr double kPi = 3.14159265358979323846;
 
-/// "Locked robot": armature 1e8 kg·m² (or kg) on every DOF except root_z (and
-/// root_x if `free_x`), so the robot moves as one rigid body vertically; every
-/// contact then sees the effective mass of the whole robot and the static
-/// penetration is the per-unit-mass formula of the MJCF comment.
-void lock(Plant& plant, bool free_x) {
-  mjModel* m = plant.mutableModel();
-  const int dz = m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, "root_z")];
-  const int dx = m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, "root_x")];
-  for (int i = 0; i < m->nv; ++i) {
-    if (i == dz || (free_x && i == dx)) continue;
-    m->dof_armature[i] = 1e8;
-  }
-}
 
-/// Stance leg straight and vertical under an upright torso, swing leg folded
-/// (foot ~7 cm up), stance foot tip at (0, base_height).
-model::FloatingState onOneLeg(Leg stance, double base_height) {
-  model::FloatingState s;
-  s.stance = stance;
-  s.theta = Vec5(0.0, 0.0, 0.0, kPi + 0.5, kPi - 0.3);
-  s.p_W_base = Vec2(0.0, base_height);
-  return s;
-}
 
 double settle(Plant& plant, double seconds) {
   const int n = static_cast<int>(std::lround(seconds / plant.timestep()));
@@ -53,7 +31,7 @@ class ContactTest : public EngineTest, public ::testing::WithParamInterface<int>
 TEST_P(ContactTest, StaticPenetrationAndWeightOnOneFoot) {
   const std::string set = kPlants[GetParam()][0], contact = kPlants[GetParam()][1];
   Plant plant = Plant::fromNamed(set, contact);
-  lock(plant, false);
+  lockAllButRoot(plant, false);
   for (Leg stance : {Leg::kLeft, Leg::kRight}) {
     plant.reset();
     plant.setState(onOneLeg(stance, plant.footRadius()));
@@ -88,7 +66,7 @@ TEST_P(ContactTest, StaticPenetrationAndWeightOnOneFoot) {
 TEST_P(ContactTest, StandingOnTwoFeetSumsToWeight) {
   const std::string set = kPlants[GetParam()][0], contact = kPlants[GetParam()][1];
   Plant plant = Plant::fromNamed(set, contact);
-  lock(plant, false);
+  lockAllButRoot(plant, false);
   plant.reset();  // keyframe "stand": both feet under the hip, touching
   settle(plant, 1.0);
   const auto feet = plant.footContacts();
@@ -105,7 +83,7 @@ TEST_P(ContactTest, StandingOnTwoFeetSumsToWeight) {
 TEST_P(ContactTest, FrictionForceOpposesPush) {
   const std::string set = kPlants[GetParam()][0], contact = kPlants[GetParam()][1];
   Plant plant = Plant::fromNamed(set, contact);
-  lock(plant, true);
+  lockAllButRoot(plant, true);
   plant.setState(onOneLeg(Leg::kLeft, plant.footRadius()));
   settle(plant, 0.5);
   const double push = 0.2 * plant.totalMass() * 9.81;
@@ -129,7 +107,7 @@ TEST_P(ContactTest, FrictionForceOpposesPush) {
 TEST_P(ContactTest, StepBoxCanBeAddedMovedAndRemoved) {
   const std::string set = kPlants[GetParam()][0], contact = kPlants[GetParam()][1];
   Plant plant = Plant::fromNamed(set, contact);
-  lock(plant, false);
+  lockAllButRoot(plant, false);
   const double h = 0.02;  // seed 002's 20 mm up-step
   plant.setStep(0, -0.2, 0.5, h);
   plant.setState(onOneLeg(Leg::kRight, h + plant.footRadius()));
@@ -175,7 +153,7 @@ TEST_F(SoftnessEditTest, RigidPlantMadeSoftPenetratesThreeMillimetres) {
   Plant rigid = Plant::fromNamed("dehghani", "rigid");
   const Plant soft = Plant::fromNamed("dehghani", "soft");
   rigid.setContactSoftness(soft.contactSoftness());
-  lock(rigid, false);
+  lockAllButRoot(rigid, false);
   rigid.setState(onOneLeg(Leg::kLeft, rigid.footRadius()));
   // Rigid timestep (0.25 ms) is finer than needed for the soft spring: fine.
   settle(rigid, 1.0);

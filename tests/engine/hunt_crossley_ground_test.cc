@@ -23,27 +23,7 @@ using model::Vec5;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kG = 9.81;
 
-/// Armature 1e8 on every DOF except root_z (and root_x if `free_x`): the robot
-/// is one rigid 15 kg body on its foot (as in contact_test.cc).
-void lock(Plant& plant, bool free_x) {
-  mjModel* m = plant.mutableModel();
-  const int dz = m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, "root_z")];
-  const int dx = m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, "root_x")];
-  for (int i = 0; i < m->nv; ++i) {
-    if (i == dz || (free_x && i == dx)) continue;
-    m->dof_armature[i] = 1e8;
-  }
-}
 
-/// Stance leg straight under an upright torso, swing leg folded; stance foot
-/// tip at (0, base_height).
-model::FloatingState onOneLeg(Leg stance, double base_height) {
-  model::FloatingState s;
-  s.stance = stance;
-  s.theta = Vec5(0.0, 0.0, 0.0, kPi + 0.5, kPi - 0.3);
-  s.p_W_base = Vec2(0.0, base_height);
-  return s;
-}
 
 /// Heavily damped Hunt-Crossley (δ_v = 1.2e7 N·s/m^2.5: 2000 N·s/m at 3 mm,
 /// damping ratio ~0.5 for 15 kg): the static penetration does not depend on δ_v.
@@ -88,7 +68,7 @@ TEST_F(HuntCrossleyGroundTest, DisablesOnlyFootContact) {
 
 TEST_F(HuntCrossleyGroundTest, StaticPenetrationOnOneFoot) {
   Plant plant = Plant::fromNamed("dehghani", "soft");
-  lock(plant, false);
+  lockAllButRoot(plant, false);
   const double weight = plant.totalMass() * kG;
   ASSERT_NEAR(weight, 147.15, 1e-6);
   const double y_expected = engine::huntCrossleyStaticPenetration(HuntCrossleyParams{}, weight);
@@ -144,7 +124,7 @@ TEST_F(HuntCrossleyGroundTest, Muwu2004FlatFootSharesTheLoadOnHeelAndToe) {
   // Locked robot (pitch and ankles held by the armature): heel and toe sink
   // equally, each carries m g / 2 and penetrates (m g / 2 k_v)^(2/3).
   Plant plant = Plant::fromNamed("muwu2004", "soft");
-  lock(plant, false);
+  lockAllButRoot(plant, false);
   HuntCrossleyGround ground(plant, damped());
   plant.setState(onOneLeg(Leg::kLeft, plant.footRadius()));
   ASSERT_GT(plant.footPosition(Leg::kRight).y(), 0.03);
@@ -201,7 +181,7 @@ TEST_F(HuntCrossleyGroundTest, FreeRobotDroppedOnBothFeetStaysBounded) {
 
 TEST_F(HuntCrossleyGroundTest, PushedRobotSticksThenSlidesAgainstTheSlip) {
   Plant plant = Plant::fromNamed("dehghani", "soft");
-  lock(plant, /*free_x=*/true);
+  lockAllButRoot(plant, /*free_x=*/true);
   const double mg = plant.totalMass() * kG;
   const int torso = plant.bodyId(engine::Link::kTorso);
   const HuntCrossleyParams p = damped();
@@ -254,7 +234,7 @@ TEST_F(HuntCrossleyGroundTest, PushedRobotSticksThenSlidesAgainstTheSlip) {
 
 TEST_F(HuntCrossleyGroundTest, StandsOnAStepBox) {
   Plant plant = Plant::fromNamed("dehghani", "soft");
-  lock(plant, false);
+  lockAllButRoot(plant, false);
   HuntCrossleyGround ground(plant, damped());
   const double h = 0.02;
   plant.setStep(0, -0.1, 0.2, h);
