@@ -184,6 +184,14 @@ def save(fig, out_dir, name, written):
     written.append(path)
 
 
+def finish_column(fig, axes, xlabel, heading, out_dir, name, written):
+    """A column of subplots (axes[i, 0]): x label at the bottom, title on top, save."""
+    axes[-1, 0].set_xlabel(xlabel)
+    axes[0, 0].set_title(heading)
+    fig.tight_layout()
+    save(fig, out_dir, name, written)
+
+
 def finite(a):
     return a is not None and np.isfinite(a).any()
 
@@ -224,10 +232,7 @@ def plot_joint_angles(names, cols, summary, out_dir, written):
         ax.set_ylabel(ylabels[kind])
         ax.grid(True, alpha=0.3)
         ax.legend(loc="best", fontsize=8, ncol=2)
-    axes[-1, 0].set_xlabel(tlabel)
-    axes[0, 0].set_title(title(summary, "Joint angles"))
-    fig.tight_layout()
-    save(fig, out_dir, "joint_angles", written)
+    finish_column(fig, axes, tlabel, title(summary, "Joint angles"), out_dir, "joint_angles", written)
 
 
 def plot_torques(names, cols, summary, out_dir, written):
@@ -310,10 +315,7 @@ def plot_tracking_errors(names, cols, summary, out_dir, written):
         ax.set_ylabel(f"tracking error ({unit})")
         ax.grid(True, alpha=0.3)
         ax.legend(loc="best", fontsize=8, ncol=2)
-    axes[-1, 0].set_xlabel(tlabel)
-    axes[0, 0].set_title(title(summary, "Tracking errors"))
-    fig.tight_layout()
-    save(fig, out_dir, "tracking_errors", written)
+    finish_column(fig, axes, tlabel, title(summary, "Tracking errors"), out_dir, "tracking_errors", written)
 
 
 def plot_phase_torso(names, cols, summary, out_dir, written):
