@@ -1,5 +1,7 @@
 #include "controllers/walking_harness_controller.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -52,6 +54,7 @@ void WalkingHarnessController::reset(const Observation& obs) {
 void WalkingHarnessController::compute(const Observation& obs, double dt, model::Vec5& tau_joint) {
   const model::ChainState x{obs.state.theta, obs.state.dtheta};
   last_ = tracker_.step(x, stance_, cs_);
+  last_theta_d_ = last_.error + x.theta;  // q_d(s) of this step (e = q_d − θ)
   tau_joint = last_.tau_joint;
   TimeScaleTracker::advance(cs_, last_.sddot, dt);
   sum_sq_err_ += last_.error.squaredNorm() / 5.0;
@@ -77,12 +80,15 @@ void WalkingHarnessController::onTouchdown(const Observation& obs) {
 void WalkingHarnessController::traceNames(std::vector<std::string>& names) const {
   names.insert(names.end(), {"s", "sdot"});
   for (int i = 1; i <= 5; ++i) names.push_back("err_theta" + std::to_string(i) + "[rad]");
+  // The reference q_d(s) (seed 002 Fig. 2 draws it next to θ).
+  for (int i = 1; i <= 5; ++i) names.push_back("ref_theta" + std::to_string(i));
 }
 
 void WalkingHarnessController::traceValues(double* out) const {
   out[0] = cs_.s;
   out[1] = cs_.sdot;
   for (int i = 0; i < 5; ++i) out[2 + i] = last_.error(i);
+  for (int i = 0; i < 5; ++i) out[7 + i] = last_theta_d_(i);
 }
 
 int stepsToConverge(const std::vector<double>& z, double target, double tol) {
@@ -102,12 +108,25 @@ void WalkingHarnessController::metrics(nlohmann::json& out) const {
   out["zeta0_predicted"] = zeta0_predicted_;
   out["s_at_touchdown"] = s_at_touchdown_;
   out["rms_tracking_error_per_step"] = rms_error_;
+  out["zeta0_layout"] = "zeta0[0]: the start; zeta0[k], k >= 1: just after touchdown k (= per_step[k-1].zeta0)";
+  // Issue 6: converged = mean of the last 3 ζ0; steps_to_converge = the first
+  // index after which ζ0 stays within 2 % of it. Settled: the last 3 agree
+  // within 0.5 % (a drifting tail makes "converged" a moving target, and
+  // steps_to_converge is then -1). Null with fewer than 3 touchdowns.
   const size_t n = zeta0_.size();
+  out["zeta0_converged"] = nullptr;
+  out["zeta0_offset"] = nullptr;
+  out["steps_to_converge"] = nullptr;
+  out["zeta0_settled"] = false;
   if (n >= 4) {
     const double conv = (zeta0_[n - 1] + zeta0_[n - 2] + zeta0_[n - 3]) / 3.0;
+    const double lo = std::min({zeta0_[n - 1], zeta0_[n - 2], zeta0_[n - 3]});
+    const double hi = std::max({zeta0_[n - 1], zeta0_[n - 2], zeta0_[n - 3]});
+    const bool settled = hi - lo <= 0.005 * std::abs(conv);
     out["zeta0_converged"] = conv;
     out["zeta0_offset"] = (conv - zeta0_predicted_) / zeta0_predicted_;
-    out["steps_to_converge"] = stepsToConverge(zeta0_, conv, 0.02);
+    out["zeta0_settled"] = settled;
+    out["steps_to_converge"] = settled ? stepsToConverge(zeta0_, conv, 0.02) : -1;
   }
   if (options_.analytic_steps > 0) {
     // The same start in the analytic hybrid simulation (rigid, instantaneous

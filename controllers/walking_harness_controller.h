@@ -64,6 +64,7 @@ class WalkingHarnessController final : public Controller {
   model::Leg stance_, stance0_;
   TimeScaleState cs_;
   TimeScaleCommand last_;
+  model::Vec5 last_theta_d_ = model::Vec5::Zero();  ///< q_d(s) of the last step, rad
   double zeta0_predicted_ = 0.0, sdot0_star_ = 0.0;
   std::vector<double> zeta0_, s_at_touchdown_, rms_error_;
   double sum_sq_err_ = 0.0;

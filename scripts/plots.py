@@ -363,10 +363,17 @@ def plot_zeta_return_map(summary, out_dir, written):
     lo, hi = np.nanmin(z), np.nanmax(z)
     pad = 0.1 * (hi - lo) if hi > lo else max(1.0, abs(hi)) * 0.1
     ax0.plot([lo - pad, hi + pad], [lo - pad, hi + pad], "k--", lw=0.8, label="identity ζ0[k+1] = ζ0[k]")
-    star = summary.get("zeta0_star")
+    # ζ0*: the gait's Poincaré fixed point (fivelink writes zeta0_predicted).
+    star = summary.get("zeta0_predicted", summary.get("zeta0_star"))
     if isinstance(star, (int, float)) and math.isfinite(star):
-        ax0.plot(star, star, "r*", ms=12, label=f"cyclic ζ0* = {star:.4g}")
+        ax0.plot(star, star, "r*", ms=12, label=f"Poincaré fixed point ζ0* = {star:.4g}")
         ax1.axhline(star, color="r", ls=":", label="ζ0*")
+    # The same start in the analytic hybrid simulation (rigid impacts, pinned foot).
+    za = summary.get("zeta0_analytic")
+    if isinstance(za, list) and len(za) >= 3:
+        a = np.array([float("nan") if e is None else float(e) for e in za])
+        ax0.plot(a[:-1], a[1:], "s", ms=3, color="0.5", label="analytic replay")
+        ax1.plot(np.arange(len(a)), a, "s-", ms=3, color="0.5", lw=0.8, label="analytic replay")
     ax0.set_xlabel("ζ0[k] (kg·m²/s)")
     ax0.set_ylabel("ζ0[k+1] (kg·m²/s)")
     ax0.set_aspect("equal", adjustable="datalim")

@@ -438,6 +438,8 @@ void Plant::setFriction(double mu) {
   for (int g = 0; g < m_->ngeom; ++g) m_->geom_friction[3 * g] = mu;
 }
 
+double Plant::friction() const { return m_->geom_friction[3 * foot_geoms_[0][0]]; }
+
 void Plant::scaleLink(Link link, double mass_factor, double inertia_factor, double com_factor) {
   for (double f : {mass_factor, inertia_factor, com_factor}) {
     if (!(std::isfinite(f) && f > 0.0)) {

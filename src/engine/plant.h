@@ -165,6 +165,8 @@ class Plant {
   ContactSoftness contactSoftness() const;  ///< of the left foot geom
   /// Friction coefficient (sliding) of every geom.
   void setFriction(double mu);
+  /// Sliding friction coefficient of the left foot's first geom.
+  double friction() const;
   /// Scale a link: mass × mass_factor, inertia × inertia_factor, COM offset
   /// along the link × com_factor (from the same reference point as in
   /// params.h: torso from hip, thigh from knee, shank from the foot tip).

@@ -31,9 +31,11 @@ nlohmann::json RunResult::summary() const {
   // Issue 6 top-level keys of a walking run (copied from the metrics).
   for (const char* k : {"zeta0", "zeta0_predicted", "zeta0_converged", "zeta0_offset", "steps_to_converge",
                         "zeta0_engine_vs_analytic_max_rel", "zeta0_analytic", "per_step",
-                        "max_friction_ratio", "min_normal_force"}) {
+                        "max_friction_ratio", "min_normal_force", "zeta0_settled",
+                        "steps_to_reconverge", "stair_touchdown"}) {
     if (metrics.contains(k) && (metrics.contains("zeta0"))) j[k] = metrics[k];
   }
+  if (metrics.contains("mu")) j["mu"] = metrics["mu"];  // the plots' friction-cone line
   return j;
 }
 

@@ -252,6 +252,8 @@ void Session::handleTouchdown() {
   step_start_t_ = t;
   step_start_x_ = x_new;
   slip_mm_[static_cast<int>(new_stance)] = 0.0;
+  if (scenario_.plant.step.enabled && stair_touchdown_ < 0 && x_new >= scenario_.plant.step.x_start)
+    stair_touchdown_ = static_cast<int>(step_records_.size());
   obs_.state = plant_.state(new_stance);
   controller_->onTouchdown(obs_);
 }
@@ -338,6 +340,35 @@ bool Session::step() {
   return !finished_;
 }
 
+// Issue 6 per-step keys that the controller measures (ζ0 just after each
+// touchdown, RMS tracking error of each step), the stair's re-convergence,
+// and no convergence claim for a run that fell.
+void Session::addWalkingSummary(nlohmann::json& m) const {
+  nlohmann::json& steps = m["per_step"];
+  const nlohmann::json& z = m["zeta0"];
+  const nlohmann::json& rms = m["rms_tracking_error_per_step"];
+  for (size_t k = 0; k < steps.size(); ++k) {
+    steps[k]["zeta0"] = k + 1 < z.size() ? z[k + 1] : nlohmann::json();
+    steps[k]["rms_tracking_error_rad"] = k < rms.size() ? rms[k] : nlohmann::json();
+  }
+  if (fell_) {
+    m["zeta0_converged"] = nullptr;
+    m["zeta0_offset"] = nullptr;
+    m["steps_to_converge"] = nullptr;
+    m["zeta0_settled"] = false;
+  }
+  // The first touchdown past the stair edge (x >= plant.step.x_start): zeta0
+  // index k_s. steps_to_reconverge counts touchdowns from it until ζ0 stays
+  // within 2 % of zeta0_converged (0 if it never left).
+  if (scenario_.plant.step.enabled) {
+    m["stair_touchdown"] = stair_touchdown_ > 0 ? nlohmann::json(stair_touchdown_) : nlohmann::json();
+    const nlohmann::json& stc = m["steps_to_converge"];
+    m["steps_to_reconverge"] = nullptr;
+    if (stair_touchdown_ > 0 && stc.is_number_integer())
+      m["steps_to_reconverge"] = stc.get<int>() < 0 ? -1 : std::max(0, stc.get<int>() - stair_touchdown_);
+  }
+}
+
 RunResult Session::result(double wall_s) const {
   RunResult r;
   r.name = scenario_.name;
@@ -357,6 +388,8 @@ RunResult Session::result(double wall_s) const {
   m["max_abs_torque"] = torque;
   m["min_normal_force"] = {{"left", min_normal_[0] > 1e299 ? 0.0 : min_normal_[0]},
                            {"right", min_normal_[1] > 1e299 ? 0.0 : min_normal_[1]}};
+  // The ground's friction coefficient (the LuGre β on Hunt-Crossley ground).
+  m["mu"] = hunt_crossley_ ? scenario_.plant.hunt_crossley.beta : plant_.friction();
   m["max_friction_ratio"] = max_friction_ratio_;
   m["max_friction_ratio_steady"] = max_friction_ratio_steady_;
   m["min_normal_force_steady"] = {{"left", min_normal_steady_[0] > 1e299 ? 0.0 : min_normal_steady_[0]},
@@ -382,11 +415,16 @@ RunResult Session::result(double wall_s) const {
                        {"min_normal_force", s.min_normal_force > 1e299 ? 0.0 : s.min_normal_force},
                        {"stance_slip_mm", s.stance_slip_mm},
                        {"peak_normal_force", s.peak_normal_force},
-                       {"peak_torque", s.peak_torque}});
+                       // |τ| per joint by role in that step (the stance ankle is unactuated).
+                       {"peak_torque", {{"stance_knee", s.peak_torque[1]},
+                                        {"stance_hip", s.peak_torque[2]},
+                                        {"swing_hip", s.peak_torque[3]},
+                                        {"swing_knee", s.peak_torque[4]}}}});
     }
     m["per_step"] = steps;
   }
   controller_->metrics(m);
+  if (controller_->walks()) addWalkingSummary(m);
   return r;
 }
 

@@ -90,6 +90,8 @@ class Session {
   double last_contact_event_t_ = 0.0;  ///< s, last change of either foot's contact count
   std::array<double, 2> min_normal_steady_{1e300, 1e300};
   double max_friction_ratio_steady_ = 0.0;
+  void addWalkingSummary(nlohmann::json& metrics) const;
+  int stair_touchdown_ = -1;   ///< zeta0 index of the first touchdown past the stair edge
   double diverged_at_ = -1.0;  ///< s, end time of a diverged run (mjData was reset)
   double max_friction_ratio_ss_ = 0.0;  ///< walking, single support only
   double max_friction_ratio_ = 0.0, min_hip_height_ = 1e300, max_torso_dev_ = 0.0;

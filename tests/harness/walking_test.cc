@@ -59,16 +59,59 @@ TEST(Walking, NominalSixStepsMatchTheAnalyticReplay) {
     EXPECT_LT(len, 0.40) << "step " << k;
   }
 
-  // Issue 6: summary.json carries the walking keys at the top level.
+  // Issue 6: summary.json carries the walking keys at the top level, and
+  // every step the per-step keys; ζ0 of a step is the one just after its
+  // touchdown (zeta0[k + 1]).
   const nlohmann::json summary = r.summary();
   for (const char* key : {"fell", "steps", "zeta0", "zeta0_predicted", "zeta0_converged", "zeta0_offset",
                           "steps_to_converge", "max_friction_ratio", "min_normal_force"})
     EXPECT_TRUE(summary.contains(key)) << "summary.json lacks top-level '" << key << "'";
+  for (size_t k = 0; k < per_step.size(); ++k) {
+    const nlohmann::json& st = per_step[k];
+    for (const char* key : {"zeta0", "length", "duration", "peak_swing_height", "max_friction_ratio",
+                            "min_normal_force", "stance_slip_mm", "peak_torque", "rms_tracking_error_rad"})
+      EXPECT_TRUE(st.contains(key) && !st[key].is_null()) << "per_step[" << k << "] lacks '" << key << "'";
+    EXPECT_DOUBLE_EQ(st["zeta0"].get<double>(), z[k + 1]);
+    // The gait lifts the swing foot ~50 mm (observed 49.98-50.01 mm).
+    EXPECT_NEAR(st["peak_swing_height"].get<double>(), 0.05, 0.005) << k;
+    // Tracking stays tight on the rigid plant: observed 3-4e-4 rad RMS.
+    EXPECT_LT(st["rms_tracking_error_rad"].get<double>(), 0.005) << k;
+    // The stance foot carries about half the weight at the end of the step
+    // (observed 74-76 N in single support; 147 N is the full weight).
+    EXPECT_GT(st["min_normal_force"].get<double>(), 40.0) << k;
+    for (const char* j : {"stance_knee", "stance_hip", "swing_hip", "swing_knee"})
+      EXPECT_GT(st["peak_torque"][j].get<double>(), 1.0) << k << " " << j;
+  }
 
-  // Friction needed while the stance foot is loaded: observed 0.26 on every
-  // step. The plants' μ is 1 (no sustained sliding below it); seed 002 claims
-  // μ = 0.5 suffices for this gait, which the engine confirms with 2x margin.
-  EXPECT_LT(m["max_friction_ratio"].get<double>(), 0.5);
+  // Friction needed while the stance foot is loaded in single support:
+  // observed 0.26 on every step (0.20 in the touchdown transfer). Seed 002
+  // claims μ = 0.5 suffices for this gait; the engine confirms it with a 2x margin.
+  EXPECT_LT(m["max_friction_ratio_single_support"].get<double>(), 0.5);
+  for (size_t k = 0; k < per_step.size(); ++k)
+    EXPECT_LT(per_step[k]["max_friction_ratio_transfer"].get<double>(), 0.5) << k;
+}
+
+// A late touchdown (a down-step lands after s = 1) continues q_d(s) past 1
+// (late_touchdown = "quadratic", the default) and the walk goes on; the
+// extrapolated quintic cannot land a -30 mm step (it falls within the step).
+TEST(Walking, LateTouchdownContinuesPastTheEndOfTheGait) {
+  const Scenario down = loadWithOverrides(sourcePath("scenarios/dehghani_stairdown20.toml"),
+                                          "stop.max_steps = 6\nplant.step.height = -0.03\n");
+  const RunResult r = runQuiet(down);
+  ASSERT_FALSE(r.fell) << r.fall_reason << r.error;
+  EXPECT_EQ(r.steps, 6);
+  // The step landing on the lower ground is touchdown 2 (observed s = 1.13).
+  const std::vector<double> s_td = r.metrics["s_at_touchdown"].get<std::vector<double>>();
+  ASSERT_GE(s_td.size(), 2u);
+  EXPECT_GT(s_td[1], 1.05);
+  EXPECT_EQ(r.metrics["stair_touchdown"].get<int>(), 2);
+
+  const Scenario quintic = loadWithOverrides(
+      sourcePath("scenarios/dehghani_stairdown20.toml"),
+      "stop.max_steps = 6\nplant.step.height = -0.03\ncontroller.options.late_touchdown = \"quintic\"\n");
+  const RunResult q = runQuiet(quintic);
+  EXPECT_TRUE(q.fell) << "the quintic continuation was expected to fall off a -30 mm step";
+  EXPECT_LT(q.steps, 2);
 }
 
 }  // namespace

@@ -88,5 +88,27 @@ INSTANTIATE_TEST_SUITE_P(Baselines, HarnessStepAllocations,
                                            "bench/scenarios/dehghani_stand.toml",
                                            "scenarios/baseline_dehghani_collapse.toml"));
 
+// Law (40) walking: 20 000 steps (5 s at 0.25 ms, 10 s at 0.5 ms) cross
+// touchdowns (relabelling, ṡ reset, step records reserved up front), the
+// Hunt-Crossley ground and the late-touchdown continuation of the down-step,
+// with the trace and the stick/frame snapshots on.
+class WalkingStepAllocations : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(WalkingStepAllocations, NoneAcrossTouchdowns) {
+  const Scenario s = loadScenario(std::string(FIVELINK_SOURCE_DIR) + "/" + GetParam());
+  Session session(s, /*record_trace=*/true, /*record_snapshots=*/true);
+  const Count c = countSteps(session, 20000);
+  const int touchdowns = session.result(0.0).steps;
+  EXPECT_GE(touchdowns, 5) << s.name << ": the window must cross touchdowns";
+  EXPECT_EQ(c.allocations, 0) << "over " << c.steps << " harness steps and " << touchdowns
+                              << " touchdowns of " << s.name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Walking, WalkingStepAllocations,
+                         ::testing::Values("scenarios/dehghani_nominal.toml",
+                                           "scenarios/dehghani_hunt_crossley.toml",
+                                           "scenarios/dehghani_stairdown20.toml",
+                                           "scenarios/dehghani_soft_native.toml"));
+
 }  // namespace
 }  // namespace fivelink::harness
