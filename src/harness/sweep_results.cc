@@ -312,8 +312,12 @@ nlohmann::json sweepSummary(const SweepManifest& manifest, const ResultTable& ta
     if (col == "index" || col == "seed" || col == "fell" || col == "fall_reason" ||
         col == "error" || params.count(col))
       continue;
+    // Statistics of the runs that did not fall: a fallen run's metrics
+    // describe its fall, not the controller (its count is "fell" above).
     std::vector<double> values;
     for (const auto& row : table.rows) {
+      auto fell_it = row.cells.find("fell");
+      if (fell_it != row.cells.end() && fell_it->second == "1") continue;
       auto it = row.cells.find(col);
       double v;
       if (it != row.cells.end() && parseDouble(it->second, v)) values.push_back(v);
@@ -328,6 +332,7 @@ nlohmann::json sweepSummary(const SweepManifest& manifest, const ResultTable& ta
           {"survived", runs - fell},
           {"fell", fell},
           {"errors", errors},
+          {"metrics_over", "runs that did not fall"},
           {"survival_rate", runs > 0 ? static_cast<double>(runs - fell) / runs : 0.0},
           {"fall_reasons", reasons},
           {"metrics", metrics}};

@@ -113,9 +113,12 @@ TEST(SweepResults, SummaryCountsSurvivalAndPercentiles) {
   EXPECT_EQ(s["survived"], 3);
   EXPECT_DOUBLE_EQ(s["survival_rate"].get<double>(), 0.75);
   EXPECT_EQ(s["fall_reasons"]["hip low"], 1);
-  EXPECT_DOUBLE_EQ(s["metrics"]["m"]["p50"].get<double>(), 15.0);
-  EXPECT_DOUBLE_EQ(s["metrics"]["m"]["p95"].get<double>(), 28.5);  // 20 + 0.85·10
-  EXPECT_DOUBLE_EQ(s["metrics"]["duration_s"]["min"].get<double>(), 0.5);
+  // Statistics over the 3 runs that did not fall (m = 0, 10, 20): the fallen
+  // run's m = 30 and duration 0.5 s are left out.
+  EXPECT_EQ(s["metrics"]["m"]["count"], 3);
+  EXPECT_DOUBLE_EQ(s["metrics"]["m"]["p50"].get<double>(), 10.0);
+  EXPECT_DOUBLE_EQ(s["metrics"]["m"]["p95"].get<double>(), 19.0);  // 10 + 0.9·10
+  EXPECT_DOUBLE_EQ(s["metrics"]["duration_s"]["min"].get<double>(), 1.0);
   EXPECT_FALSE(s["metrics"].contains("p"));  // parameters are not metrics
   EXPECT_FALSE(s["metrics"].contains("seed"));
 }
