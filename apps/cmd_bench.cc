@@ -23,7 +23,8 @@ std::function<int()> setupBench(CLI::App& parent) {
   cmd->add_flag("--json", args->json, "print the results as JSON on stdout");
   cmd->add_option("--scenario", args->options.scenarios,
                   "scenario(s) to time (default: bench/scenarios/dehghani_stand.toml, "
-                  "scenarios/baseline_muwu_stand.toml)")
+                  "scenarios/baseline_muwu_stand.toml, scenarios/dehghani_nominal.toml, "
+                  "scenarios/dehghani_hunt_crossley.toml)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--batches", args->options.batches, "timed batches per plant (median)")
       ->check(CLI::Range(3, 10000));

@@ -151,7 +151,9 @@ BenchReport runBench(const BenchOptions& options) {
   std::vector<std::string> scenarios = options.scenarios;
   if (scenarios.empty())
     scenarios = {sourcePath("bench/scenarios/dehghani_stand.toml"),
-                 sourcePath("scenarios/baseline_muwu_stand.toml")};
+                 sourcePath("scenarios/baseline_muwu_stand.toml"),
+                 sourcePath("scenarios/dehghani_nominal.toml"),
+                 sourcePath("scenarios/dehghani_hunt_crossley.toml")};
   BenchReport report;
   for (const auto& path : scenarios)
     report.steps.push_back(benchSteps(loadScenario(path), options.batches, options.steps_per_batch));
@@ -191,11 +193,11 @@ nlohmann::json BenchReport::toJson() const {
 }
 
 std::string BenchReport::text() const {
-  std::string out = fmt::format("{:<16} {:<12} {:>11} {:>16} {:>7} {:>18}\n", "plant",
+  std::string out = fmt::format("{:<24} {:<12} {:>11} {:>16} {:>7} {:>18}\n", "plant",
                                 "controller", "mj_step ns", "harness step ns", "ratio",
                                 "passive step ns");
   for (const auto& s : steps)
-    out += fmt::format("{:<16} {:<12} {:>11.0f} {:>16.0f} {:>7.3f} {:>18.0f}{}\n", s.plant,
+    out += fmt::format("{:<24} {:<12} {:>11.0f} {:>16.0f} {:>7.3f} {:>18.0f}{}\n", s.plant,
                        s.controller, s.mj_step_ns, s.harness_step_ns, s.ratio, s.passive_step_ns,
                        s.ratio <= 1.5 ? "" : "  (target <= 1.5)");
   for (const auto& t : sweeps)

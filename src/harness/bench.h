@@ -48,8 +48,8 @@ struct ThroughputTiming {
 };
 
 struct BenchOptions {
-  /// One scenario per plant (default: bench/scenarios/dehghani_stand.toml and
-  /// scenarios/baseline_muwu_stand.toml).
+  /// Scenarios to time (default: the two standing baselines, the law (40)
+  /// walk and the walk on the harness's Hunt-Crossley ground).
   std::vector<std::string> scenarios;
   int batches = 41;           ///< [3, 10000]
   int steps_per_batch = 100;  ///< [10, 100000]
