@@ -164,7 +164,7 @@ Scenario parseScenario(const toml::table& table, const std::string& source) {
       throw ScenarioError(fmt::format("{}: MJCF file '{}' does not exist", p.where("mjcf"), s.plant.mjcf));
     s.plant.contact_stiffness = p.optionalNumber("contact_stiffness", 1e2, 1e8, "1/s^2 (solref -K)");
     s.plant.contact_damping = p.optionalNumber("contact_damping", 0.0, 1e5, "1/s (solref -B)");
-    s.plant.friction = p.optionalNumber("friction", 0.0, 5.0, "(sliding mu; LuGre beta on hunt_crossley)");
+    s.plant.friction = p.optionalNumber("friction", 1e-3, 5.0, "(sliding mu; LuGre beta on hunt_crossley)");
     TomlReader st = p.sub("step");
     s.plant.step.enabled = st.boolean("enabled", st.has("height"));
     s.plant.step.x_start = st.number("x_start", 0.5, -5.0, 50.0, "m");

@@ -39,7 +39,7 @@ struct PlantSpec {
   StepSpec step;
   std::optional<double> contact_stiffness;  ///< direct solref K (1/s²), [1e2, 1e8]
   std::optional<double> contact_damping;    ///< direct solref B (1/s), [0, 1e5]
-  std::optional<double> friction;           ///< sliding μ, [0, 5]; the LuGre β on hunt_crossley
+  std::optional<double> friction;           ///< sliding μ, [0.001, 5]; the LuGre β on hunt_crossley
   /// Seed 002 eqs. (41)-(42) constants, Table 3 by default; [plant.hunt_crossley],
   /// only with contact = "hunt_crossley".
   engine::HuntCrossleyParams hunt_crossley;
