@@ -49,6 +49,8 @@ void WalkingHarnessController::reset(const Observation& obs) {
   zeta0_.push_back(truth_.floating(stance_).angularMomentumAbout(obs.state, obs.state.p_W_base));
   sum_sq_err_ = 0.0;
   n_err_ = 0;
+  last_theta_d_ = tracker_.desired(cs_.s).q;  // the trace row before the first step
+  last_.error = last_theta_d_ - obs.state.theta;
 }
 
 void WalkingHarnessController::compute(const Observation& obs, double dt, model::Vec5& tau_joint) {
