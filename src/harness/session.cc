@@ -72,7 +72,13 @@ Session::Session(const Scenario& s, bool record_trace, bool record_snapshots)
   init.stance = s.initial.stance == "left" ? model::Leg::kLeft : model::Leg::kRight;
   init.theta = s.initial.theta;
   init.dtheta = s.initial.dtheta;
-  init.p_W_base = model::Vec2(s.initial.base_x, ground_y_ + foot_radius_);
+  // On Hunt-Crossley ground the stance foot starts at its static penetration
+  // under the full weight, (m g / k_v)^(1/n) (seed 002 eq. 41 at rest), not on
+  // the surface: an elastic contact would otherwise bounce at t = 0.
+  const double start_penetration =
+      hunt_crossley_ ? std::pow(plant_.totalMass() * 9.81 / s.plant.hunt_crossley.k_v, 1.0 / s.plant.hunt_crossley.n)
+                     : 0.0;
+  init.p_W_base = model::Vec2(s.initial.base_x, ground_y_ + foot_radius_ - start_penetration);
   ControllerBuild build = buildController(s, plant_, init);
   controller_ = std::move(build.controller);
   plant_.setState(build.initial);
