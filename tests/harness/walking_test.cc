@@ -144,7 +144,7 @@ TEST_P(CompliantWalk, WalksFifteenStepsAtAboutThreeMillimetres) {
     EXPECT_LT(pen, 4.0) << leg;
   }
   // The walk stays near the rigid-impact fixed point ζ0* (10.91): observed
-  // -1.0 % (MuJoCo soft, b = 200) and +7.5 % (Hunt-Crossley, 15 steps). A
+  // -1.0 % (MuJoCo soft, b = 200) and +7.6 % (Hunt-Crossley, 15 steps). A
   // decaying walk (b = 38 in the soft plant: 8.3 after 8 steps, -24 %) or a
   // wrong ζ measurement falls outside ±12 %.
   const double offset = m["zeta0_offset"].get<double>();
