@@ -78,12 +78,28 @@ std::function<int()> setupSuite(CLI::App& app) {
     int errors = 0;
     std::string text = fmt::format("{:<34} {:>6} {:>9} {:>6} {:>8}  {}\n", "scenario", "fell",
                                    "sim [s]", "steps", "RTF", "note");
+    // Parse every suite scenario first: a bad file or a record.compare_with
+    // naming no suite scenario stops the main job before anything runs.
+    std::vector<fivelink::harness::Scenario> suite;
+    for (const fs::path& f : files) {
+      fivelink::harness::Scenario s = fivelink::harness::loadScenario(f.string());
+      if (s.suite) suite.push_back(std::move(s));
+    }
+    std::string names;
+    for (const auto& s : suite) names += (names.empty() ? "" : ", ") + s.name;
     std::map<std::string, size_t> row_of;                      // scenario name -> table row
     std::vector<std::pair<std::string, std::string>> compares;  // (run, record.compare_with)
-    for (const fs::path& f : files) {
-      const fivelink::harness::Scenario s = fivelink::harness::loadScenario(f.string());
-      if (!s.suite) continue;
-      if (!s.record.compare_with.empty()) compares.emplace_back(s.name, s.record.compare_with);
+    for (const auto& s : suite) {
+      if (s.record.compare_with.empty()) continue;
+      const bool known = std::any_of(suite.begin(), suite.end(),
+                                     [&](const auto& o) { return o.name == s.record.compare_with; });
+      if (!known || s.record.compare_with == s.name)
+        throw fivelink::harness::ScenarioError(fmt::format(
+            "{} = \"{}\" must name another suite scenario: {}", s.record.compare_with_where,
+            s.record.compare_with, names));
+      compares.emplace_back(s.name, s.record.compare_with);
+    }
+    for (const fivelink::harness::Scenario& s : suite) {
       if (!args->quiet) std::fprintf(stderr, "suite: running %s ...\n", s.name.c_str());
       fivelink::harness::RunOptions opt;
       opt.out_dir = (fs::path(args->out) / s.name).string();
@@ -101,11 +117,6 @@ std::function<int()> setupSuite(CLI::App& app) {
     }
     // Ground forces of a run next to another's (seed 002 Fig. 12: compliant vs rigid).
     for (const auto& [name, other] : compares) {
-      if (!row_of.count(other)) {
-        std::fprintf(stderr, "suite: %s: record.compare_with = \"%s\" is not a suite scenario; skipped\n",
-                     name.c_str(), other.c_str());
-        continue;
-      }
       nlohmann::json& row = table[row_of[name]];
       row["grf_vs"] = groundForceComparison(table[row_of[name]], table[row_of[other]], other);
       const int rc = fivelink::render::runPlotScript(

@@ -76,6 +76,9 @@ void WalkingHarnessController::onTouchdown(const Observation& obs) {
   const double denom = (believed_.chain(stance_).massMatrix(d0.q) * d0.dq).sum();
   cs_.s = 0.0;
   cs_.sdot = zeta_believed / denom;
+  // The trace row of this step shows θ in the new chain: q_d and e likewise.
+  last_theta_d_ = tracker_.desired(0.0).q;
+  last_.error = last_theta_d_ - obs.state.theta;
   zeta0_.push_back(truth_.floating(stance_).angularMomentumAbout(obs.state, obs.state.p_W_base));
 }
 
@@ -114,7 +117,7 @@ void WalkingHarnessController::metrics(nlohmann::json& out) const {
   // Issue 6: converged = mean of the last 3 ζ0; steps_to_converge = the first
   // index after which ζ0 stays within 2 % of it. Settled: the last 3 agree
   // within 0.5 % (a drifting tail makes "converged" a moving target, and
-  // steps_to_converge is then -1). Null with fewer than 3 touchdowns.
+  // steps_to_converge is then null). Null with fewer than 3 touchdowns.
   const size_t n = zeta0_.size();
   out["zeta0_converged"] = nullptr;
   out["zeta0_offset"] = nullptr;
@@ -128,7 +131,8 @@ void WalkingHarnessController::metrics(nlohmann::json& out) const {
     out["zeta0_converged"] = conv;
     out["zeta0_offset"] = (conv - zeta0_predicted_) / zeta0_predicted_;
     out["zeta0_settled"] = settled;
-    out["steps_to_converge"] = settled ? stepsToConverge(zeta0_, conv, 0.02) : -1;
+    const int k = settled ? stepsToConverge(zeta0_, conv, 0.02) : -1;
+    if (k >= 0) out["steps_to_converge"] = k;  // else null: not converged within the run
   }
   if (options_.analytic_steps > 0) {
     // The same start in the analytic hybrid simulation (rigid, instantaneous

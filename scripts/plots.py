@@ -391,18 +391,15 @@ def plot_zeta_return_map(summary, out_dir, written):
 
 # ----------------------------------------------------------------------------- main
 
-def touchdown_window(summary, k):
-    """(t_touchdown, t_end) of walked step k (clamped to the last one), or None."""
-    steps = summary.get("metrics", {}).get("per_step") or summary.get("per_step") or []
-    if len(steps) < 2:
-        return None
-    k = min(k, len(steps) - 2)
-    return steps[k]["t_touchdown"], steps[k + 1]["t_touchdown"]
+def walked_steps(summary):
+    """summary.json's per_step list (top level or under metrics), [] if absent."""
+    return summary.get("per_step") or summary.get("metrics", {}).get("per_step") or []
 
 
 def plot_grf_comparison(run_dir, other_dir, out_dir, written, step=5):
-    """Seed 002 Fig. 12: total ground force of this run around one touchdown,
-    overlaid on another run's (e.g. the rigid one), time from touchdown."""
+    """Seed 002 Fig. 12: total ground force of this run over one step (from a
+    touchdown to the next), overlaid on another run's (e.g. the rigid one),
+    time from the touchdown. The same touchdown index in both runs."""
     runs = []
     for d in (run_dir, other_dir):
         trace = os.path.join(d, "trace.csv")
@@ -410,22 +407,37 @@ def plot_grf_comparison(run_dir, other_dir, out_dir, written, step=5):
             raise PlotError(f"{trace} is missing (--compare needs two run directories)")
         names, cols = load_trace(trace)
         summary = load_summary(os.path.join(d, "summary.json"))
-        win = touchdown_window(summary, step)
-        if win is None:
+        steps = walked_steps(summary)
+        if len(steps) < 2:
             raise PlotError(f"{d}: fewer than 2 walked steps, nothing to compare")
-        runs.append((summary.get("scenario", os.path.basename(os.path.normpath(d))), names, cols, win))
-    fig, axes = plt.subplots(2, 1, sharex=True, figsize=(8, 6.4))
-    for label, names, cols, (t0, t1) in runs:
-        t, _ = time_axis(names, cols)
         ft = feet(names)
-        fn = sum(cols[v["fn"]] for v in ft.values() if v["fn"])
-        tang = sum(cols[v["ft"]] for v in ft.values() if v["ft"])
+        fn_cols = [v["fn"] for v in ft.values() if v["fn"]]
+        ft_cols = [v["ft"] for v in ft.values() if v["ft"]]
+        if not fn_cols or not ft_cols:
+            raise PlotError(f"{trace}: no per-foot force columns (fz_*, fx_*) to compare")
+        label = summary.get("scenario", os.path.basename(os.path.normpath(d)))
+        runs.append((label, names, cols, steps, fn_cols, ft_cols))
+    k = min(step, min(len(r[3]) for r in runs) - 2)  # one touchdown index for both
+    fig, axes = plt.subplots(2, 1, sharex=True, figsize=(8, 6.4))
+    for label, names, cols, steps, fn_cols, ft_cols in runs:
+        t0, t1 = steps[k]["t_touchdown"], steps[k + 1]["t_touchdown"]
+        t, _ = time_axis(names, cols)
+        fn = np.sum([cols[c] for c in fn_cols], axis=0)
+        tang = np.sum([cols[c] for c in ft_cols], axis=0)
         sel = (t >= t0 - 0.05) & (t <= t1)
-        axes[0].plot(t[sel] - t0, fn[sel], label=label)
+        # The trace keeps every record.trace_every-th engine step, so a short
+        # impact peak is undersampled; the legend gives the exact one: the
+        # per-step peaks of the step ending at this touchdown (the impact
+        # before its detection) and of the plotted step.
+        peaks = [st.get("peak_normal_force") for st in (steps[k], steps[k + 1])]
+        peaks = [p for p in peaks if isinstance(p, (int, float))]
+        peak = max(peaks) if peaks else None
+        extra = f", peak Fn {peak:.0f} N" if isinstance(peak, (int, float)) else ""
+        axes[0].plot(t[sel] - t0, fn[sel], label=label + extra)
         axes[1].plot(t[sel] - t0, tang[sel], label=label)
     axes[0].set_ylabel("vertical ground force, both feet (N)")
     axes[1].set_ylabel("horizontal ground force, both feet (N)")
-    axes[1].set_xlabel(f"t since touchdown {step + 1} (s)")
+    axes[1].set_xlabel(f"t since touchdown {k + 1} (s); traces decimated, peaks exact in the legend")
     for ax in axes:
         ax.axvline(0.0, color="k", ls=":", lw=0.8)
         ax.grid(True, alpha=0.3)

@@ -61,8 +61,9 @@ toml::table resolvedTable(const Scenario& s) {
   toml::table plant{{"params", s.plant.params}, {"contact", s.plant.contact}, {"mjcf", s.plant.mjcf}};
   if (s.plant.contact_stiffness) plant.insert("contact_stiffness", *s.plant.contact_stiffness);
   if (s.plant.contact_damping) plant.insert("contact_damping", *s.plant.contact_damping);
-  // On hunt_crossley ground the resolved friction is hunt_crossley.beta.
-  if (s.plant.friction && s.plant.contact != "hunt_crossley") plant.insert("friction", *s.plant.friction);
+  // (On hunt_crossley ground plant.friction also sets MuJoCo's μ of the
+  // non-foot geoms; hunt_crossley.beta below then repeats the same value.)
+  if (s.plant.friction) plant.insert("friction", *s.plant.friction);
   if (s.plant.contact == "hunt_crossley") {
     const engine::HuntCrossleyParams& h = s.plant.hunt_crossley;
     plant.insert("hunt_crossley", toml::table{{"k_v", h.k_v}, {"delta_v", h.delta_v}, {"n", h.n},
@@ -131,10 +132,11 @@ engine::HuntCrossleyParams readHuntCrossley(TomlReader& plant, const PlantSpec& 
   h.alpha1 = r.number("alpha1", h.alpha1, 0.0, 1e6, "1/m (bristle stiffness)", true);
   h.alpha2 = r.number("alpha2", h.alpha2, 0.0, 1e3, "s/m (bristle damping)");
   h.alpha3 = r.number("alpha3", h.alpha3, 0.0, 10.0, "s/m (viscous friction)");
-  if (r.has("beta") && spec.friction)
-    throw ScenarioError(fmt::format("{}: give the LuGre beta once, as plant.friction or as {}",
-                                    r.where("beta"), "plant.hunt_crossley.beta"));
   h.beta = r.number("beta", spec.friction ? *spec.friction : h.beta, 0.0, 5.0, "(Coulomb)", true);
+  // Both given (e.g. a resolved scenario): they must agree.
+  if (r.has("beta") && spec.friction && h.beta != *spec.friction)
+    throw ScenarioError(fmt::format("{}: give the LuGre beta once, as plant.friction or as {} (here {} and {})",
+                                    r.where("beta"), "plant.hunt_crossley.beta", *spec.friction, h.beta));
   r.finish();
   return h;
 }
@@ -224,6 +226,7 @@ Scenario parseScenario(const toml::table& table, const std::string& source) {
     s.record.height = rec.integer("height", 540, 64, 4096);
     s.record.settle_time = rec.number("settle_time", 0.005, 0.0, 1.0, "s");
     s.record.compare_with = rec.string("compare_with", "");
+    s.record.compare_with_where = rec.where("compare_with");
     if (!s.record.compare_with.empty() && !std::regex_match(s.record.compare_with, std::regex("[A-Za-z0-9_-]+")))
       throw ScenarioError(fmt::format("{} = \"{}\" must name a scenario ([A-Za-z0-9_-]+)",
                                       rec.where("compare_with"), s.record.compare_with));

@@ -86,6 +86,7 @@ struct RecordSpec {
   /// Name of another suite scenario whose ground forces `fivelink suite`
   /// overlays on this run's (seed 002 Fig. 12: compliant vs rigid); "" = none.
   std::string compare_with;
+  std::string compare_with_where;  ///< "FILE:LINE: key 'record.compare_with'" for errors
 };
 
 struct Scenario {

@@ -20,6 +20,7 @@ engine::Link linkOf(int k) {
 // Friction ratios are only meaningful once the foot carries load: below 5% of
 // the robot's weight the ratio is dominated by touch-down/lift-off noise.
 constexpr double kLoadedFraction = 0.05;
+constexpr double kPi = 3.14159265358979323846;
 constexpr double kEventWindow = 5e-3;  // s after a contact make/break the _steady metrics skip
 
 }  // namespace
@@ -52,6 +53,7 @@ Session::Session(const Scenario& s, bool record_trace, bool record_snapshots)
     }
   }
   foot_radius_ = plant_.footRadius();
+  rolling_feet_ = !plant_.hasAnkles();  // a sphere on the shank tip (dehghani)
   // Seed 002 eq. (41)-(42), Table 3: the harness computes the ground force of
   // each foot and applies it through xfrc_applied; MuJoCo's foot contact is off.
   if (s.plant.contact == "hunt_crossley")
@@ -73,11 +75,17 @@ Session::Session(const Scenario& s, bool record_trace, bool record_snapshots)
   init.theta = s.initial.theta;
   init.dtheta = s.initial.dtheta;
   // On Hunt-Crossley ground the stance foot starts at its static penetration
-  // under the full weight, (m g / k_v)^(1/n) (seed 002 eq. 41 at rest), not on
-  // the surface: an elastic contact would otherwise bounce at t = 0.
-  const double start_penetration =
-      hunt_crossley_ ? std::pow(plant_.totalMass() * 9.81 / s.plant.hunt_crossley.k_v, 1.0 / s.plant.hunt_crossley.n)
-                     : 0.0;
+  // under the full weight shared by its contact spheres, (m g / (N k_v))^(1/n)
+  // (seed 002 eq. 41 at rest), not on the surface: an elastic contact would
+  // otherwise bounce at t = 0.
+  double start_penetration = 0.0;
+  if (hunt_crossley_) {
+    const model::Leg base_leg = s.initial.stance == "left" ? model::Leg::kLeft : model::Leg::kRight;
+    int spheres = 0;
+    for (int g : plant_.footGeoms(base_leg)) spheres += g >= 0 ? 1 : 0;
+    start_penetration = std::pow(plant_.totalMass() * 9.81 / (std::max(spheres, 1) * s.plant.hunt_crossley.k_v),
+                                 1.0 / s.plant.hunt_crossley.n);
+  }
   init.p_W_base = model::Vec2(s.initial.base_x, ground_y_ + foot_radius_ - start_penetration);
   ControllerBuild build = buildController(s, plant_, init);
   controller_ = std::move(build.controller);
@@ -169,9 +177,10 @@ void Session::updateMetrics() {
   const model::Leg stance = controller_->stance();
   const bool settled = plant_.time() >= scenario_.record.settle_time;
   const bool walking = controller_->walks();
-  // Walking single support: the swing foot touches nothing. The transfer from
-  // the swing foot's first contact to the touchdown detection is not: there
-  // the old stance foot unloads by design (a rigid impact empties it at once).
+  // Walking single support: the swing foot touches nothing. The weight
+  // transfer with both feet down is not (before the detection the new foot
+  // lands, after it the old stance foot, now the swing foot, leaves): there
+  // a foot unloads by design (a rigid impact empties the old one at once).
   const bool single_support = walking && !contacts_[static_cast<int>(model::other(stance))].inContact();
   // Contact events: the number of contacts on a foot changed (a heel or toe
   // sphere entered or left MuJoCo's contact set). The "steady" metrics skip
@@ -213,7 +222,15 @@ void Session::updateMetrics() {
       sum_pen_mm_[k] += pen;
       ++n_pen_[k];
     }
-    const double x = foot_W_[k].x();
+    // Slip of the ground contact point, not of the foot centre: a sphere foot
+    // rolling through Δθ moves its centre by r·Δθ without sliding, so the
+    // rolled distance is taken off (θ = the shank's world pitch, in the
+    // stance chain θ1 for the stance leg and θ5 − π for the other one).
+    double x = foot_W_[k].x();
+    if (rolling_feet_) {
+      const double shank = leg == stance ? obs_.state.theta(0) : obs_.state.theta(4) - kPi;
+      x -= foot_radius_ * shank;
+    }
     if (loaded && !was_in_contact_[k]) contact_anchor_x_[k] = x;
     if (loaded) slip_mm_[k] = std::max(slip_mm_[k], 1e3 * std::abs(x - contact_anchor_x_[k]));
     max_slip_mm_[k] = std::max(max_slip_mm_[k], slip_mm_[k]);
@@ -371,7 +388,7 @@ void Session::addWalkingSummary(nlohmann::json& m) const {
     const nlohmann::json& stc = m["steps_to_converge"];
     m["steps_to_reconverge"] = nullptr;
     if (stair_touchdown_ > 0 && stc.is_number_integer())
-      m["steps_to_reconverge"] = stc.get<int>() < 0 ? -1 : std::max(0, stc.get<int>() - stair_touchdown_);
+      m["steps_to_reconverge"] = std::max(0, stc.get<int>() - stair_touchdown_);
   }
 }
 
@@ -418,7 +435,8 @@ RunResult Session::result(double wall_s) const {
                        {"peak_swing_height", s.peak_swing_height},
                        {"max_friction_ratio", s.max_friction_ratio},
                        {"max_friction_ratio_transfer", s.max_friction_ratio_transfer},
-                       {"min_normal_force", s.min_normal_force > 1e299 ? 0.0 : s.min_normal_force},
+                       // null: no single-support sample in the step
+                       {"min_normal_force", s.min_normal_force > 1e299 ? nlohmann::json() : nlohmann::json(s.min_normal_force)},
                        {"stance_slip_mm", s.stance_slip_mm},
                        {"peak_normal_force", s.peak_normal_force},
                        // |τ| per joint by role in that step (the stance ankle is unactuated).

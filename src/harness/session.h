@@ -23,7 +23,10 @@ struct StepRecord {
   double peak_swing_height = 0.0;  ///< m above the stance foot's ground
   /// Stance foot in single support (swing foot off the ground), after settle.
   double max_friction_ratio = 0.0, min_normal_force = 0.0;
-  /// Either loaded foot from the swing foot's first contact to the detection.
+  /// Either loaded foot while both feet touch the ground (the weight transfer
+  /// around a touchdown). A step's record holds the transfer at its start
+  /// (the old stance foot leaving, after the detection) and at its end (the
+  /// new foot landing, before the detection).
   double max_friction_ratio_transfer = 0.0;
   double stance_slip_mm = 0.0;
   double peak_normal_force = 0.0;  ///< N, either foot (the touchdown impact peak), after settle
@@ -91,6 +94,7 @@ class Session {
   std::array<double, 2> min_normal_steady_{1e300, 1e300};
   double max_friction_ratio_steady_ = 0.0;
   void addWalkingSummary(nlohmann::json& metrics) const;
+  bool rolling_feet_ = false;  ///< sphere feet on the shank: slip excludes rolling
   int stair_touchdown_ = -1;   ///< zeta0 index of the first touchdown past the stair edge
   double diverged_at_ = -1.0;  ///< s, end time of a diverged run (mjData was reset)
   double max_friction_ratio_ss_ = 0.0;  ///< walking, single support only

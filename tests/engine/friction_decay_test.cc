@@ -12,6 +12,8 @@
 #include <memory>
 #include <string>
 
+#include <unistd.h>
+
 #include "engine_fixture.h"
 
 namespace fivelink::testing {
@@ -36,7 +38,9 @@ std::string pointFootMjcf(double b) {
 
 /// Slide distance (m) of the resting point foot after a tangential kick v0 (m/s).
 double slideAfterKick(double b, double v0) {
-  const auto path = std::filesystem::temp_directory_path() / ("fivelink_point_foot_" + std::to_string(b) + ".xml");
+  // Per process: ctest runs of several build trees may share /tmp.
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("fivelink_point_foot_" + std::to_string(::getpid()) + "_" + std::to_string(b) + ".xml");
   std::ofstream(path) << pointFootMjcf(b);
   char err[1000] = "";
   std::unique_ptr<mjModel, void (*)(mjModel*)> m(mj_loadXML(path.string().c_str(), nullptr, err, sizeof err),

@@ -332,6 +332,12 @@ TEST(ScenarioErrors, HuntCrossleyKeys) {
                                                     "[plant]\ncontact = \"hunt_crossley\"\nfriction = 0.3\n"));
   EXPECT_DOUBLE_EQ(s.plant.hunt_crossley.beta, 0.3);
   EXPECT_DOUBLE_EQ(s.plant.hunt_crossley.k_v, 8.9e5);
+  // Its resolved table keeps both (friction also sets MuJoCo's μ of the link
+  // geoms) and parses back to the same scenario.
+  const Scenario again = parseScenario(s.resolved, "resolved_hc");
+  ASSERT_TRUE(again.plant.friction.has_value());
+  EXPECT_DOUBLE_EQ(*again.plant.friction, 0.3);
+  EXPECT_DOUBLE_EQ(again.plant.hunt_crossley.beta, 0.3);
 }
 
 }  // namespace
