@@ -53,11 +53,12 @@
     (tests/engine/friction_decay_test.cc). The law (40) gait touches down at
     v_t = 1.4 m/s. Measured on scenarios/dehghani_soft_native.toml (20 steps,
     main-job sweep scenarios/suite_sweeps/dehghani_soft_damping_sweep.toml):
-        b = 38 (ratio 0.5):  30 mm slip per step, zeta0 decays, falls after 8 steps
+        b = 38 (ratio 0.5):  36 mm slip per step, zeta0 decays, falls after 8 steps
         b = 100:             13 mm per step, walks, zeta0 -7.5 %
-        b = 200:              7 mm per step, walks, zeta0 -1.0 %
-        b = 400 / 800:      3.7 / 2.3 mm per step, walks, zeta0 +2 %
-    b = 200 brings the slip near the Hunt-Crossley/LuGre ground's 6 mm per step. The
+        b = 200:            5.6 mm per step, walks, zeta0 -1.0 %
+        b = 400 / 800:      2.2 / 0.6 mm per step, walks, zeta0 +2 %
+    (slip of the contact point: the sphere's rolling r * dtheta is not slip).
+    b = 200 brings the slip near the Hunt-Crossley/LuGre ground's 5.9 mm per step. The
     static penetration is set by k alone and stays 3.0 mm; the overdamped normal
     settles with time constant b/k = 0.14 s, so a walking stance foot averages ~2.7 mm.
     Plant::setContactSoftness() (scenario key plant.contact_damping) changes b.

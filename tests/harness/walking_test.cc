@@ -25,7 +25,7 @@ TEST(Walking, NominalSixStepsMatchTheAnalyticReplay) {
 
   // Engine vs analytic ζ0. The analytic replay has a pinned stance foot and
   // instantaneous rigid impacts; the engine's contact is a stiff spring-damper
-  // whose impact lasts a few ms and the stance foot creeps (~3 mm per step).
+  // whose impact lasts a few ms and the stance foot slides ~1 mm per touchdown.
   // Observed 1.15 % over these 6 steps (~1.7 % over 20: it accumulates);
   // 4 % leaves room for that drift while still catching a wrong ζ
   // measurement (e.g. the missing stance-foot velocity term, a >10 % error).
@@ -46,8 +46,8 @@ TEST(Walking, NominalSixStepsMatchTheAnalyticReplay) {
     EXPECT_NEAR(z[k], zp, 0.05 * std::abs(zp)) << "step " << k;
   }
 
-  // Step lengths: the gait's 0.35 m (observed 0.3531-0.3536 m: foot slip and
-  // the touchdown-detection delay add a few mm); 0.30-0.40 m.
+  // Step lengths: the gait's 0.35 m (observed 0.3531-0.3536 m: the sphere's
+  // rolling, slip and the touchdown-detection delay add a few mm); 0.30-0.40 m.
   const auto& per_step = m["per_step"];
   ASSERT_EQ(per_step.size(), 6u);
   for (size_t k = 0; k < per_step.size(); ++k) {
