@@ -157,3 +157,36 @@ INSTANTIATE_TEST_SUITE_P(Grounds, CompliantWalk,
 
 }  // namespace
 }  // namespace fivelink::harness::test
+
+namespace fivelink::harness::test {
+namespace {
+
+// Issue 6 "Done when", in CI: the 20 mm stair run walks 15 steps and
+// re-converges; the perturbed start (0.8 ζ0*) converges.
+TEST(Walking, StairAndPerturbedStartReconverge) {
+  const RunResult stair = runQuiet(loadWithOverrides(sourcePath("scenarios/dehghani_stair20.toml"),
+                                                     "stop.max_steps = 15\ncontroller.options.analytic_steps = 0\n"));
+  ASSERT_FALSE(stair.fell) << stair.fall_reason << stair.error;
+  EXPECT_EQ(stair.steps, 15);
+  const nlohmann::json& ms = stair.metrics;
+  // The step lands at touchdown 2 (x_start between the 1st and 2nd footholds);
+  // back within 2 % after 4 touchdowns (observed 4 at 15 and at 20 steps);
+  // 8 leaves room, a walk that does not settle gives null.
+  EXPECT_EQ(ms["stair_touchdown"].get<int>(), 2);
+  ASSERT_TRUE(ms["steps_to_reconverge"].is_number_integer()) << ms["steps_to_reconverge"];
+  EXPECT_LE(ms["steps_to_reconverge"].get<int>(), 8);
+  EXPECT_TRUE(ms["zeta0_settled"].get<bool>());
+
+  const RunResult pert = runQuiet(loadWithOverrides(sourcePath("scenarios/dehghani_perturbed.toml"),
+                                                    "controller.options.analytic_steps = 0\n"));
+  ASSERT_FALSE(pert.fell) << pert.fall_reason << pert.error;
+  const nlohmann::json& mp = pert.metrics;
+  // Observed 10 of 20 steps (the Poincaré map predicts 10-11); 14 leaves room.
+  ASSERT_TRUE(mp["steps_to_converge"].is_number_integer()) << mp["steps_to_converge"];
+  EXPECT_LE(mp["steps_to_converge"].get<int>(), 14);
+  EXPECT_GE(mp["steps_to_converge"].get<int>(), 5);  // it really starts off the fixed point
+  EXPECT_LT(std::abs(mp["zeta0_offset"].get<double>()), 0.05);
+}
+
+}  // namespace
+}  // namespace fivelink::harness::test
