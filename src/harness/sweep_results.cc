@@ -34,14 +34,6 @@ std::string quoteCell(const std::string& cell) {
   return out + "\"";
 }
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open file");
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-
 bool parseDouble(const std::string& s, double& out) {
   if (s.empty()) return false;
   char* end = nullptr;

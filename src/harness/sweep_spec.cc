@@ -12,6 +12,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "harness/output_files.h"
+
 namespace fivelink::harness {
 namespace {
 
@@ -108,14 +110,6 @@ void checkDottedKey(const std::string& key, const std::string& where) {
   if (!ok)
     throw SweepError(where + ": key '" + key +
                      "' is not a dotted scenario key (segments of [A-Za-z0-9_-])");
-}
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open file");
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
 }
 
 toml::table parseFile(const std::string& path) {
