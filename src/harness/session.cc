@@ -80,9 +80,8 @@ Session::Session(const Scenario& s, bool record_trace, bool record_snapshots)
   // otherwise bounce at t = 0.
   double start_penetration = 0.0;
   if (hunt_crossley_) {
-    const model::Leg base_leg = s.initial.stance == "left" ? model::Leg::kLeft : model::Leg::kRight;
     int spheres = 0;
-    for (int g : plant_.footGeoms(base_leg)) spheres += g >= 0 ? 1 : 0;
+    for (int g : plant_.footGeoms(init.stance)) spheres += g >= 0 ? 1 : 0;
     start_penetration = std::pow(plant_.totalMass() * 9.81 / (std::max(spheres, 1) * s.plant.hunt_crossley.k_v),
                                  1.0 / s.plant.hunt_crossley.n);
   }
@@ -409,14 +408,16 @@ RunResult Session::result(double wall_s) const {
   for (size_t a = 0; a < actuator_ids_.size(); ++a)
     torque[columns_[12 + 2 + a].substr(4)] = max_abs_ctrl_[a];
   m["max_abs_torque"] = torque;
-  m["min_normal_force"] = {{"left", min_normal_[0] > 1e299 ? 0.0 : min_normal_[0]},
-                           {"right", min_normal_[1] > 1e299 ? 0.0 : min_normal_[1]}};
+  // Per-foot minima; 0 for a foot that never had a sample (still at 1e300).
+  auto perFootMin = [](const std::array<double, 2>& v) {
+    return nlohmann::json{{"left", v[0] > 1e299 ? 0.0 : v[0]}, {"right", v[1] > 1e299 ? 0.0 : v[1]}};
+  };
+  m["min_normal_force"] = perFootMin(min_normal_);
   // The ground's friction coefficient (the LuGre β on Hunt-Crossley ground).
   m["mu"] = hunt_crossley_ ? scenario_.plant.hunt_crossley.beta : plant_.friction();
   m["max_friction_ratio"] = max_friction_ratio_;
   m["max_friction_ratio_steady"] = max_friction_ratio_steady_;
-  m["min_normal_force_steady"] = {{"left", min_normal_steady_[0] > 1e299 ? 0.0 : min_normal_steady_[0]},
-                                  {"right", min_normal_steady_[1] > 1e299 ? 0.0 : min_normal_steady_[1]}};
+  m["min_normal_force_steady"] = perFootMin(min_normal_steady_);
   m["steady_note"] = "the _steady metrics skip 5 ms after each change of either foot's contact count";
   if (controller_->walks()) m["max_friction_ratio_single_support"] = max_friction_ratio_ss_;
   m["foot_slip_mm"] = {{"left", max_slip_mm_[0]}, {"right", max_slip_mm_[1]}};
