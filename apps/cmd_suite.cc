@@ -5,9 +5,9 @@
 // falls are results, and each scenario may say whether it is expected to fall.
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <filesystem>
 #include <iostream>
+#include <map>
 
 #include <fmt/format.h>
 
@@ -33,8 +33,9 @@ double stepMean(const nlohmann::json& summary, const char* key) {
   return sum / static_cast<double>(steps->size());
 }
 
-/// The numbers behind seed 002 Fig. 12: touchdown force peaks, slip and
-/// penetration of `run` next to `other` (e.g. the rigid run).
+/// The numbers behind seed 002 Fig. 12: per-step means of the touchdown force
+/// peak, the stance-foot slip and the friction ratio of `run` next to `other`
+/// (e.g. the rigid run).
 nlohmann::json groundForceComparison(const nlohmann::json& run, const nlohmann::json& other,
                                      const std::string& other_name) {
   nlohmann::json c;
@@ -118,7 +119,7 @@ std::function<int()> setupSuite(CLI::App& app) {
     // Ground forces of a run next to another's (seed 002 Fig. 12: compliant vs rigid).
     for (const auto& [name, other] : compares) {
       nlohmann::json& row = table[row_of[name]];
-      row["grf_vs"] = groundForceComparison(table[row_of[name]], table[row_of[other]], other);
+      row["grf_vs"] = groundForceComparison(row, table[row_of[other]], other);
       const int rc = fivelink::render::runPlotScript(
           row["out_dir"].get<std::string>(), args->quiet, fivelink::render::defaultPlotScript(),
           {"--compare", table[row_of[other]]["out_dir"].get<std::string>()});
