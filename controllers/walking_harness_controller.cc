@@ -49,8 +49,7 @@ void WalkingHarnessController::reset(const Observation& obs) {
   zeta0_.push_back(truth_.floating(stance_).angularMomentumAbout(obs.state, obs.state.p_W_base));
   sum_sq_err_ = 0.0;
   n_err_ = 0;
-  last_theta_d_ = tracker_.desired(cs_.s).q;  // the trace row before the first step
-  last_.error = last_theta_d_ - obs.state.theta;
+  showReference(obs.state.theta);  // the trace row before the first step
 }
 
 void WalkingHarnessController::compute(const Observation& obs, double dt, model::Vec5& tau_joint) {
@@ -77,9 +76,13 @@ void WalkingHarnessController::onTouchdown(const Observation& obs) {
   cs_.s = 0.0;
   cs_.sdot = zeta_believed / denom;
   // The trace row of this step shows θ in the new chain: q_d and e likewise.
-  last_theta_d_ = tracker_.desired(0.0).q;
-  last_.error = last_theta_d_ - obs.state.theta;
+  showReference(obs.state.theta);
   zeta0_.push_back(truth_.floating(stance_).angularMomentumAbout(obs.state, obs.state.p_W_base));
+}
+
+void WalkingHarnessController::showReference(const model::Vec5& theta) {
+  last_theta_d_ = tracker_.desired(cs_.s).q;
+  last_.error = last_theta_d_ - theta;
 }
 
 void WalkingHarnessController::traceNames(std::vector<std::string>& names) const {

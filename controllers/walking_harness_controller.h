@@ -65,6 +65,8 @@ class WalkingHarnessController final : public Controller {
   TimeScaleState cs_;
   TimeScaleCommand last_;
   model::Vec5 last_theta_d_ = model::Vec5::Zero();  ///< q_d(s) of the last step, rad
+  /// Trace values q_d(cs_.s) and e = q_d − θ outside compute() (start, relabelling).
+  void showReference(const model::Vec5& theta);
   double zeta0_predicted_ = 0.0, sdot0_star_ = 0.0;
   std::vector<double> zeta0_, s_at_touchdown_, rms_error_;
   double sum_sq_err_ = 0.0;

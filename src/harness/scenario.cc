@@ -115,6 +115,12 @@ std::string resolvePath(const std::string& p, const std::string& source) {
 }
 
 
+/// A scenario name (also its run folder): [A-Za-z0-9_-]+.
+bool isScenarioName(const std::string& name) {
+  static const std::regex kName("[A-Za-z0-9_-]+");
+  return std::regex_match(name, kName);
+}
+
 /// [plant.hunt_crossley]: seed 002 eqs. (41)-(42) constants (Table 3 defaults).
 /// plant.friction is the LuGre beta when hunt_crossley.beta is not given.
 engine::HuntCrossleyParams readHuntCrossley(TomlReader& plant, const PlantSpec& spec) {
@@ -148,7 +154,7 @@ Scenario parseScenario(const toml::table& table, const std::string& source) {
   Scenario s;
   s.source = source;
   s.name = r.string("name", fs::path(source).stem().string());
-  if (!std::regex_match(s.name, std::regex("[A-Za-z0-9_-]+")))
+  if (!isScenarioName(s.name))
     throw ScenarioError(fmt::format("{} = \"{}\" must match [A-Za-z0-9_-]+", r.where("name"), s.name));
   s.description = r.string("description", "");
   s.suite = r.boolean("suite", false);
@@ -227,7 +233,7 @@ Scenario parseScenario(const toml::table& table, const std::string& source) {
     s.record.settle_time = rec.number("settle_time", 0.005, 0.0, 1.0, "s");
     s.record.compare_with = rec.string("compare_with", "");
     s.record.compare_with_where = rec.where("compare_with");
-    if (!s.record.compare_with.empty() && !std::regex_match(s.record.compare_with, std::regex("[A-Za-z0-9_-]+")))
+    if (!s.record.compare_with.empty() && !isScenarioName(s.record.compare_with))
       throw ScenarioError(fmt::format("{} = \"{}\" must name a scenario ([A-Za-z0-9_-]+)",
                                       rec.where("compare_with"), s.record.compare_with));
     rec.finish();
