@@ -24,10 +24,10 @@ std::function<int()> setupMerge(CLI::App& parent) {
   return [args]() {
     using namespace fivelink::harness;
     const SweepOutcome out = mergeShardsTo(args->dirs, args->out_dir);
-    std::printf("merged %zu shard folders of sweep %s: %lld runs, %lld fell, survival %.3f -> %s\n",
+    std::printf("merged %zu shard folders of sweep %s: %lld runs, %lld completed, survival %.3f -> %s\n",
                 args->dirs.size(), out.manifest.name.c_str(),
                 static_cast<long long>(out.table.rows.size()),
-                out.summary["fell"].get<long long>(), out.summary["survival_rate"].get<double>(),
+                out.summary["status_counts"].value("completed", 0LL), out.summary["survival_rate"].get<double>(),
                 args->out_dir.c_str());
     return 0;
   };

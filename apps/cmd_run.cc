@@ -34,17 +34,18 @@ std::function<int()> setupRun(CLI::App& app) {
     if (args->json) {
       std::cout << r.summary().dump(2) << "\n";
     } else if (!args->quiet) {
-      std::fprintf(stderr, "%s: %s after %.3f s (%d steps), real-time factor %.1f -> %s\n",
-                   r.name.c_str(), r.fell ? "FELL" : "ok", r.duration_s, r.steps,
-                   r.real_time_factor, args->out.c_str());
-      if (!r.fall_reason.empty()) std::fprintf(stderr, "  %s\n", r.fall_reason.c_str());
+      std::fprintf(stderr, "%s: %s after %.3f s (%d steps); wall %.2f s, of which stepping %.2f s "
+                   "(real-time factor %.1f, stepping only) -> %s\n",
+                   r.name.c_str(), toString(r.status), r.duration_s, r.steps, r.wall.total(), r.wall.stepping,
+                   r.wall.stepping > 0 ? r.duration_s / r.wall.stepping : 0.0, args->out.c_str());
+      if (!r.fall_detail.empty()) std::fprintf(stderr, "  %s\n", r.fall_detail.c_str());
       if (!r.error.empty()) std::fprintf(stderr, "  %s\n", r.error.c_str());
     }
     // A fall or divergence is a result (outputs are written) but the run did
     // not succeed: one line on stderr and exit code 3.
-    if (r.fell) {
+    if (r.status != fivelink::harness::RunStatus::kCompleted) {
       std::fprintf(stderr, "fivelink: %s: scenario '%s' %s: %s\n", args->scenario.c_str(), r.name.c_str(),
-                   r.error.empty() ? "fell" : "diverged", (r.error.empty() ? r.fall_reason : r.error).c_str());
+                   toString(r.status), (r.error.empty() ? r.fall_detail : r.error).c_str());
       return 3;
     }
     return 0;

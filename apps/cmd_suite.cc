@@ -4,6 +4,7 @@
 // DIR/suite.json. Exit code 1 when a run errors (divergence / bad input);
 // falls are results, and each scenario may say whether it is expected to fall.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -77,8 +78,11 @@ std::function<int()> setupSuite(CLI::App& app) {
     fivelink::harness::ensureDirectory(args->out);
     nlohmann::json table = nlohmann::json::array();
     int errors = 0;
-    std::string text = fmt::format("{:<34} {:>6} {:>9} {:>6} {:>8}  {}\n", "scenario", "fell",
-                                   "sim [s]", "steps", "RTF", "note");
+    using Clock = std::chrono::steady_clock;
+    auto seconds = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+    std::string text = fmt::format("{:<34} {:>10} {:>9} {:>6} {:>8}  {}\n", "scenario", "status",
+                                   "sim [s]", "steps", "wall [s]", "note");
+    std::string timing = "\ntime per section\n";
     // Parse every suite scenario first: a bad file or a record.compare_with
     // naming no suite scenario stops the main job before anything runs.
     std::vector<fivelink::harness::Scenario> suite;
@@ -100,6 +104,7 @@ std::function<int()> setupSuite(CLI::App& app) {
             s.record.compare_with, names));
       compares.emplace_back(s.name, s.record.compare_with);
     }
+    const auto t_scenarios = Clock::now();
     for (const fivelink::harness::Scenario& s : suite) {
       if (!args->quiet) std::fprintf(stderr, "suite: running %s ...\n", s.name.c_str());
       fivelink::harness::RunOptions opt;
@@ -108,15 +113,17 @@ std::function<int()> setupSuite(CLI::App& app) {
       opt.quiet = args->quiet;
       const fivelink::harness::RunResult r = fivelink::harness::runScenario(s, opt);
       if (!r.error.empty()) ++errors;
-      const std::string note = !r.error.empty() ? r.error : r.fall_reason;
-      text += fmt::format("{:<34} {:>6} {:>9.3f} {:>6} {:>8.1f}  {}\n", s.name, r.fell ? "yes" : "no",
-                          r.duration_s, r.steps, r.real_time_factor, note);
+      const std::string note = !r.error.empty() ? r.error : r.fall_detail;
+      text += fmt::format("{:<34} {:>10} {:>9.3f} {:>6} {:>8.1f}  {}\n", s.name, toString(r.status),
+                          r.duration_s, r.steps, r.wall.total(), note);
       nlohmann::json row = r.summary();
       row["out_dir"] = opt.out_dir;
       row_of[s.name] = table.size();
       table.push_back(row);
     }
+    timing += fmt::format("  {:<32} {:>8.1f} s\n", "scenarios (runs, plots, renders)", seconds(t_scenarios));
     // Ground forces of a run next to another's (seed 002 Fig. 12: compliant vs rigid).
+    const auto t_compare = Clock::now();
     for (const auto& [name, other] : compares) {
       nlohmann::json& row = table[row_of[name]];
       row["grf_vs"] = groundForceComparison(row, table[row_of[other]], other);
@@ -126,6 +133,7 @@ std::function<int()> setupSuite(CLI::App& app) {
       if (rc != 0) row["grf_vs"]["plot_error"] = fmt::format("scripts/plots.py exited with {}", rc);
       text += fmt::format("{:<34} GRF vs {}: {}\n", name, other, row["grf_vs"]["text"].get<std::string>());
     }
+    if (!compares.empty()) timing += fmt::format("  {:<32} {:>8.1f} s\n", "ground-force comparisons", seconds(t_compare));
     // The long sweeps of the main job: every scenarios/suite_sweeps/*.toml.
     const fs::path sweep_dir = fs::path(args->scenarios) / "suite_sweeps";
     std::vector<fs::path> sweeps;
@@ -134,8 +142,8 @@ std::function<int()> setupSuite(CLI::App& app) {
         if (e.is_regular_file() && e.path().extension() == ".toml") sweeps.push_back(e.path());
     std::sort(sweeps.begin(), sweeps.end());
     if (!sweeps.empty() && !args->no_sweeps) {
-      text += fmt::format("\n{:<34} {:>6} {:>6} {:>9} {:>8}  {}\n", "sweep", "runs", "fell", "survival",
-                          "wall [s]", "results");
+      text += fmt::format("\n{:<34} {:>6} {:>9} {:>6} {:>8} {:>6} {:>8} {:>9} {:>8}  {}\n", "sweep", "runs",
+                          "completed", "fell", "diverged", "error", "settled", "survival", "wall [s]", "results");
       for (const fs::path& f : sweeps) {
         const fivelink::harness::SweepSpec spec = fivelink::harness::loadSweep(f.string());
         if (!args->quiet) std::fprintf(stderr, "suite: sweep %s ...\n", spec.name.c_str());
@@ -145,15 +153,20 @@ std::function<int()> setupSuite(CLI::App& app) {
         so.progress = !args->quiet;
         const fivelink::harness::SweepOutcome out = fivelink::harness::runSweep(spec, so);
         const nlohmann::json& sm = out.summary;
-        auto num = [&](const char* k) { return sm.contains(k) && sm[k].is_number() ? sm[k].get<double>() : -1.0; };
-        text += fmt::format("{:<34} {:>6} {:>6} {:>9.3f} {:>8.1f}  {}\n", spec.name, num("runs"), num("fell"),
-                            num("survival_rate"), out.wall_s, so.out_dir + "/results.csv");
+        auto count = [&](const char* k) { return sm["status_counts"].value(k, 0); };
+        const std::string settled = sm["completed_settled"].is_number() ? fmt::format("{}", sm["completed_settled"].get<long>()) : "-";
+        text += fmt::format("{:<34} {:>6} {:>9} {:>6} {:>8} {:>6} {:>8} {:>9.3f} {:>8.1f}  {}\n", spec.name,
+                            sm["runs"].get<long>(), count("completed"), count("fell"), count("diverged"), count("error"),
+                            settled, sm["survival_rate"].get<double>(), out.wall_s, so.out_dir + "/results.csv");
+        timing += fmt::format("  {:<32} {:>8.1f} s\n", "sweep " + spec.name, out.wall_s);
         nlohmann::json row = sm;
         row["out_dir"] = so.out_dir;
         row["wall_s"] = out.wall_s;
         table.push_back(row);
       }
     }
+    timing += fmt::format("  {:<32} {:>8.1f} s\n", "total", seconds(t_scenarios));
+    text += timing;
     fivelink::harness::writeJsonAtomic((fs::path(args->out) / "suite.json").string(), table);
     fivelink::harness::writeFileAtomic((fs::path(args->out) / "suite.txt").string(), text);
     std::cout << text;

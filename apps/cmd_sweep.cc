@@ -42,12 +42,13 @@ std::function<int()> setupSweep(CLI::App& parent) {
     options.shard = shard;
     options.progress = !args->no_progress;
     const SweepOutcome out = runSweep(spec, options);
-    std::printf("sweep %s shard %s: %lld runs (of %lld), %lld fell, %lld errors, "
+    const nlohmann::json& counts = out.summary["status_counts"];
+    std::printf("sweep %s shard %s: %lld runs (of %lld): %lld completed, %lld fell, %lld diverged, %lld error; "
                 "survival %.3f, %.2f s wall on %d jobs -> %s\n",
                 spec.name.c_str(), shard.str().c_str(),
                 static_cast<long long>(out.table.rows.size()),
-                static_cast<long long>(spec.runCount()),
-                out.summary["fell"].get<long long>(), out.summary["errors"].get<long long>(),
+                static_cast<long long>(spec.runCount()), counts.value("completed", 0LL),
+                counts.value("fell", 0LL), counts.value("diverged", 0LL), counts.value("error", 0LL),
                 out.summary["survival_rate"].get<double>(), out.wall_s, out.jobs,
                 args->out_dir.c_str());
     return 0;

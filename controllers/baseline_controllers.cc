@@ -21,10 +21,7 @@ PostureComputedTorque::PostureComputedTorque(const model::FiveLinkModel& believe
   internal_pinv_ = S_int.completeOrthogonalDecomposition().pseudoInverse();
 }
 
-void PostureComputedTorque::reset(const Observation&) {
-  max_abs_error_ = sum_sq_error_ = 0.0;
-  samples_ = 0;
-}
+void PostureComputedTorque::reset(const Observation&) {}
 
 void PostureComputedTorque::compute(const Observation& obs, double, model::Vec5& tau_joint) {
   const model::ChainModel& ch = model_.chain(stance_);
@@ -39,22 +36,18 @@ void PostureComputedTorque::compute(const Observation& obs, double, model::Vec5&
     tau_joint(0) = 0.0;
     tau_joint.tail<4>() = internal_pinv_ * tau_gen;
   }
-  max_abs_error_ = std::max(max_abs_error_, error_.cwiseAbs().maxCoeff());
-  sum_sq_error_ += error_.squaredNorm() / 5.0;
-  ++samples_;
 }
 
-void PostureComputedTorque::traceNames(std::vector<std::string>& names) const {
-  for (int i = 1; i <= 5; ++i) names.push_back("err_theta" + std::to_string(i));
+std::vector<SignalInfo> PostureComputedTorque::signals() const {
+  std::vector<SignalInfo> out;
+  for (int i = 1; i <= 5; ++i)
+    out.push_back({"err_theta" + std::to_string(i), "rad", "tracking_error",
+                   "theta_d - theta of link " + std::to_string(i), i, "", "", ""});
+  return out;
 }
 
-void PostureComputedTorque::traceValues(double* out) const {
+void PostureComputedTorque::signalValues(double* out) const {
   for (int i = 0; i < 5; ++i) out[i] = error_(i);
-}
-
-void PostureComputedTorque::metrics(nlohmann::json& out) const {
-  out["max_abs_joint_error_rad"] = max_abs_error_;
-  out["rms_joint_error_rad"] = samples_ ? std::sqrt(sum_sq_error_ / samples_) : 0.0;
 }
 
 }  // namespace fivelink::controllers

@@ -1,5 +1,5 @@
 #pragma once
-/// Baseline controllers of the harness (issue 3):
+/// Baseline controllers of the harness:
 ///  - PassiveController: zero torque everywhere (a passive collapse the fall
 ///    detector must catch).
 ///  - PostureComputedTorque: joint-space computed torque holding a posture
@@ -41,9 +41,9 @@ class PostureComputedTorque final : public Controller {
   model::Leg stance() const override { return stance_; }
   void reset(const Observation& obs) override;
   void compute(const Observation& obs, double dt, model::Vec5& tau_joint) override;
-  void traceNames(std::vector<std::string>& names) const override;
-  void traceValues(double* out) const override;
-  void metrics(nlohmann::json& out) const override;
+  /// e = θ_d − θ per link (quantity tracking_error).
+  std::vector<SignalInfo> signals() const override;
+  void signalValues(double* out) const override;
 
  private:
   model::FiveLinkModel model_;
@@ -54,8 +54,6 @@ class PostureComputedTorque final : public Controller {
   model::Mat5 S_inv_;
   Eigen::Matrix<double, 4, 5> internal_pinv_;
   model::Vec5 error_ = model::Vec5::Zero();
-  double max_abs_error_ = 0.0, sum_sq_error_ = 0.0;
-  long samples_ = 0;
 };
 
 }  // namespace fivelink::controllers

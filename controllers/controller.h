@@ -10,8 +10,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "model/types.h"
 
 namespace fivelink::controllers {
@@ -25,6 +23,20 @@ struct Observation {
   /// Hip position/velocity measured directly (world, m, m/s): a position
   /// sensor that does not depend on the controller's belief of link lengths.
   model::Vec2 p_W_hip = model::Vec2::Zero(), v_W_hip = model::Vec2::Zero();
+};
+
+/// One exposed value. `quantity` says what it is, so that evaluators and
+/// plots select it by meaning, never by a name prefix:
+///   tracking_error (index = link 1..5 for joint space, or coordinate),
+///   reference_angle (index), phase, phase_rate, sliding_surface (index),
+///   predicted_ground_force (foot = "lead" | "rear", axis = "x" | "z").
+struct SignalInfo {
+  std::string name;      ///< trace.csv column
+  std::string unit;      ///< SI unit ("rad", "m", "N", "1/s", "" for none)
+  std::string quantity;  ///< see above
+  std::string meaning;   ///< one line for schema.json
+  int index = 0;         ///< 1-based index where it applies, else 0
+  std::string foot, axis, coordinate;
 };
 
 class Controller {
@@ -48,11 +60,14 @@ class Controller {
   virtual bool touchdownArmed() const { return false; }
   virtual void onTouchdown(const Observation& obs_new_stance) {}
 
-  /// Extra trace.csv columns (names fixed after reset) and their values.
-  virtual void traceNames(std::vector<std::string>& names) const {}
-  virtual void traceValues(double* out) const {}
-  /// Controller metrics merged into summary.json under "metrics".
-  virtual void metrics(nlohmann::json& out) const {}
+  /// Values the controller exposes at each step (its internal state, its
+  /// reference or its model's predictions), described once after
+  /// construction. The harness records them in trace.csv and schema.json and
+  /// evaluates them (tracking-error statistics, the DSP force check); the
+  /// controller itself computes torques only.
+  virtual std::vector<SignalInfo> signals() const { return {}; }
+  /// Current values, in the order of signals(). Must not allocate.
+  virtual void signalValues(double* out) const {}
 };
 
 }  // namespace fivelink::controllers

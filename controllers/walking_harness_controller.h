@@ -6,7 +6,7 @@
 ///    once s > arm_s): legs relabelled, s = 0 and ṡ = ζ / (B⊥D̂(q_d(0))q_d'(0))
 ///    with ζ the angular momentum about the NEW stance foot including the
 ///    foot-velocity term (FloatingModel::angularMomentumAbout), which is
-///    continuous through the impact (MUJOCO-NOTES.md).
+///    continuous through the impact (docs/conventions.md, "Touchdown").
 ///  - Late touchdown (s reaches 1 with no contact, e.g. a down-step): q_d(s)
 ///    continues past s = 1 until the foot lands or the fall detector stops the
 ///    run; by default as the quadratic Taylor series of q_d at s = 1
@@ -16,9 +16,10 @@
 ///    (up-step) resets at any s > arm_s.
 ///  - s, ṡ are explicit controller state, advanced with semi-implicit Euler at
 ///    the engine step.
-/// Metrics: ζ0 per step from the true plant model (the engine state, not the
-/// controller's belief), the Poincaré prediction of the gait file, and the
-/// same start replayed in the analytic hybrid simulation (seed 002 §5).
+/// The controller computes torques only. It exposes s, ṡ, the tracking error
+/// and q_d(s) as signals; ζ0 per step, convergence and the analytic replay
+/// are evaluated by the harness (src/harness/walking_metrics.h,
+/// src/harness/analytic_replay.h).
 #include <vector>
 
 #include "controllers/controller.h"
@@ -31,15 +32,13 @@ struct WalkingOptions {
   TimeScaleGains gains;
   double arm_s = 0.6;         ///< touchdown accepted once s > arm_s, (0, 1)
   double zeta_scale = 1.0;    ///< start with ζ0 = k·ζ0*, i.e. ṡ0 scaled by k
-  int analytic_steps = 0;     ///< steps of the analytic replay (0 = none)
   PastEnd past_end = PastEnd::kQuadratic;  ///< q_d past s = 1 (late touchdown)
 };
 
 class WalkingHarnessController final : public Controller {
  public:
-  /// `truth`: the plant's parameters (for reporting ζ0 and the analytic replay);
   /// `believed`: the controller's model.
-  WalkingHarnessController(const model::FiveLinkModel& truth, const model::FiveLinkModel& believed,
+  WalkingHarnessController(const model::FiveLinkModel& believed,
                            const gait::GaitFile& gait, model::Leg stance0, const WalkingOptions& options);
   std::string name() const override { return "law40"; }
   model::Leg stance() const override { return stance_; }
@@ -48,33 +47,27 @@ class WalkingHarnessController final : public Controller {
   bool walks() const override { return true; }
   bool touchdownArmed() const override { return cs_.s > options_.arm_s; }
   void onTouchdown(const Observation& obs_new_stance) override;
-  void traceNames(std::vector<std::string>& names) const override;
-  void traceValues(double* out) const override;
-  void metrics(nlohmann::json& out) const override;
+  /// s, ṡ, e = q_d(s) − θ per link, q_d(s) per link.
+  std::vector<SignalInfo> signals() const override;
+  void signalValues(double* out) const override;
 
   /// Initial chain state on the gait: θ = q_d(0), θ̇ = q_d'(0)·k·ṡ0*.
   model::ChainState initialState() const;
-  double predictedZeta0() const { return zeta0_predicted_; }
+  /// Controller state at the start: s = 0, ṡ = k·ṡ0*.
+  TimeScaleState initialPhase() const;
 
  private:
-  model::FiveLinkModel truth_, believed_;
+  model::FiveLinkModel believed_;
   gait::GaitFile gait_;
   TimeScaleTracker tracker_;
   WalkingOptions options_;
-  model::Leg stance_, stance0_;
+  model::Leg stance_;
   TimeScaleState cs_;
   TimeScaleCommand last_;
   model::Vec5 last_theta_d_ = model::Vec5::Zero();  ///< q_d(s) of the last step, rad
   /// Trace values q_d(cs_.s) and e = q_d − θ outside compute() (start, relabelling).
   void showReference(const model::Vec5& theta);
-  double zeta0_predicted_ = 0.0, sdot0_star_ = 0.0;
-  std::vector<double> zeta0_, s_at_touchdown_, rms_error_;
-  double sum_sq_err_ = 0.0;
-  long n_err_ = 0;
+  double sdot0_star_ = 0.0;
 };
-
-/// Steps-to-converge of issue 6: the first step index after which every ζ0
-/// stays within `tol` (relative) of `target`; -1 if it never settles.
-int stepsToConverge(const std::vector<double>& zeta0, double target, double tol);
 
 }  // namespace fivelink::controllers

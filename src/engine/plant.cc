@@ -1,5 +1,7 @@
 #include "engine/plant.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -265,6 +267,21 @@ void Plant::throwIfWarnings() const {
 
 // ---- feet and contacts -------------------------------------------------------------------
 Vec2 Plant::hipPosition() const { return {d_->qpos[q_x_], d_->qpos[q_z_]}; }
+// nq == nv is checked in bind(): the qpos address is the dof address.
+Vec2 Plant::hipVelocity() const { return {d_->qvel[q_x_], d_->qvel[q_z_]}; }
+
+int Plant::nq() const { return m_->nq; }
+void Plant::copyQpos(double* out) const { std::copy(d_->qpos, d_->qpos + m_->nq, out); }
+int Plant::numActuators() const { return m_->nu; }
+std::string Plant::actuatorName(int id) const {
+  const char* n = mj_id2name(m_.get(), mjOBJ_ACTUATOR, id);
+  return n ? n : "";
+}
+void Plant::copyCtrl(double* out) const { std::copy(d_->ctrl, d_->ctrl + m_->nu, out); }
+std::string Plant::geomName(int id) const {
+  const char* n = mj_id2name(m_.get(), mjOBJ_GEOM, id);
+  return n ? n : std::to_string(id);
+}
 
 Vec2 Plant::footPosition(Leg leg) const {
   // From qpos (current), not site_xpos (which mj_step leaves one step stale).

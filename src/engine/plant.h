@@ -129,6 +129,7 @@ class Plant {
   model::Vec2 footPosition(model::Leg leg) const;   ///< foot-tip site, world (x, z), m
   model::Vec2 footVelocity(model::Leg leg) const;   ///< foot-tip site, world (x, z), m/s
   model::Vec2 hipPosition() const;                  ///< (qpos root_x, root_z), m
+  model::Vec2 hipVelocity() const;                  ///< (qvel root_x, root_z), m/s
   /// Contact forces per foot (index = Leg), from mj_contactForce rotated out of
   /// the contact frame, sign = force on the foot from the ground. They belong
   /// to the contacts of the last mj_forward, i.e. after step() to the state at
@@ -174,6 +175,14 @@ class Plant {
   void scaleLink(Link link, double mass_factor, double inertia_factor, double com_factor);
   /// Disable/enable all contacts (opt.disableflags mjDSBL_CONTACT).
   void setContactsEnabled(bool enabled);
+
+  // ---- read access for the harness (no MuJoCo types) ---------------------------
+  int nq() const;                          ///< number of generalized coordinates
+  void copyQpos(double* out) const;        ///< nq() values
+  int numActuators() const;                ///< nu
+  std::string actuatorName(int id) const;  ///< "" if unnamed
+  void copyCtrl(double* out) const;        ///< numActuators() values, N·m
+  std::string geomName(int id) const;      ///< the MJCF name, or the id as text
 
   /// Body id of a link (for renderers / tests).
   int bodyId(Link link) const { return link_body_[static_cast<int>(link)]; }

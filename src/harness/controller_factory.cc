@@ -35,7 +35,7 @@ ControllerBuild buildPostureCt(BuildContext& ctx) {
           ctx.initial};
 }
 
-// Seed 000 DSP controllers (issue 5) on the plant: chain base = leading foot.
+// Mu & Wu 2004 double-support controllers on the plant: chain base = leading foot.
 ControllerBuild buildDsp(BuildContext& ctx) {
   auto& o = ctx.options;
   const std::string kind = o.string("kind", "smc_tanh", controllers::dspControllerKinds());
@@ -64,7 +64,7 @@ ControllerBuild buildDsp(BuildContext& ctx) {
                                     ctx.scenario.stop.duration_where, ctx.scenario.stop.duration, ref_name,
                                     ref->duration()));
   // Start on the reference, on the TRUE plant geometry.
-  const model::FiveLinkModel truth(model::namedParams(ctx.scenario.plant.params));
+  const model::FiveLinkModel truth(model::namedParams(ctx.scenario.plant.params));  // unscaled geometry
   const model::Leg lead = ctx.initial.stance;
   const model::DspModel true_dsp(truth.chain(lead), ref->footOffset());
   const model::ChainState x0 = controllers::initialDspState(true_dsp, *ref);
@@ -78,7 +78,17 @@ ControllerBuild buildDsp(BuildContext& ctx) {
   return b;
 }
 
-// Seed 002 law (40) walking on the time-scale gait (issues 4 and 6).
+// ζ0* of the periodic orbit on the TRUE model (the Poincaré map's fixed point): the gait
+// file's Poincaré prediction when it records one, else ζ at the start of the
+// gait with ṡ0* from the file.
+double predictedZeta0(const gait::GaitFile& gait, const model::FiveLinkModel& truth, model::Leg stance0) {
+  if (gait.record.contains("predicted") && gait.record["predicted"].contains("zeta0_star"))
+    return gait.record["predicted"]["zeta0_star"].get<double>();
+  const gait::TrajectoryPoint d0 = gait.trajectory.eval(0.0);
+  return (truth.chain(stance0).massMatrix(d0.q) * d0.dq).sum() * gait.sdot0;
+}
+
+// Seed 002 law (40) walking on the time-scale gait.
 ControllerBuild buildLaw40(BuildContext& ctx) {
   auto& o = ctx.options;
   controllers::WalkingOptions w;
@@ -89,23 +99,29 @@ ControllerBuild buildLaw40(BuildContext& ctx) {
   w.past_end = o.string("late_touchdown", "quadratic", {"quadratic", "quintic"}) == "quintic"
                    ? controllers::PastEnd::kQuintic
                    : controllers::PastEnd::kQuadratic;
-  w.analytic_steps = o.integer("analytic_steps", 0, 0, 1000);
+  const int analytic_steps = o.integer("analytic_steps", 0, 0, 1000);
   w.zeta_scale = ctx.scenario.initial.zeta_scale;
   if (ctx.scenario.initial.gait.empty())
     throw ScenarioError(fmt::format("{}: controller.type = \"law40\" needs initial.gait (a gait JSON file)",
                                     ctx.scenario.source));
   const gait::GaitFile gait = gait::loadGaitFile(ctx.scenario.initial.gait);
-  // The true plant (with the scenario's plant scaling) for reporting ζ0.
-  model::Mismatch plant_scale = ctx.scenario.plant.scale;
-  const model::FiveLinkModel truth(model::applyMismatch(model::namedParams(ctx.scenario.plant.params), plant_scale));
-  auto c = std::make_unique<controllers::WalkingHarnessController>(truth, ctx.believed, gait,
-                                                                   ctx.initial.stance, w);
+  auto c = std::make_unique<controllers::WalkingHarnessController>(ctx.believed, gait, ctx.initial.stance, w);
   ControllerBuild b;
   b.initial = ctx.initial;
   const model::ChainState x0 = c->initialState();
   b.initial.theta = x0.theta;
   b.initial.dtheta = x0.dtheta;
   b.initial.v_W_base.setZero();
+  b.zeta0_predicted = predictedZeta0(gait, ctx.truth, ctx.initial.stance);
+  if (analytic_steps > 0) {
+    ReplaySpec r;
+    r.tracker = std::make_shared<controllers::TimeScaleTracker>(ctx.believed, gait.trajectory, w.gains, w.past_end);
+    r.x0 = x0;
+    r.stance0 = ctx.initial.stance;
+    r.phase0 = c->initialPhase();
+    r.steps = analytic_steps;
+    b.replay = r;
+  }
   b.controller = std::move(c);
   return b;
 }
@@ -138,7 +154,8 @@ ControllerBuild buildController(const Scenario& s, const engine::Plant& plant,
   const model::FiveLinkModel believed(
       model::applyMismatch(model::namedParams(s.controller.believed_params), s.controller.mismatch));
   TomlReader options(s.controller.options, s.source, "controller.options.", s.controller.option_lines);
-  BuildContext ctx{s, plant, believed, initial, options};
+  const model::FiveLinkModel truth(model::applyMismatch(model::namedParams(s.plant.params), s.plant.scale));
+  BuildContext ctx{s, plant, believed, truth, initial, options};
   ControllerBuild build = it->second(ctx);
   options.finish();
   return build;

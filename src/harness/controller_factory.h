@@ -5,11 +5,13 @@
 /// state (e.g. "start on gait G with ζ0 scaled by k").
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "controllers/controller.h"
 #include "engine/plant.h"
+#include "harness/analytic_replay.h"
 #include "harness/scenario.h"
 #include "harness/toml_reader.h"
 #include "model/five_link_model.h"
@@ -19,6 +21,11 @@ namespace fivelink::harness {
 struct ControllerBuild {
   std::unique_ptr<controllers::Controller> controller;
   model::FloatingState initial;  ///< state the run starts from
+  /// Model-side facts for the harness's evaluation (never used to control):
+  /// the fixed point ζ0* of the tracked gait's Poincaré map, and what the
+  /// analytic replay needs.
+  std::optional<double> zeta0_predicted;
+  std::optional<ReplaySpec> replay;
 };
 
 /// Context handed to a controller builder.
@@ -26,6 +33,7 @@ struct BuildContext {
   const Scenario& scenario;
   const engine::Plant& plant;
   const model::FiveLinkModel& believed;  ///< the controller's (possibly wrong) model
+  const model::FiveLinkModel& truth;     ///< the plant's model, for evaluation facts only
   model::FloatingState initial;          ///< from [initial]; a builder may replace it
   TomlReader& options;                   ///< controller.options, strict
 };

@@ -1,11 +1,13 @@
 #pragma once
-/// Running one scenario on the MuJoCo plant: state map, controller, stop
-/// conditions, recording. Outputs (summary.json, trace.csv,
-/// scenario.resolved.toml, frames/, stick.png, plots) are written atomically.
+/// Running one scenario: the session's loop, then the post-run phases (the
+/// analytic replay, the output files, plots and renders), each timed.
+/// Outputs (summary.json, schema.json, trace.csv, scenario.resolved.toml,
+/// frames/, stick.png, plots/) are written atomically.
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "harness/run_summary.h"
 #include "harness/scenario.h"
 
 namespace fivelink::harness {
@@ -17,22 +19,15 @@ struct RunOptions {
   bool quiet = false;     ///< no progress on stderr
 };
 
-struct RunResult {
-  std::string name;
-  bool fell = false;
-  std::string fall_reason;      ///< why the run was stopped as a fall
-  std::string error;            ///< divergence / runtime error text (fell = true too)
-  double duration_s = 0.0;      ///< simulated time
-  int steps = 0;                ///< walking steps (touchdowns), 0 for DSP runs
-  long engine_steps = 0;
-  double wall_s = 0.0;
-  double real_time_factor = 0.0;  ///< simulated / wall time
-  nlohmann::json metrics = nlohmann::json::object();  ///< controller + harness metrics
+/// A finished run: the typed summary, and its "metrics" object as written
+/// to summary.json (sweeps flatten it into results.csv).
+struct RunResult : RunSummary {
+  nlohmann::json metrics = nlohmann::json::object();
   nlohmann::json summary() const;  ///< the summary.json object
 };
 
 /// Run the scenario. Never throws for a fall or divergence (recorded in the
-/// result); throws ScenarioError / std::runtime_error for bad input or I/O.
+/// status); throws ScenarioError / std::runtime_error for bad input or I/O.
 RunResult runScenario(const Scenario& scenario, const RunOptions& options);
 
 }  // namespace fivelink::harness

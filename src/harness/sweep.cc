@@ -20,7 +20,7 @@ namespace {
 
 ResultRow errorRow(const SweepSpec& spec, const SweepRun& run, const std::string& message) {
   RunResult failed;
-  failed.fell = true;  // runner convention: an error is also a fall
+  failed.status = RunStatus::kError;
   failed.error = message.empty() ? std::string("unknown error") : message;
   return makeRow(spec, run, failed);
 }

@@ -116,7 +116,7 @@ SweepManifest SweepManifest::read(const std::string& dir) {
 std::vector<std::string> fixedColumns(const std::vector<std::string>& params) {
   std::vector<std::string> cols{"index", "seed"};
   cols.insert(cols.end(), params.begin(), params.end());
-  for (const char* c : {"fell", "fall_reason", "error", "duration_s", "steps"}) cols.push_back(c);
+  for (const char* c : {"status", "fall_category", "fall_detail", "error", "duration_s", "steps"}) cols.push_back(c);
   return cols;
 }
 
@@ -164,8 +164,9 @@ ResultRow makeRow(const SweepSpec& spec, const SweepRun& run, const RunResult& r
   row.cells["index"] = std::to_string(run.index);
   row.cells["seed"] = std::to_string(run.seed);
   for (size_t i = 0; i < keys.size(); ++i) row.cells[keys[i]] = formatValue(run.values[i]);
-  row.cells["fell"] = result.fell ? "1" : "0";
-  row.cells["fall_reason"] = result.fall_reason;
+  row.cells["status"] = toString(result.status);
+  row.cells["fall_category"] = toString(result.fall_category);
+  row.cells["fall_detail"] = result.fall_detail;
   row.cells["error"] = result.error;
   row.cells["duration_s"] = formatDouble(result.duration_s);
   row.cells["steps"] = std::to_string(result.steps);
@@ -285,31 +286,35 @@ ResultTable readCsv(const std::string& path, const std::vector<std::string>& fix
 }
 
 nlohmann::json sweepSummary(const SweepManifest& manifest, const ResultTable& table) {
-  int64_t fell = 0, errors = 0;
-  std::map<std::string, int64_t> reasons;
+  auto cellOf = [](const ResultRow& row, const char* name) -> std::string {
+    auto it = row.cells.find(name);
+    return it == row.cells.end() ? std::string() : it->second;
+  };
+  std::map<std::string, int64_t> status_counts{{"completed", 0}, {"fell", 0}, {"diverged", 0}, {"error", 0}};
+  std::map<std::string, int64_t> categories;
+  int64_t settled = 0;
+  bool walking = false;
   for (const auto& row : table.rows) {
-    auto cell = [&](const char* name) -> std::string {
-      auto it = row.cells.find(name);
-      return it == row.cells.end() ? std::string() : it->second;
-    };
-    if (cell("fell") == "1") ++fell;
-    if (!cell("error").empty()) ++errors;
-    if (const std::string r = cell("fall_reason"); !r.empty()) ++reasons[r];
+    const std::string status = cellOf(row, "status");
+    ++status_counts[status];
+    if (const std::string c = cellOf(row, "fall_category"); !c.empty()) ++categories[c];
+    // Walking runs: completed and recovered (the last ζ0 settled).
+    if (row.cells.count("zeta0_settled")) walking = true;
+    if (status == "completed" && cellOf(row, "zeta0_settled") == "1") ++settled;
   }
   const auto runs = static_cast<int64_t>(table.rows.size());
+  const int64_t completed = status_counts["completed"];
   const auto cols = table.columns();
   const std::set<std::string> params(manifest.params.begin(), manifest.params.end());
+  const std::set<std::string> text{"index", "seed", "status", "fall_category", "fall_detail", "error"};
   nlohmann::json metrics = nlohmann::json::object();
   for (const auto& col : cols) {
-    if (col == "index" || col == "seed" || col == "fell" || col == "fall_reason" ||
-        col == "error" || params.count(col))
-      continue;
-    // Statistics of the runs that did not fall: a fallen run's metrics
-    // describe its fall, not the controller (its count is "fell" above).
+    if (text.count(col) || params.count(col)) continue;
+    // Statistics of the completed runs: a fallen or diverged run's metrics
+    // describe its end, not the controller (they are counted by status).
     std::vector<double> values;
     for (const auto& row : table.rows) {
-      auto fell_it = row.cells.find("fell");
-      if (fell_it != row.cells.end() && fell_it->second == "1") continue;
+      if (cellOf(row, "status") != "completed") continue;
       auto it = row.cells.find(col);
       double v;
       if (it != row.cells.end() && parseDouble(it->second, v)) values.push_back(v);
@@ -321,12 +326,11 @@ nlohmann::json sweepSummary(const SweepManifest& manifest, const ResultTable& ta
           {"seed", manifest.seed},
           {"total", manifest.total},
           {"runs", runs},
-          {"survived", runs - fell},
-          {"fell", fell},
-          {"errors", errors},
-          {"metrics_over", "runs that did not fall"},
-          {"survival_rate", runs > 0 ? static_cast<double>(runs - fell) / runs : 0.0},
-          {"fall_reasons", reasons},
+          {"status_counts", status_counts},
+          {"completed_settled", walking ? nlohmann::json(settled) : nlohmann::json()},
+          {"metrics_over", "completed runs"},
+          {"survival_rate", runs > 0 ? static_cast<double>(completed) / runs : 0.0},
+          {"fall_categories", categories},
           {"metrics", metrics}};
 }
 

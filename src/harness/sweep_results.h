@@ -4,7 +4,7 @@
 /// two write the same bytes for the same runs.
 ///
 /// results.csv columns: the fixed columns
-///   index, seed, <param keys...>, fell, fall_reason, error, duration_s, steps
+///   index, seed, <param keys...>, status, fall_category, fall_detail, error, duration_s, steps
 /// then every numeric (or bool, as 0/1) leaf of RunResult::metrics with a
 /// dotted name, sorted by name (the union over the rows; a row without the
 /// metric has an empty cell). Wall-clock metrics (wall_s, real_time_factor)
@@ -54,7 +54,7 @@ struct ResultTable {
   std::vector<std::string> columns() const;
 };
 
-/// index, seed, params..., fell, fall_reason, error, duration_s, steps.
+/// index, seed, params..., status, fall_category, fall_detail, error, duration_s, steps.
 std::vector<std::string> fixedColumns(const std::vector<std::string>& params);
 /// %.17g.
 std::string formatDouble(double v);
@@ -74,10 +74,12 @@ ResultTable readCsv(const std::string& path, const std::vector<std::string>& fix
 std::vector<std::vector<std::string>> parseCsv(const std::string& text,
                                                const std::string& source);
 
-/// summary.json: name, hash, seed, total, runs, survived, fell, errors,
-/// survival_rate (survived / runs), fall_reasons {reason: count} and
-/// metrics {column: {count, min, p5, p50, p95, max, mean}} for duration_s,
-/// steps and every metric column. Depends only on the rows and on manifest
+/// summary.json: name, hash, seed, total, runs, status_counts {completed,
+/// fell, diverged, error}, completed_settled (walking sweeps: completed runs
+/// whose ζ0 settled; null otherwise), survival_rate (completed / runs),
+/// fall_categories {category: count} and metrics {column: {count, min, p5,
+/// p50, p95, max, mean}} over the completed runs for duration_s, steps and
+/// every metric column. Depends only on the rows and on manifest
 /// fields that all shards share, so a merge reproduces it.
 nlohmann::json sweepSummary(const SweepManifest& manifest, const ResultTable& table);
 

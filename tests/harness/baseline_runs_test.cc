@@ -16,13 +16,15 @@ using ::testing::HasSubstr;
 TEST(BaselineRuns, PassiveCollapseIsDetectedAsAFall) {
   const Scenario s = loadScenario(sourcePath("scenarios/baseline_dehghani_collapse.toml"));
   const RunResult r = runQuiet(s);
-  std::printf("collapse: fell=%d at %.3f s: %s\n", r.fell, r.duration_s, r.fall_reason.c_str());
-  EXPECT_TRUE(r.fell);
+  std::printf("collapse: %s (%s) at %.3f s: %s\n", toString(r.status), toString(r.fall_category), r.duration_s,
+              r.fall_detail.c_str());
+  EXPECT_EQ(r.status, RunStatus::kFell);
+  EXPECT_EQ(r.fall_category, FallCategory::kHipLow);
   EXPECT_TRUE(r.error.empty()) << r.error;  // a fall, not a divergence
-  EXPECT_FALSE(r.fall_reason.empty());
+  EXPECT_FALSE(r.fall_detail.empty());
   // The hip drops first (observed: hip 0.450 m above the lower foot at
   // t = 0.438 s); the reason names the stop condition that fired.
-  EXPECT_THAT(r.fall_reason, HasSubstr("stop.min_hip_height"));
+  EXPECT_THAT(r.fall_detail, HasSubstr("stop.min_hip_height"));
   // Caught within its 3 s duration, at the time a passive collapse from
   // near-upright takes (observed 0.438 s; 0.2-1.0 s brackets it while still
   // failing for a detector that fires at t = 0 or only at the end).
@@ -36,14 +38,14 @@ TEST(BaselineRuns, MuwuStandHoldsTheStance) {
                                        "stop.duration = 0.3");
   const RunResult r = runQuiet(s);
   const auto& m = r.metrics;
-  std::printf("muwu stand 0.3 s: fell=%d err x_h=%.3g y_h=%.3g theta3=%.3g, Fn min L=%.4g R=%.4g, "
+  std::printf("muwu stand 0.3 s: %s err x_h=%.3g y_h=%.3g theta3=%.3g, Fn min L=%.4g R=%.4g, "
               "slip L=%.3g R=%.3g mm, lift L=%.3g R=%.3g mm\n",
-              r.fell, m["max_abs_error"]["x_h"].get<double>(), m["max_abs_error"]["y_h"].get<double>(),
+              toString(r.status), m["max_abs_error"]["x_h"].get<double>(), m["max_abs_error"]["y_h"].get<double>(),
               m["max_abs_error"]["theta3"].get<double>(), m["min_normal_force"]["left"].get<double>(),
               m["min_normal_force"]["right"].get<double>(), m["foot_slip_mm"]["left"].get<double>(),
               m["foot_slip_mm"]["right"].get<double>(), m["foot_lift_mm"]["left"].get<double>(),
               m["foot_lift_mm"]["right"].get<double>());
-  EXPECT_FALSE(r.fell) << r.fall_reason << r.error;
+  EXPECT_EQ(r.status, RunStatus::kCompleted) << r.fall_detail << r.error;
   EXPECT_NEAR(r.duration_s, 0.3, 1e-3);  // ran to the end (one engine step of slack)
   // A held posture from a consistent start. Observed max errors 0.022 mm
   // (x_h), 0.013 mm (y_h), 4.7e-5 rad (theta3): the contact settling at

@@ -30,7 +30,8 @@ TEST(Divergence, ReportsTheStepTimeNotTheResetTime) {
       "divergence.toml", "name = \"div\"\n[plant]\nparams = \"dehghani\"\nmjcf = \"" + mjcf.string() +
                              "\"\n[controller]\ntype = \"posture_ct\"\n[stop]\nduration = 0.5\n"));
   const RunResult r = runQuiet(s);
-  EXPECT_TRUE(r.fell);
+  EXPECT_EQ(r.status, RunStatus::kDiverged);
+  EXPECT_EQ(r.fall_category, FallCategory::kNone);
   EXPECT_THAT(r.error, ::testing::HasSubstr("MuJoCo diverged: BADQACC"));
   EXPECT_EQ(r.error.find('\n'), std::string::npos) << "one line";
   // Observed at the 2nd step (t = 0.5 ms); reset data would say t = 0.

@@ -25,11 +25,11 @@ DspNumbers runDsp(const std::string& file, const std::string& overrides = "") {
   DspNumbers n{m["max_abs_error"]["x_h"].get<double>(),  m["max_abs_error"]["y_h"].get<double>(),
                m["max_abs_error"]["theta3"].get<double>(), m["foot_slip_mm"]["left"].get<double>(),
                m["foot_slip_mm"]["right"].get<double>(),  m["foot_lift_mm"]["left"].get<double>(),
-               m["foot_lift_mm"]["right"].get<double>(),  r.fell};
+               m["foot_lift_mm"]["right"].get<double>(),  r.status != RunStatus::kCompleted};
   std::printf("%s %s [%s]: max |e| x_h %.3f mm, y_h %.3f mm, theta3 %.4f rad; slip L %.4f R %.4f mm; "
-              "lift L %.4f R %.4f mm; fell=%d\n",
+              "lift L %.4f R %.4f mm; %s\n",
               file.c_str(), overrides.c_str(), m["controller"].get<std::string>().c_str(), 1e3 * n.x_h,
-              1e3 * n.y_h, n.theta3, n.slip_l, n.slip_r, n.lift_l, n.lift_r, r.fell);
+              1e3 * n.y_h, n.theta3, n.slip_l, n.slip_r, n.lift_l, n.lift_r, toString(r.status));
   return n;
 }
 

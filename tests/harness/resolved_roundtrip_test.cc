@@ -74,7 +74,7 @@ TEST(ResolvedScenario, WrittenFileReadsBackToTheSameScenario) {
   o.plots = false;
   o.quiet = true;
   const RunResult r = runScenario(s, o);
-  EXPECT_FALSE(r.fell) << r.fall_reason << r.error;
+  EXPECT_EQ(r.status, RunStatus::kCompleted) << r.fall_detail << r.error;
   const fs::path file = dir / "scenario.resolved.toml";
   ASSERT_TRUE(fs::exists(file));
   const Scenario back = loadScenario(file.string());

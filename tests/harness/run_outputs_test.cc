@@ -95,19 +95,20 @@ TEST(RunOutputs, RenderRunWritesEveryFileAtomically) {
   o.plots = true;  // scripts/plots.py once (~2 s of the ~3 s this test takes)
   o.quiet = true;
   const RunResult r = runScenario(s, o);
-  EXPECT_FALSE(r.fell) << r.fall_reason << r.error;
+  EXPECT_EQ(r.status, RunStatus::kCompleted) << r.fall_detail << r.error;
 
   // ---- summary.json ----
   std::ifstream sj(dir / "summary.json");
   ASSERT_TRUE(sj) << "summary.json missing";
   const nlohmann::json summary = nlohmann::json::parse(sj);
-  for (const char* key : {"scenario", "fell", "duration_s", "steps", "metrics", "wall_time_s",
-                          "real_time_factor"})
+  for (const char* key : {"scenario", "status", "duration_s", "steps", "metrics", "wall_time_s",
+                          "wall_time_per_phase_s", "real_time_factor_stepping"})
     EXPECT_TRUE(summary.contains(key)) << "summary.json lacks '" << key << "'";
   EXPECT_EQ(summary["scenario"], s.name);
-  EXPECT_EQ(summary["fell"], false);
+  EXPECT_EQ(summary["status"], "completed");
+  EXPECT_TRUE(summary["fall_category"].is_null());
   EXPECT_NEAR(summary["duration_s"].get<double>(), 0.2, 1e-3);  // one engine step of slack
-  EXPECT_GT(summary["real_time_factor"].get<double>(), 0.0);
+  EXPECT_GT(summary["real_time_factor_stepping"].get<double>(), 0.0);
   EXPECT_TRUE(summary["metrics"].contains("max_abs_error"));  // the controller's metrics
 
   // ---- trace.csv ----

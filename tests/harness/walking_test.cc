@@ -17,10 +17,10 @@ TEST(Walking, NominalSixStepsMatchTheAnalyticReplay) {
                                        "stop.max_steps = 6\ncontroller.options.analytic_steps = 6\n");
   const RunResult r = runQuiet(s);
   const nlohmann::json& m = r.metrics;
-  std::printf("walk: fell=%d steps=%d t=%.3f s, engine-vs-analytic max rel %.4f, max friction ratio %.3f\n",
-              r.fell, r.steps, r.duration_s, m.value("zeta0_engine_vs_analytic_max_rel", -1.0),
+  std::printf("walk: %s steps=%d t=%.3f s, engine-vs-analytic max rel %.4f, max friction ratio %.3f\n",
+              toString(r.status), r.steps, r.duration_s, m.value("zeta0_engine_vs_analytic_max_rel", -1.0),
               m.value("max_friction_ratio", -1.0));
-  ASSERT_FALSE(r.fell) << r.fall_reason << r.error;
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fall_detail << r.error;
   EXPECT_EQ(r.steps, 6);
 
   // Engine vs analytic ζ0. The analytic replay has a pinned stance foot and
@@ -59,19 +59,23 @@ TEST(Walking, NominalSixStepsMatchTheAnalyticReplay) {
     EXPECT_LT(len, 0.40) << "step " << k;
   }
 
-  // Issue 6: summary.json carries the walking keys at the top level, and
+  // summary.json carries the walking keys at the top level, and
   // every step the per-step keys; ζ0 of a step is the one just after its
   // touchdown (zeta0[k + 1]).
   const nlohmann::json summary = r.summary();
-  for (const char* key : {"fell", "steps", "zeta0", "zeta0_predicted", "zeta0_converged", "zeta0_offset",
+  for (const char* key : {"status", "steps", "zeta0", "zeta0_predicted", "zeta0_converged", "zeta0_offset",
                           "steps_to_converge", "max_friction_ratio", "min_normal_force"})
     EXPECT_TRUE(summary.contains(key)) << "summary.json lacks top-level '" << key << "'";
   for (size_t k = 0; k < per_step.size(); ++k) {
     const nlohmann::json& st = per_step[k];
-    for (const char* key : {"zeta0", "length", "duration", "peak_swing_height", "max_friction_ratio",
+    for (const char* key : {"zeta0", "x_touchdown", "length", "duration", "peak_swing_height", "max_friction_ratio",
                             "min_normal_force", "stance_slip_mm", "peak_torque", "rms_tracking_error_rad"})
       EXPECT_TRUE(st.contains(key) && !st[key].is_null()) << "per_step[" << k << "] lacks '" << key << "'";
     EXPECT_DOUBLE_EQ(st["zeta0"].get<double>(), z[k + 1]);
+    // Touchdown x chains the step lengths: x_k - x_(k-1) = length_k.
+    if (k > 0)
+      EXPECT_NEAR(st["x_touchdown"].get<double>() - per_step[k - 1]["x_touchdown"].get<double>(),
+                  st["length"].get<double>(), 1e-12);
     // The gait lifts the swing foot ~50 mm (observed 49.98-50.01 mm).
     EXPECT_NEAR(st["peak_swing_height"].get<double>(), 0.05, 0.005) << k;
     // Tracking stays tight on the rigid plant: observed 3-4e-4 rad RMS.
@@ -98,7 +102,7 @@ TEST(Walking, LateTouchdownContinuesPastTheEndOfTheGait) {
   const Scenario down = loadWithOverrides(sourcePath("scenarios/dehghani_stairdown20.toml"),
                                           "stop.max_steps = 6\nplant.step.height = -0.03\n");
   const RunResult r = runQuiet(down);
-  ASSERT_FALSE(r.fell) << r.fall_reason << r.error;
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fall_detail << r.error;
   EXPECT_EQ(r.steps, 6);
   // The step landing on the lower ground is touchdown 2 (observed s = 1.13).
   const std::vector<double> s_td = r.metrics["s_at_touchdown"].get<std::vector<double>>();
@@ -110,7 +114,7 @@ TEST(Walking, LateTouchdownContinuesPastTheEndOfTheGait) {
       sourcePath("scenarios/dehghani_stairdown20.toml"),
       "stop.max_steps = 6\nplant.step.height = -0.03\ncontroller.options.late_touchdown = \"quintic\"\n");
   const RunResult q = runQuiet(quintic);
-  EXPECT_TRUE(q.fell) << "the quintic continuation was expected to fall off a -30 mm step";
+  EXPECT_EQ(q.status, RunStatus::kFell) << "the quintic continuation was expected to fall off a -30 mm step";
   EXPECT_LT(q.steps, 2);
 }
 
@@ -130,7 +134,7 @@ TEST_P(CompliantWalk, WalksFifteenStepsAtAboutThreeMillimetres) {
                                        "stop.max_steps = 15\ncontroller.options.analytic_steps = 0\n");
   const RunResult r = runQuiet(s);
   const nlohmann::json& m = r.metrics;
-  ASSERT_FALSE(r.fell) << r.fall_reason << r.error;
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fall_detail << r.error;
   EXPECT_EQ(r.steps, 15);
   // Mean penetration of a loaded foot. Observed: Hunt-Crossley 2.94 mm (static
   // formula 3.01 mm); MuJoCo soft 2.64 mm (static 3.0 mm; its overdamped normal
@@ -166,7 +170,7 @@ namespace {
 TEST(Walking, StairAndPerturbedStartReconverge) {
   const RunResult stair = runQuiet(loadWithOverrides(sourcePath("scenarios/dehghani_stair20.toml"),
                                                      "stop.max_steps = 15\ncontroller.options.analytic_steps = 0\n"));
-  ASSERT_FALSE(stair.fell) << stair.fall_reason << stair.error;
+  ASSERT_EQ(stair.status, RunStatus::kCompleted) << stair.fall_detail << stair.error;
   EXPECT_EQ(stair.steps, 15);
   const nlohmann::json& ms = stair.metrics;
   // The step lands at touchdown 2 (x_start between the 1st and 2nd footholds);
@@ -179,7 +183,7 @@ TEST(Walking, StairAndPerturbedStartReconverge) {
 
   const RunResult pert = runQuiet(loadWithOverrides(sourcePath("scenarios/dehghani_perturbed.toml"),
                                                     "controller.options.analytic_steps = 0\n"));
-  ASSERT_FALSE(pert.fell) << pert.fall_reason << pert.error;
+  ASSERT_EQ(pert.status, RunStatus::kCompleted) << pert.fall_detail << pert.error;
   const nlohmann::json& mp = pert.metrics;
   // Observed 10 of 20 steps (the Poincaré map predicts 10-11); 14 leaves room.
   ASSERT_TRUE(mp["steps_to_converge"].is_number_integer()) << mp["steps_to_converge"];

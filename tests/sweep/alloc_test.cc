@@ -98,7 +98,7 @@ TEST_P(WalkingStepAllocations, NoneAcrossTouchdowns) {
   const Scenario s = loadScenario(std::string(FIVELINK_SOURCE_DIR) + "/" + GetParam());
   Session session(s, /*record_trace=*/true, /*record_snapshots=*/true);
   const Count c = countSteps(session, 20000);
-  const int touchdowns = session.result(0.0).steps;
+  const int touchdowns = session.touchdowns();
   EXPECT_GE(touchdowns, 5) << s.name << ": the window must cross touchdowns";
   EXPECT_EQ(c.allocations, 0) << "over " << c.steps << " harness steps and " << touchdowns
                               << " touchdowns of " << s.name;

@@ -67,17 +67,17 @@ ResultRow row(int64_t index, std::map<std::string, std::string> cells) {
 TEST(SweepResults, CsvRoundTripsQuotedCellsAndMissingMetrics) {
   ResultTable t;
   t.fixed = fixedColumns({"plant.friction"});
-  EXPECT_EQ(t.fixed, (std::vector<std::string>{"index", "seed", "plant.friction", "fell",
-                                               "fall_reason", "error", "duration_s", "steps"}));
-  t.rows.push_back(row(1, {{"seed", "9"}, {"plant.friction", "0.5"}, {"fell", "1"},
-                           {"fall_reason", "t = 0.1 s: hip \"low\", below 0.3"},
+  EXPECT_EQ(t.fixed, (std::vector<std::string>{"index", "seed", "plant.friction", "status", "fall_category",
+                                               "fall_detail", "error", "duration_s", "steps"}));
+  t.rows.push_back(row(1, {{"seed", "9"}, {"plant.friction", "0.5"}, {"status", "fell"}, {"fall_category", "hip_low"},
+                           {"fall_detail", "t = 0.1 s: hip \"low\", below 0.3"},
                            {"error", "line1\nline2"}, {"duration_s", "0.1"}, {"steps", "0"}}));
-  t.rows.push_back(row(0, {{"seed", "8"}, {"plant.friction", "1"}, {"fell", "0"},
-                           {"fall_reason", ""}, {"error", ""}, {"duration_s", "0.2"},
+  t.rows.push_back(row(0, {{"seed", "8"}, {"plant.friction", "1"}, {"status", "completed"},
+                           {"fall_category", ""}, {"fall_detail", ""}, {"error", ""}, {"duration_s", "0.2"},
                            {"steps", "0"}, {"z.metric", "3.5"}, {"a.metric", "1"}}));
   const std::string csv = toCsv(t);
   EXPECT_EQ(csv,
-            "index,seed,plant.friction,fell,fall_reason,error,duration_s,steps,a.metric,z.metric\n"
+            "index,seed,plant.friction,status,fall_category,fall_detail,error,duration_s,steps,a.metric,z.metric\n"
             "0,8,1,0,,,0.2,0,1,3.5\n"
             "1,9,0.5,1,\"t = 0.1 s: hip \"\"low\"\", below 0.3\",\"line1\nline2\",0.1,0,,\n");
   const fs::path path = fivelink::testing::tempPath("results_test.csv");
@@ -94,27 +94,33 @@ TEST(SweepResults, CsvRoundTripsQuotedCellsAndMissingMetrics) {
   EXPECT_THROW(parseCsv("a,\"b\n", "x.csv"), std::runtime_error);     // unterminated
 }
 
-TEST(SweepResults, SummaryCountsSurvivalAndPercentiles) {
+TEST(SweepResults, SummaryCountsEachStatusAndPercentilesOfCompletedRuns) {
   SweepManifest m;
   m.name = "s";
-  m.total = 4;
+  m.total = 6;
   m.params = {"p"};
   ResultTable t;
   t.fixed = fixedColumns(m.params);
-  for (int i = 0; i < 4; ++i) {
-    t.rows.push_back(row(i, {{"seed", "1"}, {"p", std::to_string(i)}, {"fell", i == 3 ? "1" : "0"},
-                             {"fall_reason", i == 3 ? "hip low" : ""}, {"error", ""},
-                             {"duration_s", i == 3 ? "0.5" : "1"}, {"steps", "0"},
-                             {"m", std::to_string(10 * i)}}));
+  // Runs 0-2 complete (0 and 1 settle), 3 falls, 4 diverges, 5 is an error.
+  const char* status[6] = {"completed", "completed", "completed", "fell", "diverged", "error"};
+  for (int i = 0; i < 6; ++i) {
+    t.rows.push_back(row(i, {{"seed", "1"}, {"p", std::to_string(i)}, {"status", status[i]},
+                             {"fall_category", i == 3 ? "hip_low" : ""}, {"fall_detail", i == 3 ? "t = 1 s: hip low" : ""},
+                             {"error", i >= 4 ? "boom" : ""}, {"duration_s", i >= 3 ? "0.5" : "1"}, {"steps", "0"},
+                             {"zeta0_settled", i < 2 ? "1" : "0"}, {"m", std::to_string(10 * i)}}));
   }
   const nlohmann::json s = sweepSummary(m, t);
-  EXPECT_EQ(s["runs"], 4);
-  EXPECT_EQ(s["fell"], 1);
-  EXPECT_EQ(s["survived"], 3);
-  EXPECT_DOUBLE_EQ(s["survival_rate"].get<double>(), 0.75);
-  EXPECT_EQ(s["fall_reasons"]["hip low"], 1);
-  // Statistics over the 3 runs that did not fall (m = 0, 10, 20): the fallen
-  // run's m = 30 and duration 0.5 s are left out.
+  EXPECT_EQ(s["runs"], 6);
+  EXPECT_EQ(s["status_counts"]["completed"], 3);
+  EXPECT_EQ(s["status_counts"]["fell"], 1);
+  EXPECT_EQ(s["status_counts"]["diverged"], 1);
+  EXPECT_EQ(s["status_counts"]["error"], 1);
+  EXPECT_EQ(s["completed_settled"], 2);  // completed and recovered, counted apart
+  EXPECT_DOUBLE_EQ(s["survival_rate"].get<double>(), 0.5);
+  // Histograms group by category, not by the free text with its time.
+  EXPECT_EQ(s["fall_categories"]["hip_low"], 1);
+  EXPECT_EQ(s["fall_categories"].size(), 1u);
+  // Statistics over the 3 completed runs (m = 0, 10, 20).
   EXPECT_EQ(s["metrics"]["m"]["count"], 3);
   EXPECT_DOUBLE_EQ(s["metrics"]["m"]["p50"].get<double>(), 10.0);
   EXPECT_DOUBLE_EQ(s["metrics"]["m"]["p95"].get<double>(), 19.0);  // 10 + 0.9·10

@@ -65,14 +65,17 @@ RunResult fakeRun(const Scenario& s, const RunOptions& o) {
   if (mu < 0.25) throw std::runtime_error("fake divergence at mu = " + std::to_string(mu));
   std::this_thread::sleep_for(std::chrono::microseconds(200));
   RunResult r;
-  r.fell = mu < 0.5;
-  if (r.fell) r.fall_reason = "slipped, \"fake\"";
+  if (mu < 0.5) {
+    r.status = RunStatus::kFell;
+    r.fall_category = FallCategory::kHipLow;
+    r.fall_detail = "slipped, \"fake\"";
+  }
   r.duration_s = mu;
   r.metrics = {{"score", mu * s.controller.mismatch.torso.mass},
                {"nested", {{"a", 1}, {"b", true}}},
                {"controller", "fake"}};
   if (mu > 0.9) r.metrics["only_high"] = 1.0;  // a metric some rows lack
-  r.wall_s = 1e-3 * mu;  // must not leak into results.csv
+  r.wall.stepping = 1e-3 * mu;  // must not leak into results.csv
   return r;
 }
 
@@ -97,12 +100,12 @@ TEST(Sweep, ResultsDoNotDependOnJobsOrShards) {
 
   // Rows: 3 errors (mu = 0.2), fell for mu = 0.4, wall time absent.
   EXPECT_EQ(one.summary["runs"], 15);
-  EXPECT_EQ(one.summary["errors"], 3);
-  EXPECT_EQ(one.summary["fell"], 6);
+  EXPECT_EQ(one.summary["status_counts"]["error"], 3);
+  EXPECT_EQ(one.summary["status_counts"]["fell"], 6);
   EXPECT_THAT(csv1, HasSubstr("fake divergence at mu = 0.2"));
   EXPECT_THAT(csv1.substr(0, csv1.find('\n')),
-              ::testing::StrEq("index,seed,plant.friction,controller.mismatch.torso_mass,fell,"
-                               "fall_reason,error,duration_s,steps,nested.a,nested.b,only_high,"
+              ::testing::StrEq("index,seed,plant.friction,controller.mismatch.torso_mass,status,"
+                               "fall_category,fall_detail,error,duration_s,steps,nested.a,nested.b,only_high,"
                                "score"));
   EXPECT_THAT(csv1, ::testing::Not(HasSubstr("wall")));
 

@@ -1,0 +1,36 @@
+#pragma once
+/// The engine run's start replayed in the analytic hybrid simulation (seed
+/// 002 §5: rigid instantaneous impacts, pinned stance foot, RK4) on the TRUE
+/// plant model with the same time-scale tracker, and the per-step ζ0
+/// difference between the engine and the replay. It runs after the engine
+/// run, from the specification the walking controller's builder gives.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "controllers/time_scale_tracker.h"
+#include "model/five_link_model.h"
+
+namespace fivelink::harness {
+
+/// What a time-scale walking controller's builder hands the harness so that
+/// the harness can replay its start analytically.
+struct ReplaySpec {
+  std::shared_ptr<const controllers::TimeScaleTracker> tracker;  ///< a copy of the controller's law
+  model::ChainState x0;                                           ///< pinned-chain start
+  model::Leg stance0 = model::Leg::kLeft;
+  controllers::TimeScaleState phase0;
+  int steps = 0;  ///< controller.options.analytic_steps; 0 = no replay
+};
+
+struct ReplayResult {
+  std::vector<double> zeta0_analytic;  ///< same layout as the engine's zeta0
+  double max_rel = 0.0;                ///< max over compared steps of |ζ0_engine − ζ0_analytic| / |ζ0_analytic|
+  int steps_compared = 0;
+  std::string failure;                 ///< why the replay stopped early ("" if it did not)
+};
+
+ReplayResult replayAnalytic(const ReplaySpec& spec, const model::FiveLinkModel& truth,
+                            const std::vector<double>& zeta0_engine);
+
+}  // namespace fivelink::harness

@@ -1,0 +1,29 @@
+#pragma once
+/// The plant a scenario describes: the MJCF with the scenario's edits, which
+/// the controller does not know about (link scaling, contact softness,
+/// friction, the stair), and the state the run starts from.
+#include "engine/plant.h"
+#include "harness/scenario.h"
+#include "model/five_link_model.h"
+
+namespace fivelink::harness {
+
+/// Loads plant.mjcf and applies the [plant] edits. Throws ScenarioError or
+/// std::runtime_error naming the file and the key.
+engine::Plant buildPlant(const Scenario& scenario);
+
+/// Height of the ground under the base foot at the start: 0, or the platform
+/// of a down-step (plant.step.height < 0) that the robot starts on.
+double startGroundHeight(const Scenario& scenario);
+
+/// The plant's own analytic model: plant.params with plant.scale applied
+/// (what the engine simulates, not what the controller believes).
+model::FiveLinkModel truthModel(const Scenario& scenario);
+
+/// The [initial] state, with the base foot on the ground. On Hunt-Crossley
+/// ground the stance foot starts at its static penetration under the full
+/// weight shared by its contact spheres, (m g / (N k_v))^(1/n) (seed 002
+/// eq. (41) at rest): an elastic contact would otherwise bounce at t = 0.
+model::FloatingState initialState(const Scenario& scenario, const engine::Plant& plant);
+
+}  // namespace fivelink::harness

@@ -1,0 +1,26 @@
+#pragma once
+/// How a run ended. Every run ends with exactly one status; a fall also has a
+/// category (what the stop rules saw) for sweep histograms, and free text
+/// with the time and the measured values.
+#include <string>
+
+namespace fivelink::harness {
+
+enum class RunStatus {
+  kCompleted,  ///< reached stop.duration or stop.max_steps
+  kFell,       ///< a stop rule fired (fall_category says which)
+  kDiverged,   ///< the numbers blew up: MuJoCo warning (BADQACC, ...), non-finite state or torque
+  kError,      ///< the run could not be set up or raised an exception
+};
+
+enum class FallCategory {
+  kNone,
+  kHipLow,          ///< hip below stop.min_hip_height above the lower foot
+  kTorsoTilt,       ///< |θ3| beyond stop.max_torso_angle
+  kNonFootContact,  ///< a geom other than a foot touches the ground
+};
+
+const char* toString(RunStatus status);
+const char* toString(FallCategory category);
+
+}  // namespace fivelink::harness

@@ -1,0 +1,46 @@
+#pragma once
+/// trace.csv: one row every record.trace_every engine steps, with the columns
+/// the harness measures (time, stance, θ, θ̇, hip, actuator torques, ground
+/// forces and friction ratios per foot) followed by the controller's
+/// signals. Every column is described once (name, unit, quantity) and the
+/// same description is written to schema.json. The buffer is reserved for
+/// the whole run: recording does not allocate.
+#include <string>
+#include <vector>
+
+#include "harness/step_observer.h"
+
+namespace fivelink::harness {
+
+/// One trace column, as written to schema.json.
+struct TraceColumn {
+  std::string name, unit, quantity, meaning;
+  int index = 0;
+  std::string foot, axis, joint, coordinate;
+};
+
+/// The harness columns for a plant with these actuator names (MJCF order,
+/// "_motor" suffix removed) plus the controller's signals.
+std::vector<TraceColumn> traceColumns(const std::vector<std::string>& actuators,
+                                      const std::vector<controllers::SignalInfo>& signals);
+
+class TraceRecorder final : public StepObserver {
+ public:
+  TraceRecorder(std::vector<TraceColumn> columns, int every, long expected_steps);
+  void onStart(const StepSample& initial) override { record(initial); }
+  void onStep(const StepSample& sample) override;
+  /// The controller's current signal values, read at each recorded row.
+  void setSignalSource(std::span<const double> signals) { signals_ = signals; }
+  const std::vector<TraceColumn>& columns() const { return columns_; }
+  const std::vector<double>& data() const { return data_; }  ///< row-major
+  std::string csv() const;
+
+ private:
+  void record(const StepSample& s);
+  std::vector<TraceColumn> columns_;
+  int every_;
+  std::span<const double> signals_;
+  std::vector<double> data_;
+};
+
+}  // namespace fivelink::harness
