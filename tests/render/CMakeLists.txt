@@ -1,5 +1,5 @@
 # Render layer: off-screen frames, stick diagrams, PNG I/O, frame writer; and
-# the plot script scripts/plots.py on a synthetic run directory.
+# the plot script scripts/plots.py on real runs of the fivelink binary.
 fivelink_add_test(render_tests
   SOURCES offscreen_renderer_test.cc stick_diagram_test.cc png_frames_test.cc run_renders_test.cc
           plot_script_test.cc
@@ -10,8 +10,11 @@ fivelink_add_test(render_tests
 find_program(FIVELINK_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(FIVELINK_PYTHON3 python3)
 if(FIVELINK_PYTHON3)
+  # Real runs: the fivelink binary writes a short walking and a short DSP
+  # run, plots.py draws them, and every drawn line is compared with the
+  # trace.csv column schema.json names for it.
   add_test(NAME render_plots_py
            COMMAND ${FIVELINK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/plots_test.py
-                   ${CMAKE_SOURCE_DIR}/scripts/plots.py)
+                   $<TARGET_FILE:fivelink> ${CMAKE_SOURCE_DIR}/scripts/plots.py)
   set_tests_properties(render_plots_py PROPERTIES TIMEOUT 120)
 endif()
