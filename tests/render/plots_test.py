@@ -17,8 +17,10 @@ for that panel's quantity. A line without a gid may have at most 2 points
 manifest.json and the one-line errors for a schema without a needed quantity.
 """
 
+import contextlib
 import csv
 import importlib.util
+import io
 import json
 import os
 import re
@@ -340,7 +342,7 @@ class PlotsOfRealRuns(unittest.TestCase):
         header, cols = read_trace(run)
         schema = read_json(os.path.join(run, "schema.json"))
         name = read_json(os.path.join(other, "summary.json"))["scenario"]
-        with Capture() as cap:
+        with Capture() as cap, contextlib.redirect_stdout(io.StringIO()):
             self.assertEqual(self.m.main([run, "--compare", other]), 0)
         png = f"grf_vs_{name}.png"
         self.assertEqual(set(os.listdir(os.path.join(run, "plots"))), {png, "manifest.json"})
