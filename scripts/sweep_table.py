@@ -62,6 +62,14 @@ def cell(stats):
     return f"{stats[0]:.4g} / {stats[1]:.4g}" if stats else "-"
 
 
+def shown(value):
+    """A group value as the table shows it: numbers to 6 significant digits."""
+    try:
+        return f"{float(value):.6g}"
+    except ValueError:
+        return value
+
+
 def close(a, b):
     return a == b or abs(a - b) <= 1e-12 * max(abs(a), abs(b))
 
@@ -82,6 +90,9 @@ def main():
         fail(f"{getattr(e, 'filename', None) or summary_path}: {e}")
     if group != "-" and rows and group not in rows[0]:
         fail(f"{path}: no column {group!r}")
+    for m in metrics:
+        if rows and m not in rows[0]:
+            fail(f"{path}: no column {m!r}")
     stats_all = {}
     for m in metrics:
         s = summary.get("metrics", {}).get(m)
@@ -104,7 +115,7 @@ def main():
             groups.setdefault(r[group], []).append(r)
         for g, rs in groups.items():
             ok = sum(survived(r) for r in rs)
-            cells = [g, str(len(rs)), f"{ok} ({100.0 * ok / len(rs):.0f} %)"]
+            cells = [shown(g), str(len(rs)), f"{ok} ({100.0 * ok / len(rs):.0f} %)"]
             cells += [cell(p50_max(values(rs, m))) for m in metrics]
             print("| " + " | ".join(cells) + " |")
     runs, ok = int(summary.get("runs", len(rows))), int(summary.get("survived", 0))
