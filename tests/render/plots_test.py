@@ -71,6 +71,8 @@ def run_binary(scenario, out_dir):
                        capture_output=True, text=True, timeout=120)
     if r.returncode != 0:
         raise RuntimeError(f"{BINARY} run {scenario}: exit {r.returncode}: {r.stderr.strip()}")
+    if not os.path.isfile(os.path.join(out_dir, "schema.json")):
+        raise RuntimeError(f"{BINARY} run {scenario} wrote no schema.json in {out_dir}")
 
 
 def read_trace(run_dir):
