@@ -5,11 +5,11 @@ one column.
     sweep_table.py SWEEP_DIR|RESULTS.csv GROUP_COL|- METRIC...
 
 Reads results.csv and the summary.json `fivelink sweep` writes beside it.
-The "all runs" row is taken from summary.json as it stands (its "survived",
-"runs" and metrics.<METRIC>.p50 / .max, computed by the harness,
+The "all runs" row is taken from summary.json as it stands (its
+status_counts.completed, "runs" and metrics.<METRIC>.p50 / .max, computed by the harness,
 src/harness/stats.cc). A per-group row cannot come from summary.json (it
 holds the whole sweep only), so it is computed here by the same definition:
-the runs that did not fall (fell != "1"), the finite values of the metric,
+the completed runs (status == "completed"), the finite values of the metric,
 numpy.percentile with its default method "linear" (Hyndman-Fan type 7, the
 interpolation stats.cc uses). The script checks that this computation over
 all runs reproduces summary.json's p50 and max, and fails if it does not.
@@ -35,11 +35,11 @@ def fail(msg):
 
 
 def survived(row):
-    return row.get("fell") != "1"
+    return row.get("status") == "completed"
 
 
 def values(rows, metric):
-    """Finite values of `metric` in the rows that did not fall (as stats.cc takes them)."""
+    """Finite values of `metric` in the completed rows (as stats.cc takes them)."""
     out = []
     for r in rows:
         if not survived(r):
@@ -106,7 +106,7 @@ def main():
         if mine is None or not (close(mine[0], stats_all[m][0]) and close(mine[1], stats_all[m][1])):
             fail(f"{m}: p50 / max over all runs here {mine} differ from {summary_path} {stats_all[m]}")
 
-    head = [group if group != "-" else "runs of", "runs", "survived"] + [f"{m} p50 / max" for m in metrics]
+    head = [group if group != "-" else "runs of", "runs", "completed"] + [f"{m} p50 / max" for m in metrics]
     print("| " + " | ".join(head) + " |")
     print("|" + "---|" * len(head))
     if group != "-":
@@ -118,7 +118,7 @@ def main():
             cells = [shown(g), str(len(rs)), f"{ok} ({100.0 * ok / len(rs):.0f} %)"]
             cells += [cell(p50_max(values(rs, m))) for m in metrics]
             print("| " + " | ".join(cells) + " |")
-    runs, ok = int(summary.get("runs", len(rows))), int(summary.get("survived", 0))
+    runs, ok = int(summary.get("runs", len(rows))), int(summary.get("status_counts", {}).get("completed", 0))
     cells = ["all (summary.json)", str(runs), f"{ok} ({100.0 * ok / runs:.0f} %)" if runs else "0"]
     cells += [cell(stats_all[m]) for m in metrics]
     print("| " + " | ".join(cells) + " |")

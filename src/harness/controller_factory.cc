@@ -15,7 +15,7 @@ namespace fivelink::harness {
 namespace {
 
 ControllerBuild buildPassive(BuildContext& ctx) {
-  return {std::make_unique<controllers::PassiveController>(ctx.initial.stance), ctx.initial};
+  return {.controller = std::make_unique<controllers::PassiveController>(ctx.initial.stance), .initial = ctx.initial};
 }
 
 ControllerBuild buildPostureCt(BuildContext& ctx) {
@@ -30,9 +30,9 @@ ControllerBuild buildPostureCt(BuildContext& ctx) {
   const bool ankle = ctx.options.boolean("ankle_torque", false) && ctx.plant.hasAnkles();
   model::Vec5 theta_d;
   for (int i = 0; i < 5; ++i) theta_d(i) = td[i];
-  return {std::make_unique<controllers::PostureComputedTorque>(
-              ctx.believed, ctx.initial.stance, theta_d, g, ankle),
-          ctx.initial};
+  return {.controller = std::make_unique<controllers::PostureComputedTorque>(ctx.believed, ctx.initial.stance,
+                                                                          theta_d, g, ankle),
+          .initial = ctx.initial};
 }
 
 // Mu & Wu 2004 double-support controllers on the plant: chain base = leading foot.

@@ -39,8 +39,7 @@ const std::vector<SummaryKey>& summaryKeys() {
       {"metrics.rms_joint_error_rad", "rad", "RMS of theta_d - theta (mean over the five links)"},
       {"metrics.max_abs_error", "m or rad", "task space, per coordinate (x_h, y_h in m; theta3 in rad): largest |e|"},
       {"metrics.rms_error", "m or rad", "task space, per coordinate: RMS of e"},
-      {"metrics.per_step", "", "walking: one record per touchdown (keys below)"},
-      {"metrics.per_step[].t_touchdown", "s", "time of the touchdown that ends the step"},
+      {"metrics.per_step[].t_touchdown", "s", "walking, one record per step: time of the touchdown that ends it"},
       {"metrics.per_step[].x_touchdown", "m", "world x of the foot that landed"},
       {"metrics.per_step[].duration", "s", "step duration"},
       {"metrics.per_step[].length", "m", "x of the landing foot minus x of the previous one"},
@@ -79,8 +78,11 @@ const std::vector<SummaryKey>& summaryKeys() {
     for (const char* k : {"zeta0", "zeta0_predicted", "zeta0_converged", "zeta0_offset", "steps_to_converge",
                           "zeta0_engine_vs_analytic_max_rel", "zeta0_analytic", "per_step", "max_friction_ratio",
                           "min_normal_force", "zeta0_settled", "steps_to_reconverge", "stair_touchdown"})
-      for (const SummaryKey& s : keys)
-        if (s.key == std::string("metrics.") + k) out.push_back({k, s.unit, s.meaning + " (copy of metrics." + k + ")"});
+      for (const SummaryKey& s : keys) {
+        const std::string from = std::string("metrics.") + k;
+        if (s.key == from || s.key.rfind(from + "[]", 0) == 0)
+          out.push_back({s.key.substr(8), s.unit, s.meaning + " (copy of " + s.key + ")"});
+      }
     return out;
   }();
   return all;

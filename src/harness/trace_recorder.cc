@@ -6,34 +6,60 @@
 
 namespace fivelink::harness {
 
+namespace {
+
+TraceColumn column(std::string name, std::string unit, std::string quantity, std::string meaning, int index = 0) {
+  TraceColumn c;
+  c.name = std::move(name);
+  c.unit = std::move(unit);
+  c.quantity = std::move(quantity);
+  c.meaning = std::move(meaning);
+  c.index = index;
+  return c;
+}
+
+TraceColumn withFootAxis(TraceColumn c, std::string foot, std::string axis) {
+  c.foot = std::move(foot);
+  c.axis = std::move(axis);
+  return c;
+}
+
+}  // namespace
+
 std::vector<TraceColumn> traceColumns(const std::vector<std::string>& actuators,
                                       const std::vector<controllers::SignalInfo>& signals) {
   std::vector<TraceColumn> c;
-  c.push_back({"t", "s", "time", "simulated time"});
-  c.push_back({"stance", "", "stance_leg", "chain-base leg of the controller: 0 left, 1 right"});
+  c.push_back(column("t", "s", "time", "simulated time"));
+  c.push_back(column("stance", "", "stance_leg", "chain-base leg of the controller: 0 left, 1 right"));
   for (int i = 1; i <= 5; ++i)
-    c.push_back({fmt::format("theta{}", i), "rad", "link_angle",
-                 fmt::format("absolute angle of link {} from the upward vertical (docs/conventions.md)", i), i});
+    c.push_back(column(fmt::format("theta{}", i), "rad", "link_angle",
+                       fmt::format("absolute angle of link {} from the upward vertical (docs/conventions.md)", i), i));
   for (int i = 1; i <= 5; ++i)
-    c.push_back({fmt::format("dtheta{}", i), "rad/s", "link_rate", fmt::format("d theta{}/dt", i), i});
-  c.push_back({"hip_x", "m", "hip_position", "hip (torso root) world x", 0, "", "x"});
-  c.push_back({"hip_y", "m", "hip_position", "hip (torso root) world height", 0, "", "y"});
-  for (const std::string& a : actuators)
-    c.push_back({"tau_" + a, "N·m", "joint_torque", "actuator torque of joint " + a, 0, "", "", a});
+    c.push_back(column(fmt::format("dtheta{}", i), "rad/s", "link_rate", fmt::format("d theta{}/dt", i), i));
+  c.push_back(withFootAxis(column("hip_x", "m", "hip_position", "hip (torso root) world x"), "", "x"));
+  c.push_back(withFootAxis(column("hip_y", "m", "hip_position", "hip (torso root) world height"), "", "y"));
+  for (const std::string& a : actuators) {
+    TraceColumn t = column("tau_" + a, "N·m", "joint_torque", "actuator torque of joint " + a);
+    t.joint = a;
+    c.push_back(t);
+  }
   const char* feet[2] = {"left", "right"};
   const char* tag[2] = {"l", "r"};
-  for (int k = 0; k < 2; ++k) {
-    c.push_back({fmt::format("fx_{}", tag[k]), "N", "ground_force",
-                 fmt::format("force on the {} foot from the ground, world x", feet[k]), 0, feet[k], "x"});
-    c.push_back({fmt::format("fz_{}", tag[k]), "N", "ground_force",
-                 fmt::format("force on the {} foot from the ground, world z", feet[k]), 0, feet[k], "z"});
-  }
   for (int k = 0; k < 2; ++k)
-    c.push_back({fmt::format("fric_{}", tag[k]), "1", "friction_ratio",
-                 fmt::format("|F_t|/F_n of the {} foot in the contact frames (0 without load)", feet[k]), 0,
-                 feet[k]});
-  for (const controllers::SignalInfo& s : signals)
-    c.push_back({s.name, s.unit, s.quantity, s.meaning, s.index, s.foot, s.axis, "", s.coordinate});
+    for (const char* axis : {"x", "z"})
+      c.push_back(withFootAxis(column(fmt::format("f{}_{}", axis, tag[k]), "N", "ground_force",
+                                      fmt::format("force on the {} foot from the ground, world {}", feet[k], axis)),
+                               feet[k], axis));
+  for (int k = 0; k < 2; ++k)
+    c.push_back(withFootAxis(column(fmt::format("fric_{}", tag[k]), "1", "friction_ratio",
+                                    fmt::format("|F_t|/F_n of the {} foot in the contact frames (0 without load)",
+                                                feet[k])),
+                             feet[k], ""));
+  for (const controllers::SignalInfo& s : signals) {
+    TraceColumn t = withFootAxis(column(s.name, s.unit, s.quantity, s.meaning, s.index), s.foot, s.axis);
+    t.coordinate = s.coordinate;
+    c.push_back(t);
+  }
   return c;
 }
 

@@ -1,9 +1,10 @@
-# Scenario harness (issue 3) and the engine CI checks of issues 5 and 6:
+# Scenario harness and the engine CI checks:
 # bad scenario input, resolved-scenario round trip, baselines, run outputs and
 # renders, a 6-step law (40) walk vs the analytic replay, DSP on the engine.
 if(TARGET fivelink_harness)
   fivelink_add_test(harness_tests
     SOURCES scenario_errors_test.cc resolved_roundtrip_test.cc baseline_runs_test.cc
             run_outputs_test.cc walking_test.cc dsp_engine_test.cc divergence_test.cc
+            output_schema_test.cc
     LIBS fivelink_harness)
 endif()
