@@ -121,7 +121,7 @@ std::function<int()> setupSuite(CLI::App& app) {
       row_of[s.name] = table.size();
       table.push_back(row);
     }
-    timing += fmt::format("  {:<32} {:>8.1f} s\n", "scenarios (runs, plots, renders)", seconds(t_scenarios));
+    timing += fmt::format("  {:<40} {:>8.1f} s\n", "scenarios (runs, plots, renders)", seconds(t_scenarios));
     // Ground forces of a run next to another's (seed 002 Fig. 12: compliant vs rigid).
     const auto t_compare = Clock::now();
     for (const auto& [name, other] : compares) {
@@ -133,7 +133,7 @@ std::function<int()> setupSuite(CLI::App& app) {
       if (rc != 0) row["grf_vs"]["plot_error"] = fmt::format("scripts/plots.py exited with {}", rc);
       text += fmt::format("{:<34} GRF vs {}: {}\n", name, other, row["grf_vs"]["text"].get<std::string>());
     }
-    if (!compares.empty()) timing += fmt::format("  {:<32} {:>8.1f} s\n", "ground-force comparisons", seconds(t_compare));
+    if (!compares.empty()) timing += fmt::format("  {:<40} {:>8.1f} s\n", "ground-force comparisons", seconds(t_compare));
     // The long sweeps of the main job: every scenarios/suite_sweeps/*.toml.
     const fs::path sweep_dir = fs::path(args->scenarios) / "suite_sweeps";
     std::vector<fs::path> sweeps;
@@ -158,14 +158,14 @@ std::function<int()> setupSuite(CLI::App& app) {
         text += fmt::format("{:<34} {:>6} {:>9} {:>6} {:>8} {:>6} {:>8} {:>9.3f} {:>8.1f}  {}\n", spec.name,
                             sm["runs"].get<long>(), count("completed"), count("fell"), count("diverged"), count("error"),
                             settled, sm["survival_rate"].get<double>(), out.wall_s, so.out_dir + "/results.csv");
-        timing += fmt::format("  {:<32} {:>8.1f} s\n", "sweep " + spec.name, out.wall_s);
+        timing += fmt::format("  {:<40} {:>8.1f} s\n", "sweep " + spec.name, out.wall_s);
         nlohmann::json row = sm;
         row["out_dir"] = so.out_dir;
         row["wall_s"] = out.wall_s;
         table.push_back(row);
       }
     }
-    timing += fmt::format("  {:<32} {:>8.1f} s\n", "total", seconds(t_scenarios));
+    timing += fmt::format("  {:<40} {:>8.1f} s\n", "total", seconds(t_scenarios));
     text += timing;
     fivelink::harness::writeJsonAtomic((fs::path(args->out) / "suite.json").string(), table);
     fivelink::harness::writeFileAtomic((fs::path(args->out) / "suite.txt").string(), text);
