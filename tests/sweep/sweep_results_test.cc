@@ -78,8 +78,8 @@ TEST(SweepResults, CsvRoundTripsQuotedCellsAndMissingMetrics) {
   const std::string csv = toCsv(t);
   EXPECT_EQ(csv,
             "index,seed,plant.friction,status,fall_category,fall_detail,error,duration_s,steps,a.metric,z.metric\n"
-            "0,8,1,0,,,0.2,0,1,3.5\n"
-            "1,9,0.5,1,\"t = 0.1 s: hip \"\"low\"\", below 0.3\",\"line1\nline2\",0.1,0,,\n");
+            "0,8,1,completed,,,,0.2,0,1,3.5\n"
+            "1,9,0.5,fell,hip_low,\"t = 0.1 s: hip \"\"low\"\", below 0.3\",\"line1\nline2\",0.1,0,,\n");
   const fs::path path = fivelink::testing::tempPath("results_test.csv");
   writeFileAtomic(path.string(), csv);
   const ResultTable back = readCsv(path.string(), t.fixed);

@@ -98,10 +98,11 @@ TEST(Sweep, ResultsDoNotDependOnJobsOrShards) {
   ASSERT_FALSE(csv1.empty());
   EXPECT_EQ(csv1, csv2);
 
-  // Rows: 3 errors (mu = 0.2), fell for mu = 0.4, wall time absent.
+  // Rows: 3 errors (mu = 0.2), 3 falls (mu = 0.4), wall time absent.
   EXPECT_EQ(one.summary["runs"], 15);
   EXPECT_EQ(one.summary["status_counts"]["error"], 3);
-  EXPECT_EQ(one.summary["status_counts"]["fell"], 6);
+  EXPECT_EQ(one.summary["status_counts"]["fell"], 3);
+  EXPECT_EQ(one.summary["status_counts"]["completed"], 9);
   EXPECT_THAT(csv1, HasSubstr("fake divergence at mu = 0.2"));
   EXPECT_THAT(csv1.substr(0, csv1.find('\n')),
               ::testing::StrEq("index,seed,plant.friction,controller.mismatch.torso_mass,status,"
