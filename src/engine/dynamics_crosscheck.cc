@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 #include <fmt/format.h>
+#include <mujoco/mujoco.h>
 
 namespace fivelink::engine {
 namespace {

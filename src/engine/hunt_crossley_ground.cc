@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <mujoco/mujoco.h>
 
 namespace fivelink::engine {
 namespace {

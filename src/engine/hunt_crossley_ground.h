@@ -104,7 +104,7 @@ class HuntCrossleyGround {
 
   HuntCrossleyParams params_;
   ForcePoint where_;
-  const mjModel* bound_ = nullptr;
+  const mjModel_* bound_ = nullptr;
   std::array<std::array<Point, 2>, 2> points_{};
   std::array<std::array<double, 2>, 2> radius_{};
   std::array<int, 2> foot_body_{-1, -1};

@@ -5,8 +5,12 @@
 #include <mutex>
 
 #include <fmt/format.h>
+#include <mujoco/mujoco.h>
 
 namespace fivelink::engine {
+
+void ModelDeleter::operator()(mjModel* m) const { mj_deleteModel(m); }
+void DataDeleter::operator()(mjData* d) const { mj_deleteData(d); }
 namespace {
 
 thread_local std::string t_last_warning;

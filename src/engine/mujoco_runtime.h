@@ -13,7 +13,11 @@
 #include <stdexcept>
 #include <string>
 
-#include <mujoco/mujoco.h>
+// MuJoCo types are forward-declared here (mjModel = struct mjModel_, mjData =
+// struct mjData_ in <mujoco/mujoco.h>) so that code outside src/engine and
+// src/render never sees the MuJoCo header.
+struct mjModel_;
+struct mjData_;
 
 namespace fivelink::engine {
 
@@ -31,13 +35,13 @@ std::string lastMujocoWarning();
 long mujocoWarningCount();
 
 struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
+  void operator()(mjModel_* m) const;  ///< mj_deleteModel
 };
 struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
+  void operator()(mjData_* d) const;  ///< mj_deleteData
 };
-using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
-using DataPtr = std::unique_ptr<mjData, DataDeleter>;
+using ModelPtr = std::unique_ptr<mjModel_, ModelDeleter>;
+using DataPtr = std::unique_ptr<mjData_, DataDeleter>;
 
 /// Load and compile an MJCF file. Throws std::runtime_error
 /// "cannot load MJCF '<path>': <MuJoCo's error text>" on any failure
@@ -45,7 +49,7 @@ using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 ModelPtr loadModel(const std::string& path);
 
 /// Deep copy of a compiled model (mj_copyModel).
-ModelPtr copyModel(const mjModel* m);
+ModelPtr copyModel(const mjModel_* m);
 
 /// FIVELINK_SOURCE_DIR/models/<params_name>_<contact>.xml, with params_name in
 /// {dehghani, muwu2004} and contact in {rigid, soft}; throws
@@ -65,8 +69,8 @@ struct WarningReport {
   bool diverged() const { return badqpos || badqvel || badqacc || badctrl; }
   std::string describe() const;  ///< e.g. "BADQACC x3", "" if none
 };
-WarningReport readWarnings(const mjData* d);
+WarningReport readWarnings(const mjData_* d);
 /// Zero the counters in d->warning.
-void clearWarnings(mjData* d);
+void clearWarnings(mjData_* d);
 
 }  // namespace fivelink::engine

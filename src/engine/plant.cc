@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <mujoco/mujoco.h>
 
 namespace fivelink::engine {
 namespace {
@@ -249,6 +250,11 @@ int Plant::actuatorId(const std::string& joint) const {
 void Plant::zeroCtrl() { mju_zero(d_->ctrl, m_->nu); }
 
 // ---- stepping ------------------------------------------------------------------------
+int Plant::numQpos() const { return m_->nq; }
+double Plant::timestep() const { return m_->opt.timestep; }
+double Plant::time() const { return d_->time; }
+void Plant::setCtrl(int actuator_id, double value) { d_->ctrl[actuator_id] = value; }
+
 void Plant::step(int n) {
   for (int i = 0; i < n; ++i) mj_step(m_.get(), d_.get());
 }

@@ -18,8 +18,6 @@
 #include <array>
 #include <string>
 
-#include <mujoco/mujoco.h>
-
 #include "engine/mujoco_runtime.h"
 #include "model/params.h"
 #include "model/types.h"
@@ -72,16 +70,17 @@ class Plant {
 
   const std::string& name() const { return name_; }
   const std::string& path() const { return path_; }
-  const mjModel* model() const { return m_.get(); }
-  const mjData* data() const { return d_.get(); }
-  /// Direct access for engine-level code (renderer, custom contact). After
+  /// The compiled model and its data, for src/engine and src/render only (the
+  /// MuJoCo types are forward-declared in engine/mujoco_runtime.h). After
   /// editing the model call mj_setConst(model, data) if inertias changed.
-  mjModel* mutableModel() { return m_.get(); }
-  mjData* mutableData() { return d_.get(); }
+  const mjModel_* model() const { return m_.get(); }
+  const mjData_* data() const { return d_.get(); }
+  mjModel_* mutableModel() { return m_.get(); }
+  mjData_* mutableData() { return d_.get(); }
 
   bool hasAnkles() const { return ankle_qpos_[0] >= 0; }  ///< muwu2004 feet
-  double timestep() const { return m_->opt.timestep; }
-  double time() const { return d_->time; }
+  double timestep() const;  ///< opt.timestep, s
+  double time() const;      ///< simulated time, s
   /// Link lengths from the MJCF: thigh = |shank body offset|, shank = |foot-tip site offset|.
   double thighLength(model::Leg leg) const { return l_thigh_[static_cast<int>(leg)]; }
   double shankLength(model::Leg leg) const { return l_shank_[static_cast<int>(leg)]; }
@@ -114,7 +113,7 @@ class Plant {
   void setSwingAnkleGains(double kp, double kd);
   /// Raw ctrl of actuator `<joint>_motor` (e.g. "l_knee"); -1 if absent.
   int actuatorId(const std::string& joint) const;
-  void setCtrl(int actuator_id, double value) { d_->ctrl[actuator_id] = value; }
+  void setCtrl(int actuator_id, double value);
   void zeroCtrl();
 
   // ---- stepping -------------------------------------------------------------
@@ -177,6 +176,11 @@ class Plant {
 
   /// Body id of a link (for renderers / tests).
   int bodyId(Link link) const { return link_body_[static_cast<int>(link)]; }
+
+  // ---- read access for render and bench
+  /// Number of qpos values (model nq, root joints included): the stride - 1
+  /// of the (time, qpos...) snapshots render::renderSnapshots replays.
+  int numQpos() const;
 
  private:
   void bind();

@@ -1,4 +1,4 @@
-// `fivelink bench`: bare mj_step vs harness step timings and sweep throughput.
+// `fivelink bench`: bare MuJoCo step vs harness step timings and sweep throughput.
 #include "harness/bench.h"
 
 #include <time.h>
@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "engine/bare_step_timer.h"
 #include "harness/session.h"
 #include "harness/sweep.h"
 
@@ -25,16 +26,9 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-/// CPU time of the calling thread, ns: unaffected by other processes
-/// preempting us on a shared machine (wall time is, by whole milliseconds).
-double threadNs() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return 1e9 * static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec);
-}
-
 /// Median ns per Session::step() over batches of a fresh session each, and
-/// (when `bare` is given) per bare mj_step on a copy of the session's plant.
+/// (when `bare` is given) per bare MuJoCo step (engine::timeBareSteps) on a
+/// copy of the session's plant.
 /// Batches in which the run ends are dropped.
 void timeBatches(const Scenario& s, int batches, int steps, std::vector<double>& harness_ns,
                  std::vector<double>* bare_ns) {
@@ -44,19 +38,15 @@ void timeBatches(const Scenario& s, int batches, int steps, std::vector<double>&
     double bare_batch = 0.0;
     if (bare_ns) {
       engine::Plant bare(session.plant());
-      mjModel* m = bare.mutableModel();
-      mjData* d = bare.mutableData();
-      const double t0 = threadNs();
-      for (int i = 0; i < steps; ++i) mj_step(m, d);
-      bare_batch = (threadNs() - t0) / steps;
+      bare_batch = engine::timeBareSteps(bare, steps);
     }
     int done = 0;
-    const double t0 = threadNs();
+    const double t0 = engine::threadCpuNs();
     while (done < steps) {
       ++done;
       if (!session.step()) break;
     }
-    const double harness_batch = (threadNs() - t0) / steps;
+    const double harness_batch = (engine::threadCpuNs() - t0) / steps;
     if (done < steps) continue;  // the run ended (fell): not a steady batch
     harness_ns.push_back(harness_batch);
     if (bare_ns) bare_ns->push_back(bare_batch);

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <fmt/format.h>
+#include <mujoco/mujoco.h>
 
 #include "harness/controller_factory.h"
 

@@ -52,7 +52,7 @@ class Session {
   /// qpos snapshots (time, nq values) for frames and the stick diagram.
   const std::vector<double>& frameSnapshots() const { return frames_; }
   const std::vector<double>& stickSnapshots() const { return sticks_; }
-  int nq() const { return plant_.model()->nq; }
+  int nq() const { return plant_.numQpos(); }
   const std::vector<StepRecord>& stepRecords() const { return step_records_; }
 
  private:

@@ -1,6 +1,6 @@
 #pragma once
 /// `fivelink sweep`: run the indices of a sweep (or of one shard) on a pool of
-/// std::thread workers. Each run builds its own Plant/mjData inside
+/// std::thread workers. Each run builds its own engine::Plant inside
 /// runScenario(), so workers share nothing but the read-only SweepSpec. Results
 /// depend only on the run index, never on the thread or shard layout.
 #include <functional>
@@ -43,9 +43,9 @@ struct SweepOutcome {
 SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options);
 
 /// Process-wide glibc malloc tuning for many short runs: every run makes an
-/// mjData whose multi-MB arena glibc would otherwise mmap and unmap each
-/// time, so each run paid ~400 fresh page faults + zeroing (60 % of the CPU
-/// time of a 0.01 s run, measured with perf). Keeping freed memory in the
+/// engine::Plant whose multi-MB MuJoCo data arena glibc would otherwise mmap
+/// and unmap each time, so each run paid ~400 fresh page faults + zeroing
+/// (60 % of the CPU time of a 0.01 s run, measured with perf). Keeping freed memory in the
 /// heap (mmap threshold 64 MB, trim threshold 256 MB) cut the CPU time of
 /// 64 such runs by 3x. runSweep() calls it once per process (so do
 /// `fivelink sweep` and `fivelink bench`); a no-op elsewhere than glibc.

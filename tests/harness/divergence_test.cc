@@ -1,5 +1,5 @@
 // A run that makes MuJoCo diverge ends with a one-line error at the time of
-// the diverging step. MuJoCo 2.2 resets mjData (and its time) on BADQACC, so
+// the diverging step. MuJoCo 2.2 resets the simulation data (and its time) on BADQACC, so
 // the time must be taken before the step.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
