@@ -1,0 +1,18 @@
+# Repository checks (no build needed): MuJoCo stays in src/engine and
+# src/render, the repository stands alone, and README.md stays short.
+find_program(FIVELINK_REPO_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(FIVELINK_REPO_PYTHON3 python3)
+if(FIVELINK_REPO_PYTHON3)
+  set(dir ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME repo_mujoco_confinement
+           COMMAND ${FIVELINK_REPO_PYTHON3} ${dir}/check_mujoco_confinement.py ${CMAKE_SOURCE_DIR})
+  add_test(NAME repo_mujoco_confinement_catches_include
+           COMMAND ${FIVELINK_REPO_PYTHON3} ${dir}/check_mujoco_confinement_selftest.py
+                   ${dir}/check_mujoco_confinement.py)
+  add_test(NAME repo_standalone_hygiene
+           COMMAND ${FIVELINK_REPO_PYTHON3} ${dir}/check_repo_hygiene.py ${CMAKE_SOURCE_DIR})
+  add_test(NAME repo_readme_short
+           COMMAND ${FIVELINK_REPO_PYTHON3} ${dir}/check_readme.py ${CMAKE_SOURCE_DIR})
+  set_tests_properties(repo_mujoco_confinement repo_mujoco_confinement_catches_include
+                       repo_standalone_hygiene repo_readme_short PROPERTIES TIMEOUT 60)
+endif()
