@@ -27,7 +27,7 @@ find_package(Threads REQUIRED)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 add_compile_definitions(FIVELINK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
-# Layers (see README "Layout"): model <- gait <- controllers; engine, render
+# Layers (README "Layout and layers"): model <- gait <- controllers; engine, render
 # <- harness <- apps. Only src/engine and src/render include MuJoCo.
 foreach(dir src/model src/gait controllers src/engine src/render src/harness apps)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)

@@ -13,7 +13,8 @@
 
 namespace {
 
-constexpr double kTolerance = 1e-8;  // issue 2 "Done when"
+// Relative error bound of the check; observed ~1e-14 (docs/results/README.md).
+constexpr double kTolerance = 1e-8;
 
 struct Options {
   std::string model;

@@ -1,4 +1,4 @@
-// `fivelink gait optimize|analyze`: seed 002 stable-gait design (issue 4).
+// `fivelink gait optimize|analyze`: seed 002 stable-gait design (§3.2, eqs. (12)-(34)).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>

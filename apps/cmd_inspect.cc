@@ -1,5 +1,5 @@
 // `fivelink inspect`: the pinned-chain quantities of the analytic model at one
-// state, stance foot at the origin, SEED-NOTES.md absolute angles, g = 9.81.
+// state, stance foot at the origin, absolute angles of docs/conventions.md, g = 9.81.
 #include <cstdio>
 #include <sstream>
 
@@ -109,7 +109,7 @@ FIVELINK_REGISTER_COMMAND("inspect", [](CLI::App& parent) {
   CLI::App* sub = parent.add_subcommand(
       "inspect",
       "Print D, C(theta,dtheta)dtheta, G, energies, zeta, COM, swing foot and hip of the "
-      "analytic chain (stance foot at the origin, absolute angles of SEED-NOTES.md)");
+      "analytic chain (stance foot at the origin, absolute angles of docs/conventions.md)");
   fivelink::apps::addModelOption(sub, opts->model);
   sub->add_option("--theta", opts->theta, "5 absolute angles, rad: a,b,c,d,e")->required();
   sub->add_option("--dtheta", opts->dtheta, "5 absolute rates, rad/s: a,b,c,d,e")->required();

@@ -1,4 +1,4 @@
-# Google Benchmark of the analytic model's hot functions (issue 3): D, C, G of
+# Google Benchmark of the analytic model's hot functions: D, C, G of
 # seed 000 (A1)-(A3), the floating 7x7 model, and the rigid impact map of
 # seed 002 §2.2. Run: build/fivelink_model_bench [--benchmark_format=json]
 add_executable(fivelink_model_bench model_bench.cc)

@@ -1,5 +1,5 @@
 #pragma once
-/// Baseline controllers of the harness (issue 3):
+/// Baseline controllers of the harness (references for the paper controllers):
 ///  - PassiveController: zero torque everywhere (a passive collapse the fall
 ///    detector must catch).
 ///  - PostureComputedTorque: joint-space computed torque holding a posture

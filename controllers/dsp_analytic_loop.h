@@ -3,10 +3,10 @@
 /// constrained dynamics, KKT form of seed 000 (2), integrated with RK4 at a
 /// fixed step dt, torques held over each step (zero-order hold at the
 /// control rate = 1/dt). Used by the tests and as the analytic reference for
-/// the MuJoCo runs (seed 000 §IV, issue 5 §1/§5).
+/// the MuJoCo runs (seed 000 §IV).
 ///
 /// Start: on the reference, θ(0) = IK(p_d(0)), θ̇(0) = [R; J]⁻¹[ṗ_d(0); 0]
-/// on the true model. Metrics follow issue 5 §4 (summary.json names).
+/// on the true model. Metrics carry the summary.json names of the engine runs.
 #include <vector>
 
 #include "controllers/dsp_controller.h"

@@ -1,6 +1,6 @@
 #pragma once
-/// Common interface of the double-support-phase (DSP) controllers of
-/// issue 5 (seed 000 §III and two baselines).
+/// Common interface of the double-support-phase (DSP) controllers: the
+/// sliding-mode law of seed 000 §III and two baselines.
 ///
 /// Every controller maps a measurement of the DSP state and a reference point
 /// p_d(t) = (x_h, y_h, θ3) to the generalised force T ∈ R⁵ on the absolute

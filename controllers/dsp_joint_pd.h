@@ -1,5 +1,5 @@
 #pragma once
-/// Joint-space baseline for the DSP (issue 5 §3): feed-forward inverse
+/// Joint-space baseline for the DSP (not in seed 000): feed-forward inverse
 /// dynamics along the reference plus decentralised PD on the five actuated
 /// joints, tracking the joint angles implied by p_d.
 ///

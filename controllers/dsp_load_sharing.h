@@ -1,7 +1,8 @@
 #pragma once
 /// Optional null-space torque distribution for the DSP controllers (NOT in
 /// seed 000; the seed's Ĉ⁻ distribution leaves the constraint force λ to
-/// chance, see the issue 5 report).
+/// chance, see docs/conventions.md "Sliding-mode law indices" and
+/// docs/results/muwu2004.md).
 ///
 /// With N = I − Ĉ⁻Ĉ (5×5, Ĉ N = 0), T' = T + N z leaves p̈ of (13) unchanged
 /// and moves λ of (12b):  λ̂(T') = λ̂(T) + A z,  A = −S_c2⁻¹ S_b2 N (2×5).

@@ -97,7 +97,8 @@ DspControlOutput DspSlidingModeController::compute(const DspMeasurement& m,
   model::Mat35 C;
   model::Mat53 Cp;
   const Vec5 That = equivalentControl(est, m.dp, u, &C, &Cp);
-  // K = abs(Ĉ) η + σ (SEED-NOTES.md reading of (17)–(19)).
+  // K = abs(Ĉ) η + σ (seed 000 (17)–(19) read as in docs/conventions.md
+  // "Sliding-mode law indices": η ∈ R⁵, σ ∈ R³).
   const Vec3 K = C.cwiseAbs() * gains_.eta + gains_.sigma;
   Vec3 w;
   for (int i = 0; i < 3; ++i) {

@@ -1,7 +1,8 @@
 #pragma once
 /// Sliding-mode DSP controller of seed 000 eqs. (14)–(18), (21), with the
-/// SEED-NOTES.md reading of indices and signs, and its equivalent control
-/// alone (16), the computed-torque baseline in p.
+/// reading of indices and signs of docs/conventions.md "Sliding-mode law
+/// indices", and its equivalent control alone (16), the computed-torque
+/// baseline in p.
 ///
 ///   e = p − p_d,  s = ė + 2Λe + Λ² ∫e           (14)  (integral surface)
 ///                 s = ė + Λe                      (variant without ∫e)

@@ -35,7 +35,7 @@
   penetration depends only on the load that contact carries. Here
       dehghani: foot = shank body, w = 0.29702 1/kg, one sphere per foot;
       muwu2004: foot body (0.1 kg), w = 1.10402 1/kg, heel + toe (2 contacts).
-  (The MUJOCO-NOTES formula (1-d)|a0|/k is the special case w*m_total = 1.)
+  (The often-quoted (1-d)|a0|/k is the special case w*m_total = 1; docs/conventions.md.)
   Full weight m g on one flat foot: dehghani f = 147.15 N on 1 contact,
   muwu2004 f = 294.40 N / 2 = 147.20 N per contact.
 
@@ -62,7 +62,7 @@
     static penetration is set by k alone and stays 3.0 mm; the overdamped normal
     settles with time constant b/k = 0.14 s, so a walking stance foot averages ~2.7 mm.
     Plant::setContactSoftness() (scenario key plant.contact_damping) changes b.
-  - Why not the minimum impedance d = 0.0001 (a "pure spring" per MUJOCO-NOTES)? Tried:
+  - Why not the minimum impedance d = 0.0001 (a "pure spring")? Tried:
     with d -> 0 the friction rows go soft too (2.2 has no separate friction solref)
     and the standing robot chattered (dehghani) or blew up within 1 ms at the light
     muwu2004 feet (BADQACC); d = 0.9 stands still in both.

@@ -2,7 +2,7 @@
 /// Reference trajectories p_d(t) = (x_h, y_h, θ3) for the double support
 /// phase of seed 000 (§IV). The seed takes its reference from the authors'
 /// earlier paper [12], which we do not have; these are designed from the
-/// stated figures (issue 5 §2): step 0.68 m, DSP 0.1 s, hip speed ≈ 1 m/s,
+/// stated figures (docs/conventions.md): step 0.68 m, DSP 0.1 s, hip speed ≈ 1 m/s,
 /// trunk nearly upright, C² in time.
 ///
 /// Frame: hip position relative to the LEADING foot (the chain base), x
@@ -70,7 +70,7 @@ class DspStepReference final : public DspReference {
   Quintic q_[3];
 };
 
-/// "DSP regulation" (issue 5 §2): starting at rest at `centre`, a weight
+/// "DSP regulation" (a standing test, not in seed 000): starting at rest at `centre`, a weight
 /// shift back and forth between the feet with hip-height and trunk
 /// variations:
 ///   g(t) = ( A_x sin ω_x t,

@@ -80,7 +80,7 @@ GaitAnalysis analyzeGait(const model::FiveLinkModel& model, const TimeScaleTraje
 /// (seed eq. 15); out has panels + 1 entries, out[0] = 0.
 void phi2OnGrid(const GaitDynamics& dyn, int panels, std::vector<double>& out);
 
-/// Conditions that `gait analyze` requires (Done-when of issue 4): Δζ² < 1,
+/// Conditions that `gait analyze` requires (seed 002 §3, eqs. (14), (22), (31)): Δζ² < 1,
 /// η* ∈ D_p, max |F_t|/F_n < μ, min F_n > 0, forward margin > 0, interior
 /// clearance > 0, knees in (0, π), impact impulse inside the friction cone,
 /// old stance foot lifting off, periodic to 1e-6. Returns one line per failure.

@@ -31,7 +31,7 @@ GaitDesign designGait(const std::string& params_name, const OptimizeOptions& o) 
                           {"swing_heel", {p.swing_heel.x(), p.swing_heel.y()}},
                           {"torso", p.torso}};
   };
-  g.record["targets"] = {{"source", "seed 002 Table 2 (rows s = 1/2, s = 1), SEED-NOTES.md"},
+  g.record["targets"] = {{"source", "seed 002 Table 2 (rows s = 1/2, s = 1), docs/conventions.md"},
                          {"mid", posture(0.5, t.mid)},
                          {"end", posture(1.0, t.end)}};
   nlohmann::json x = nlohmann::json::array();

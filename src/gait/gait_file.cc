@@ -93,7 +93,7 @@ nlohmann::json gaitToJson(const GaitFile& g) {
   j["step_length"] = g.step_length;
   j["mu"] = g.mu;
   j["angles"] =
-      "absolute link angles from the upward vertical (SEED-NOTES.md), rad; chain order "
+      "absolute link angles from the upward vertical (docs/conventions.md), rad; chain order "
       "stance shank, stance thigh, torso, swing thigh, swing shank";
   nlohmann::json rows = nlohmann::json::array();
   for (int i = 0; i < 5; ++i) {

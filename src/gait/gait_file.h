@@ -10,7 +10,7 @@
 ///   "params": "dehghani",               // model::namedParams name
 ///   "stance_leg": "left",               // chain the gait was designed on
 ///   "step_length": 0.35, "mu": 0.5,     // m, static friction μ_s
-///   "angles": "absolute (SEED-NOTES.md), chain order stance shank .. swing shank",
+///   "angles": "absolute (docs/conventions.md), chain order stance shank .. swing shank",
 ///   "coefficients": [[a0..a5] x 5],     // q_d,i(s) = Σ a_ik s^k, rad
 ///   "sdot0": ..., "predicted": {...}, "margins": {...}, "solver": {...}
 /// }

@@ -13,7 +13,7 @@ namespace fivelink::gait {
 /// on ζ0), as {"eta0_over_eta_star", "steps", "converged", "left_domain", "zeta0"}.
 nlohmann::json convergenceJson(const GaitAnalysis& a, double factor, double rel_tol);
 
-/// Flat report with the keys of issue 4: delta_zeta_sq, eta_star,
+/// Flat report of the seed 002 gait quantities: delta_zeta_sq, eta_star,
 /// zeta0_star (ours, > 0), zeta0_star_seed_sign (< 0), phi2_1,
 /// max_friction_ratio, min_normal_force, forward_margin, domain_margin, work,
 /// steps_to_converge {from_0.5, from_1.5, rel_tol}, and further margins.

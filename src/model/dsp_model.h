@@ -2,7 +2,7 @@
 /// Reduced double-support-phase (DSP) model of seed 000, eqs. (1)–(13).
 ///
 /// Chain base b = LEADING foot at the origin, free end e = REAR foot
-/// (SEED-NOTES.md "Which foot is the base"). Both feet planted:
+/// (docs/conventions.md "Which foot is the chain base"). Both feet planted:
 ///   Φ(θ) = (x_e − x_b − L, y_e − y_b) = 0                          (1)
 ///   D θ̈ + H = Jᵀ λ + T,   H = C(θ,θ̇)θ̇ + G(θ)                      (2a)
 /// L (m) is the signed offset of the rear foot from the leading foot,

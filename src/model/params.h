@@ -8,7 +8,7 @@
 ///   torso: from the hip;  thigh: from the knee;  shank: from the ankle/foot.
 /// ChainParams are the seed 000 Appendix quantities (m_i, l_i, I_i, d_i) for
 /// a given stance leg, with d_i measured from the chain-proximal joint of
-/// link i (SEED-NOTES.md "Centre-of-mass distances").
+/// link i (docs/conventions.md "Centre-of-mass distances").
 #include <array>
 #include <string>
 #include <vector>
@@ -41,7 +41,7 @@ struct PhysicalParams {
   double totalMass() const;
 };
 
-/// Named parameter sets: "muwu2004" (seed 000 Table 1, COMs per SEED-NOTES.md)
+/// Named parameter sets: "muwu2004" (seed 000 Table 1, COMs per docs/conventions.md)
 /// and "dehghani" (seed 002 Table 1, uniform rods). Throws on unknown name.
 PhysicalParams namedParams(const std::string& name);
 std::vector<std::string> namedParamsList();

@@ -1,4 +1,4 @@
-// Analytic closed loop (issue 5 §3, "Done when"): the TRUE model's
+// Analytic closed loop: the TRUE model's
 // constrained dynamics (KKT form of seed 000 (2), RK4, dt = 0.1 ms) under
 // each controller, nominal and with the seed §IV mismatch.
 #include <fmt/format.h>
@@ -42,7 +42,7 @@ double posErr(const DspRunMetrics& m) { return std::max(m.max_abs_error(0), m.ma
 // Param: false = seed's Ĉ⁻ distribution, true = null-space load sharing.
 class DspClosedLoop : public ::testing::TestWithParam<bool> {};
 
-// Issue 5 "Done when" (analytic part): nominal SMC < 2 mm on x_h, y_h and
+// Nominal SMC (seed 000 (14)-(21)) < 2 mm on x_h, y_h and
 // < 0.01 rad on θ3 over the 0.1 s DSP.
 TEST_P(DspClosedLoop, NominalTracking) {
   const model::DspModel est = ft::muwuDsp();
@@ -63,7 +63,7 @@ TEST_P(DspClosedLoop, NominalTracking) {
   EXPECT_LT(run("smc_tanh", est, "regulation", ls).max_abs_error.maxCoeff(), 5e-6);
 }
 
-// Issue 5 "Done when": under inertia +40 %, dimensions +10 % SMC stays within
+// Under seed 000 §IV mismatch (inertia +40 %, dimensions +10 %) SMC stays within
 // twice the nominal bounds (4 mm, 0.02 rad) and below equivalent control alone.
 TEST_P(DspClosedLoop, MismatchSmcRobustAndBeatsEquivalentControl) {
   const model::DspModel est = ft::muwuDsp(ft::uniformMismatch(0.4, 0.1));

@@ -96,7 +96,7 @@ TEST_P(DspModelTest, JacobiansMatchFiniteDifferences) {
   }
 }
 
-// Issue 5 §1: p̈ from (13) and λ from (12b) equal the direct KKT solution of
+// Seed 000: p̈ from (13) and λ from (12b) equal the direct KKT solution of
 // (2) to 1e-9 at random constraint-consistent states with random T.
 TEST_P(DspModelTest, ReducedModelMatchesKkt) {
   double worst_ddp = 0.0, worst_lambda = 0.0;
@@ -115,7 +115,7 @@ TEST_P(DspModelTest, ReducedModelMatchesKkt) {
     EXPECT_LT((ddp_12a - ddp_kkt).cwiseAbs().maxCoeff(), 1e-9);
     EXPECT_LT((t.J * kkt.ddtheta + t.Jdot * s.dtheta).norm(), 1e-9);
   }
-  // Issue tolerance 1e-9; observed ~1e-12 (p̈ ~ 10 m/s², λ ~ 100 N).
+  // Tolerance 1e-9; observed ~1e-12 (p̈ ~ 10 m/s², λ ~ 100 N).
   EXPECT_LT(worst_ddp, 1e-9);
   EXPECT_LT(worst_lambda, 1e-9);
   ::testing::Test::RecordProperty("worst_ddp_residual", fmt::format("{:.3e}", worst_ddp));
@@ -142,7 +142,7 @@ TEST_P(DspModelTest, FootForcesSatisfyFloatingModel) {
   }
 }
 
-// Issue 5 §1: [R; J] is invertible across the DSP workspace; the condition
+// [R; J] of seed 000 (13) is invertible across the DSP workspace; the condition
 // number over the reference trajectories is reported.
 TEST_P(DspModelTest, RJWellConditionedAlongReferences) {
   for (const char* name : {"step", "regulation"}) {

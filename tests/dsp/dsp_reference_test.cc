@@ -1,4 +1,4 @@
-// The DSP references of issue 5 §2: boundary states, C² smoothness, reach,
+// The DSP references (src/gait/dsp_reference.h): boundary states, C² smoothness, reach,
 // knee direction, trunk posture.
 #include <cmath>
 
@@ -81,7 +81,7 @@ TEST(DspReferences, AreC2) {
   expectC2(gait::DspRegulationReference());
 }
 
-// Issue 5 §2: inside the reachable set of both legs, knees bent the physical
+// Inside the reachable set of both legs, knees bent the physical
 // way, trunk nearly upright.
 TEST(DspReferences, ReachableWithKneesForwardAndTrunkUpright) {
   const model::DspModel m = ft::muwuDsp();
@@ -98,7 +98,7 @@ TEST(DspReferences, ReachableWithKneesForwardAndTrunkUpright) {
     double min_knee = 1e9, max_trunk = 0.0;
     for (double t = 0.0; t <= ref->duration(); t += 1e-3) {
       const Vec3 p = ref->at(t).p;
-      EXPECT_LE(p(1), 0.535) << name;  // SEED-NOTES.md geometry bound
+      EXPECT_LE(p(1), 0.535) << name;  // docs/conventions.md geometry bound
       const model::Vec5 th = m.inverseKinematics(p);
       min_knee = std::min({min_knee, th(0) - th(1), th(4) - th(3)});
       max_trunk = std::max(max_trunk, std::abs(th(2)));

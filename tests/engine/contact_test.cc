@@ -1,6 +1,6 @@
 // Contact behaviour of the four plants: static penetration (rigid < 0.3 mm,
 // soft ≈ 3 mm), contact-force sign and frame, steps, softness edits, fall
-// detection and touchdown detection (issue 2 §3, §4).
+// detection and touchdown detection.
 #include <cmath>
 #include <cstdio>
 
@@ -53,7 +53,7 @@ TEST_P(ContactTest, StaticPenetrationAndWeightOnOneFoot) {
     EXPECT_FALSE(plant.nonFootGroundContact());
     if (contact == "rigid") {
       EXPECT_GT(penetration, 0.0);
-      EXPECT_LT(penetration, 0.3e-3);  // issue 2: rigid < 0.3 mm (observed 0.005 mm)
+      EXPECT_LT(penetration, 0.3e-3);  // rigid plants: < 0.3 mm (observed 0.005 mm)
     } else {
       // Design value (1 − d)·g/(n k) = 3.0 mm (MJCF comment); 5 % covers the
       // solimp transition width and the residual settling (observed < 0.5 %).

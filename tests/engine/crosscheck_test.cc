@@ -1,5 +1,5 @@
 // Analytic floating model vs MuJoCo: mass matrix, bias, forward accelerations
-// at 100 random states per model (issue 2 §5), and the check's power to fail.
+// at 100 random states per model, and the check's power to fail.
 #include <random>
 
 #include "engine/dynamics_crosscheck.h"
@@ -13,7 +13,7 @@ using engine::DynamicsCrossCheck;
 using engine::Plant;
 using model::Leg;
 
-// Issue 2 demands 1e-9. Observed maxima over 200 samples: M 2.5e-15,
+// Bound 1e-9. Observed maxima over 200 samples: M 2.5e-15,
 // h 8.4e-16, q̈ 2.6e-14 (double round-off through two different algorithms),
 // so 1e-9 leaves five orders of margin and still catches a 1e-7 parameter error.
 constexpr double kTol = 1e-9;

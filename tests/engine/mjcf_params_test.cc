@@ -1,5 +1,5 @@
 // The MJCF plants and the parameter structs describe the same robot: masses,
-// inertias, lengths and COMs (issue 2 §3), plus the MJCF conventions the
+// inertias, lengths and COMs, plus the MJCF conventions the
 // engine relies on (motors, no ctrlrange, no limits, feet).
 #include <cmath>
 

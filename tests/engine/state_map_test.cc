@@ -1,5 +1,5 @@
 // MuJoCo (qpos, qvel) <-> analytic FloatingState for either stance leg, feet
-// kinematics, and the joint-torque map (issue 2 §4).
+// kinematics, and the joint-torque map.
 #include <random>
 
 #include "engine/dynamics_crosscheck.h"

@@ -103,7 +103,7 @@ TEST(HybridSim, TenStepsMatchThePoincarePrediction) {
     double z = zeta0;
     for (int k = 0; k < 10; ++k) {
       z = std::sqrt(a.delta_zeta_sq * (z * z - a.phi2_1));  // eqs. (15), (18)
-      // Issue 4 asks 1e-4 in ζ0; observed ≤ 1e-7 (RK4 at 1 ms, impact located by bisection).
+      // Bound 1e-4 in ζ0; observed ≤ 1e-7 (RK4 at 1 ms, impact located by bisection).
       EXPECT_NEAR(r.zeta0_after[k], z, 1e-4) << "factor " << factor << " step " << k;
       // Legs alternate, and perfect tracking lands the impact at s = 1
       // (5e-10 observed) with tracking error ≤ 6e-9 rad observed.

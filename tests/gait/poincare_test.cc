@@ -1,4 +1,4 @@
-// Poincaré map (seed 002 eqs. 18–22, 31) and the committed gait's Done-when.
+// Poincaré map (seed 002 eqs. 18–22, 31) and the conditions the committed gait must meet (gait_analysis.h).
 #include <gtest/gtest.h>
 
 #include <cmath>

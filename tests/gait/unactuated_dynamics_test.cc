@@ -49,7 +49,7 @@ TEST(UnactuatedDynamics, Phi2QuadratureMatchesTimeIntegrationOfZetaDot) {
   const double zeta0 = g.analysis.zeta0_star;
   const double zeta1 = integrateZetaToImpact(dyn, zeta0, 1e-4);
   const double phi2_rk4 = zeta0 * zeta0 - zeta1 * zeta1;
-  // Issue 4 requires 1e-6 relative; observed 7e-13 (RK4 at dt = 1e-4, GL5 on 200 panels).
+  // Bound 1e-6 relative; observed 7e-13 (RK4 at dt = 1e-4, GL5 on 200 panels).
   EXPECT_NEAR(phi2_rk4 / g.analysis.phi2_1, 1.0, 1e-6)
       << "rk4 " << phi2_rk4 << " quadrature " << g.analysis.phi2_1;
   // Quadrature error estimate (N vs N/2 panels) is far below that.

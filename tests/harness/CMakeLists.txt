@@ -1,4 +1,4 @@
-# Scenario harness (issue 3) and the engine CI checks of issues 5 and 6:
+# Scenario harness and the closed-loop checks of both papers on the engine:
 # bad scenario input, resolved-scenario round trip, baselines, run outputs and
 # renders, a 6-step law (40) walk vs the analytic replay, DSP on the engine.
 if(TARGET fivelink_harness)

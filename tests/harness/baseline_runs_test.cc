@@ -1,4 +1,4 @@
-// The two baselines of issue 3 on MuJoCo: the passive dehghani collapse must
+// The two baseline scenarios on MuJoCo: the passive dehghani collapse must
 // be caught by the fall detector, and the joint-space CT/PD posture
 // controller must hold the muwu2004 double-support stance.
 #include <gmock/gmock.h>
@@ -47,7 +47,7 @@ TEST(BaselineRuns, MuwuStandHoldsTheStance) {
   EXPECT_NEAR(r.duration_s, 0.3, 1e-3);  // ran to the end (one engine step of slack)
   // A held posture from a consistent start. Observed max errors 0.022 mm
   // (x_h), 0.013 mm (y_h), 4.7e-5 rad (theta3): the contact settling at
-  // t = 0. Bounds ~10x: 0.25 mm and 5e-4 rad (issue 3 asks < 1 mm, 0.01 rad).
+  // t = 0. Bounds ~10x: 0.25 mm and 5e-4 rad (the posture-holding target is < 1 mm, 0.01 rad).
   EXPECT_LT(m["max_abs_error"]["x_h"].get<double>(), 2.5e-4);
   EXPECT_LT(m["max_abs_error"]["y_h"].get<double>(), 2.5e-4);
   EXPECT_LT(m["max_abs_error"]["theta3"].get<double>(), 5e-4);

@@ -1,4 +1,4 @@
-// Issue 5 CI closed-loop test on the engine: the seed 000 sliding-mode
+// Closed-loop test on the engine: the seed 000 sliding-mode
 // controller tracks the 0.1 s walking double-support phase on the rigid
 // muwu2004 MuJoCo plant, nominal and with the seed's model mismatch, and
 // keeps both feet planted.
@@ -33,12 +33,12 @@ DspNumbers runDsp(const std::string& file, const std::string& overrides = "") {
   return n;
 }
 
-// Bounds of the CI test (issue 5): 2 mm hip, 0.01 rad torso, 1 mm foot slip
+// Bounds: 2 mm hip, 0.01 rad torso, 1 mm foot slip
 // and lift; the mismatch run gets twice those (a +40 % inertia, +10 %
 // dimension model error is rejected by the switching term only up to its
 // boundary layer). Observed (printed by runDsp): nominal 0.011/0.022 mm hip,
 // <1e-4 rad torso, slip 0.12/0.20 mm, no lift; mismatch 0.018/0.35 mm hip,
-// slip 0.15/0.20 mm, no lift. The bounds are the issue's, 6-100x above.
+// slip 0.15/0.20 mm, no lift. The bounds sit 6-100x above.
 constexpr double kHipErr = 2e-3, kTorsoErr = 0.01, kFootMm = 1.0;
 
 void expectWithin(const DspNumbers& n, double factor) {

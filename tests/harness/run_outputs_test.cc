@@ -1,4 +1,4 @@
-// The files of `fivelink run --out DIR --render` (issue 3): summary.json,
+// The files of `fivelink run --out DIR --render`: summary.json,
 // trace.csv, scenario.resolved.toml, frames/NNNNN.png and stick.png, all
 // written atomically (no *.tmp left), and the pictures show the robot.
 #include <gmock/gmock.h>

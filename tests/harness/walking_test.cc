@@ -1,4 +1,4 @@
-// Issue 6 CI requirement: seed 002 law (40) walks 6 steps of the optimised
+// Seed 002 law (40) walks 6 steps of the optimised
 // 0.35 m gait on the rigid MuJoCo plant, and the per-step ζ0 of the engine
 // stays close to the analytic hybrid simulation from the same start.
 #include <gmock/gmock.h>
@@ -36,8 +36,8 @@ TEST(Walking, NominalSixStepsMatchTheAnalyticReplay) {
 
   // ζ0 per step (the start plus one per touchdown) stays at the fixed point:
   // observed a slow drift to -1.15 % after 6 steps (contact softness shifts
-  // the engine's fixed point; MUJOCO-NOTES.md); 5 % is the issue's bound on
-  // zeta0_offset.
+  // the engine's fixed point, docs/results/dehghani.md); the bound on
+  // zeta0_offset is 5 %.
   const std::vector<double> z = m["zeta0"].get<std::vector<double>>();
   const double zp = m["zeta0_predicted"].get<double>();
   ASSERT_EQ(z.size(), 7u);
@@ -59,7 +59,7 @@ TEST(Walking, NominalSixStepsMatchTheAnalyticReplay) {
     EXPECT_LT(len, 0.40) << "step " << k;
   }
 
-  // Issue 6: summary.json carries the walking keys at the top level, and
+  // summary.json carries the walking keys at the top level, and
   // every step the per-step keys; ζ0 of a step is the one just after its
   // touchdown (zeta0[k + 1]).
   const nlohmann::json summary = r.summary();
@@ -120,7 +120,7 @@ TEST(Walking, LateTouchdownContinuesPastTheEndOfTheGait) {
 namespace fivelink::harness::test {
 namespace {
 
-// Issue 6 "Done when": both compliant-ground runs walk at least 15 steps, with
+// Both compliant-ground runs (seed 002 §7) walk at least 15 steps, with
 // about 3 mm of penetration under a loaded foot. Runs the suite scenarios as
 // shipped (about 0.3 s each), only without the analytic replay.
 class CompliantWalk : public ::testing::TestWithParam<const char*> {};
@@ -135,7 +135,7 @@ TEST_P(CompliantWalk, WalksFifteenStepsAtAboutThreeMillimetres) {
   // Mean penetration of a loaded foot. Observed: Hunt-Crossley 2.94 mm (static
   // formula 3.01 mm); MuJoCo soft 2.64 mm (static 3.0 mm; its overdamped normal
   // settles with b/k = 0.14 s, so a walking foot stays a little above it). The
-  // issue's band is 2-4 mm.
+  // accepted band is 2-4 mm (seed 002 §7: about 3 mm).
   for (const char* leg : {"left", "right"}) {
     const double pen = m["mean_loaded_penetration_mm"][leg].get<double>();
     std::printf("%s: %s foot mean loaded penetration %.3f mm, slip %.2f mm\n", GetParam(), leg, pen,
@@ -161,7 +161,7 @@ INSTANTIATE_TEST_SUITE_P(Grounds, CompliantWalk,
 namespace fivelink::harness::test {
 namespace {
 
-// Issue 6 "Done when", in CI: the 20 mm stair run walks 15 steps and
+// The 20 mm stair run (seed 002's unexpected up-step) walks 15 steps and
 // re-converges; the perturbed start (0.8 ζ0*) converges.
 TEST(Walking, StairAndPerturbedStartReconverge) {
   const RunResult stair = runQuiet(loadWithOverrides(sourcePath("scenarios/dehghani_stair20.toml"),

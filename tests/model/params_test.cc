@@ -25,8 +25,9 @@ TEST(Params, NamedSetsMatchSeedTables) {
   EXPECT_NEAR(dh.leg[0].shank.inertia, 1.0 * 0.25 / 12, 1e-3);
 }
 
-TEST(Params, ChainComDistancesFollowSeedNotes) {
-  // SEED-NOTES.md: swing leg walked top-down, d4 = 0.302 − 0.236, d5 = 0.332 − 0.189.
+TEST(Params, ChainComDistancesWalkSwingLegTopDown) {
+  // docs/conventions.md "Centre-of-mass distances": swing leg walked top-down,
+  // d4 = 0.302 − 0.236, d5 = 0.332 − 0.189.
   const ChainParams c = ChainParams::fromPhysical(namedParams("muwu2004"), Leg::kLeft);
   EXPECT_NEAR(c.d[0], 0.189, 1e-15);
   EXPECT_NEAR(c.d[1], 0.236, 1e-15);

@@ -1,5 +1,5 @@
 # Sweeps, merge, bench plumbing and the no-allocation check of the harness
-# step (issue 3). Needs the harness library.
+# step. Needs the harness library.
 if(TARGET fivelink_harness)
   fivelink_add_test(sweep_test
     SOURCES sweep_spec_test.cc sweep_results_test.cc sweep_run_test.cc bench_test.cc
