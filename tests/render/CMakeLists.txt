@@ -1,8 +1,9 @@
-# Render layer: off-screen frames, stick diagrams, PNG I/O, frame writer; and
+# Render layer: off-screen frames, stick diagrams, PNG I/O, frame writer,
+# snapshot replays of a Plant; and
 # the plot script scripts/plots.py on a synthetic run directory.
 fivelink_add_test(render_tests
   SOURCES offscreen_renderer_test.cc stick_diagram_test.cc png_frames_test.cc run_renders_test.cc
-          plot_script_test.cc
+          plot_script_test.cc snapshot_renders_test.cc
   LIBS fivelink_render mujoco::mujoco)
 
 # Debian's python3 carries python3-matplotlib; a python3 earlier on PATH
