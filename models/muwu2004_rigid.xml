@@ -43,7 +43,8 @@
   penetration depends only on the load that contact carries. Here
       dehghani: foot = shank body, w = 0.29702 1/kg, one sphere per foot;
       muwu2004: foot body (0.1 kg), w = 1.10402 1/kg, heel + toe (2 contacts).
-  (The often-quoted (1-d)|a0|/k is the special case w*m_total = 1; docs/conventions.md.)
+  (The often-quoted (1-d)|a0|/k is the special case w*m_total = 1;
+  docs/conventions.md "Static penetration of a soft contact".)
   Full weight m g on one flat foot: dehghani f = 147.15 N on 1 contact,
   muwu2004 f = 294.40 N / 2 = 147.20 N per contact.
 

@@ -2,7 +2,8 @@
 /// Reference trajectories p_d(t) = (x_h, y_h, θ3) for the double support
 /// phase of seed 000 (§IV). The seed takes its reference from the authors'
 /// earlier paper [12], which we do not have; these are designed from the
-/// stated figures (docs/conventions.md): step 0.68 m, DSP 0.1 s, hip speed ≈ 1 m/s,
+/// stated figures (docs/conventions.md "Reference gait and stated
+/// figures"): step 0.68 m, DSP 0.1 s, hip speed ≈ 1 m/s,
 /// trunk nearly upright, C² in time.
 ///
 /// Frame: hip position relative to the LEADING foot (the chain base), x

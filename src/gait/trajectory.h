@@ -2,7 +2,8 @@
 /// Time-scale joint trajectories of seed 002 eq. (34): one fifth-order
 /// polynomial per absolute link angle, q_d,i(s) = Σ_k a_ik s^k, s ∈ [0, 1]
 /// (s = 0 just after an impact, s = 1 at the next impact).
-/// Angles are the project's absolute angles (rad, docs/conventions.md), chain order
+/// Angles are the project's absolute angles (rad, docs/conventions.md
+/// "Angles, frames and signs"), chain order
 /// 1 stance shank … 5 swing shank. Derivatives are with respect to s.
 #include <Eigen/Core>
 

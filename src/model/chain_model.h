@@ -6,7 +6,8 @@
 ///   D_ij = p_ij cos(θ_i − θ_j)                                   (A1)
 ///   [C(θ,θ̇) θ̇]_i = Σ_j p_ij sin(θ_i − θ_j) θ̇_j²                 (A2)
 ///   G_i = −g_i sin θ_i   (sign derived: V = Σ g_i cos θ_i, G = ∂V/∂θ;
-///                         the Appendix prints +, docs/conventions.md)  (A3)
+///                         the Appendix prints +; docs/conventions.md
+///                         "Gravity sign of (A3)")  (A3)
 /// τ_gen is the generalised force conjugate to the absolute angles. A joint
 /// torque τ_j acting between parent link a and child link b enters as
 /// +τ_j on b and −τ_j on a (see jointTorqueMap()).

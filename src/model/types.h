@@ -1,7 +1,8 @@
 #pragma once
 /// Fixed-size Eigen types and state structs shared by every layer.
 ///
-/// Angle convention (docs/conventions.md, the one convention of the code base):
+/// Angle convention (docs/conventions.md "Angles, frames and signs", the one
+/// convention of the code base):
 /// θ_i is the absolute angle of link i from the upward vertical through its
 /// chain-proximal joint, positive when the distal end moves toward +x, so the
 /// distal end of link i sits at l_i·(sin θ_i, cos θ_i) from its proximal end

@@ -98,7 +98,7 @@ TEST(DspReferences, ReachableWithKneesForwardAndTrunkUpright) {
     double min_knee = 1e9, max_trunk = 0.0;
     for (double t = 0.0; t <= ref->duration(); t += 1e-3) {
       const Vec3 p = ref->at(t).p;
-      EXPECT_LE(p(1), 0.535) << name;  // docs/conventions.md geometry bound
+      EXPECT_LE(p(1), 0.535) << name;  // docs/conventions.md "Reference gait and stated figures"
       const model::Vec5 th = m.inverseKinematics(p);
       min_knee = std::min({min_knee, th(0) - th(1), th(4) - th(3)});
       max_trunk = std::max(max_trunk, std::abs(th(2)));
