@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <mujoco/mujoco.h>
 
 namespace fivelink::engine {
 namespace {
@@ -251,6 +252,10 @@ int Plant::actuatorId(const std::string& joint) const {
 void Plant::zeroCtrl() { mju_zero(d_->ctrl, m_->nu); }
 
 // ---- stepping ------------------------------------------------------------------------
+double Plant::timestep() const { return m_->opt.timestep; }
+double Plant::time() const { return d_->time; }
+void Plant::setCtrl(int actuator_id, double value) { d_->ctrl[actuator_id] = value; }
+
 void Plant::step(int n) {
   for (int i = 0; i < n; ++i) mj_step(m_.get(), d_.get());
 }
