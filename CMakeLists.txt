@@ -25,15 +25,25 @@ find_library(LODEPNG_LIBRARY lodepng REQUIRED)
 find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
-add_compile_definitions(FIVELINK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # Layers (see README "Layout"): model <- gait <- controllers; engine, render
 # <- harness <- apps. Only src/engine and src/render include MuJoCo.
-foreach(dir src/model src/gait controllers src/engine src/render src/harness apps)
+foreach(dir src/common src/model src/gait controllers src/engine src/render src/harness apps)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# `cmake --install build --prefix P`: P/bin/fivelink and its data in
+# P/share/fivelink (found at run time by src/common/data_paths.h).
+include(GNUInstallDirs)
+if(TARGET fivelink)
+  install(TARGETS fivelink RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+set(FIVELINK_DATA_DEST ${CMAKE_INSTALL_DATADIR}/fivelink)
+install(DIRECTORY models scenarios DESTINATION ${FIVELINK_DATA_DEST})
+install(DIRECTORY bench/scenarios DESTINATION ${FIVELINK_DATA_DEST}/bench)
+install(DIRECTORY scripts/ DESTINATION ${FIVELINK_DATA_DEST}/scripts FILES_MATCHING PATTERN "*.py")
 
 include(CTest)
 if(BUILD_TESTING)

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "command_registry.h"
+#include "common/data_paths.h"
 #include "controllers/analytic_hybrid_sim.h"
 #include "controllers/time_scale_tracker.h"
 #include "gait/gait_analysis.h"
@@ -113,8 +114,8 @@ int runAnalyze(const AnalyzeArgs& args) {
     // The Debian python3 has matplotlib; a python3 earlier on PATH may not.
     const std::string python =
         std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-    const std::string cmd = fmt::format("{} '{}/scripts/plot_gait.py' '{}'", python,
-                                        FIVELINK_SOURCE_DIR, args.plots);
+    const std::string cmd = fmt::format("{} '{}' '{}'", python,
+                                        fivelink::common::dataPath("scripts/plot_gait.py").string(), args.plots);
     if (std::system(cmd.c_str()) != 0)
       throw std::runtime_error(fmt::format("gait analyze: plotting failed: {}", cmd));
   }

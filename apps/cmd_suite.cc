@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "command_registry.h"
+#include "common/data_paths.h"
 #include "harness/output_files.h"
 #include "harness/runner.h"
 #include "harness/sweep.h"
@@ -55,7 +56,7 @@ nlohmann::json groundForceComparison(const nlohmann::json& run, const nlohmann::
 
 struct SuiteArgs {
   std::string out = "renders";
-  std::string scenarios = std::string(FIVELINK_SOURCE_DIR) + "/scenarios";
+  std::string scenarios;  ///< default: <data root>/scenarios
   bool no_render = false, quiet = false, no_sweeps = false;
   int jobs = 2;
 };
@@ -64,12 +65,13 @@ std::function<int()> setupSuite(CLI::App& app) {
   auto args = std::make_shared<SuiteArgs>();
   CLI::App* sub = app.add_subcommand("suite", "Run the default scenario suite (the main job)");
   sub->add_option("--out", args->out, "Output directory (default renders/)");
-  sub->add_option("--scenarios", args->scenarios, "Scenario directory")->check(CLI::ExistingDirectory);
+  sub->add_option("--scenarios", args->scenarios, "Scenario directory (default: the data folder's scenarios/)")->check(CLI::ExistingDirectory);
   sub->add_flag("--no-render", args->no_render, "Skip frames and stick diagrams");
   sub->add_flag("--quiet", args->quiet, "Only the final table");
   sub->add_flag("--no-sweeps", args->no_sweeps, "Skip scenarios/suite_sweeps/*.toml");
   sub->add_option("--jobs", args->jobs, "Worker threads for the sweeps")->check(CLI::Range(1, 256));
   return [args]() {
+    if (args->scenarios.empty()) args->scenarios = fivelink::common::dataPath("scenarios").string();
     std::vector<fs::path> files;
     for (const auto& e : fs::directory_iterator(args->scenarios))
       if (e.is_regular_file() && e.path().extension() == ".toml") files.push_back(e.path());

@@ -7,6 +7,8 @@ function(fivelink_add_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gmock GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/src
                                              ${CMAKE_SOURCE_DIR})
+  # Test fixtures only: the installed program finds its data at run time.
+  target_compile_definitions(${name} PRIVATE FIVELINK_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 

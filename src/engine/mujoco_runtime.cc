@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "common/data_paths.h"
+
 namespace fivelink::engine {
 namespace {
 
@@ -79,7 +81,7 @@ std::string plantPath(const std::string& params_name, const std::string& contact
     throw std::invalid_argument(
         fmt::format("unknown contact model '{}' (allowed: rigid, soft)", contact));
   }
-  return fmt::format("{}/models/{}_{}.xml", FIVELINK_SOURCE_DIR, params_name, contact);
+  return common::dataPath(fmt::format("models/{}_{}.xml", params_name, contact)).string();
 }
 
 WarningReport readWarnings(const mjData* d) {

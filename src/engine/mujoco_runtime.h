@@ -47,9 +47,10 @@ ModelPtr loadModel(const std::string& path);
 /// Deep copy of a compiled model (mj_copyModel).
 ModelPtr copyModel(const mjModel* m);
 
-/// FIVELINK_SOURCE_DIR/models/<params_name>_<contact>.xml, with params_name in
+/// <data root>/models/<params_name>_<contact>.xml (common/data_paths.h), with params_name in
 /// {dehghani, muwu2004} and contact in {rigid, soft}; throws
-/// std::invalid_argument naming the bad value and the allowed ones.
+/// std::invalid_argument naming the bad value and the allowed ones, and
+/// common::DataRootError when no data root is found.
 std::string plantPath(const std::string& params_name, const std::string& contact);
 
 /// Divergence / numerical warnings counted in mjData::warning (MuJoCo sets

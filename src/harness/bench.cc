@@ -64,7 +64,7 @@ void timeBatches(const Scenario& s, int batches, int steps, std::vector<double>&
 }
 
 std::string sourcePath(const std::string& rel) {
-  return (fs::path(FIVELINK_SOURCE_DIR) / rel).string();
+  return common::dataPath(rel).string();
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "harness/file_paths.h"
 #include "harness/toml_reader.h"
 
 namespace fivelink::harness {
@@ -104,16 +105,15 @@ toml::table resolvedTable(const Scenario& s) {
   return t;
 }
 
-std::string resolvePath(const std::string& p, const std::string& source) {
+/// Applies the path rule of harness/file_paths.h; "" stays "".
+std::string resolvePath(const std::string& p, const std::string& source, const std::string& where,
+                        const std::string& what) {
   if (p.empty()) return p;
-  fs::path path(p);
-  if (path.is_absolute()) return p;
-  // Relative to the scenario file first, then to the source tree.
-  const fs::path beside = fs::path(source).parent_path() / path;
-  if (fs::exists(beside)) return beside.lexically_normal().string();
-  return (fs::path(FIVELINK_SOURCE_DIR) / path).lexically_normal().string();
+  const FileLookup f = findFile(p, source);
+  if (!f.found())
+    throw ScenarioError(fmt::format("{}: {} '{}' does not exist (tried {})", where, what, p, f.triedList()));
+  return f.path;
 }
-
 
 /// A scenario name (also its run folder): [A-Za-z0-9_-]+.
 bool isScenarioName(const std::string& name) {
@@ -164,12 +164,9 @@ Scenario parseScenario(const toml::table& table, const std::string& source) {
     s.plant.params = p.string("params", "dehghani", model::namedParamsList());
     s.plant.contact = p.string("contact", "rigid", {"rigid", "soft", "hunt_crossley"});
     const std::string family = s.plant.contact == "hunt_crossley" ? "rigid" : s.plant.contact;
-    const std::string default_mjcf =
-        (fs::path(FIVELINK_SOURCE_DIR) / "models" / (s.plant.params + "_" + family + ".xml")).string();
     const std::string mjcf = p.string("mjcf", "");
-    s.plant.mjcf = mjcf.empty() ? default_mjcf : resolvePath(mjcf, source);
-    if (!fs::exists(s.plant.mjcf))
-      throw ScenarioError(fmt::format("{}: MJCF file '{}' does not exist", p.where("mjcf"), s.plant.mjcf));
+    s.plant.mjcf = mjcf.empty() ? common::dataPath("models/" + s.plant.params + "_" + family + ".xml").string()
+                                : resolvePath(mjcf, source, p.where("mjcf"), "MJCF file");
     s.plant.contact_stiffness = p.optionalNumber("contact_stiffness", 1e2, 1e8, "1/s^2 (solref -K)");
     s.plant.contact_damping = p.optionalNumber("contact_damping", 0.0, 1e5, "1/s (solref -B)");
     s.plant.friction = p.optionalNumber("friction", 1e-3, 5.0, "(sliding mu; LuGre beta on hunt_crossley)");
@@ -207,9 +204,7 @@ Scenario parseScenario(const toml::table& table, const std::string& source) {
       s.initial.dtheta(k) = dth[k];
     }
     s.initial.base_x = i.number("base_x", 0.0, -50.0, 50.0, "m");
-    s.initial.gait = resolvePath(i.string("gait", ""), source);
-    if (!s.initial.gait.empty() && !fs::exists(s.initial.gait))
-      throw ScenarioError(fmt::format("{}: gait file '{}' does not exist", i.where("gait"), s.initial.gait));
+    s.initial.gait = resolvePath(i.string("gait", ""), source, i.where("gait"), "gait file");
     s.initial.zeta_scale = i.number("zeta_scale", 1.0, 0.1, 3.0, "(factor)");
     i.finish();
   }

@@ -12,6 +12,7 @@
 
 #include <toml++/toml.h>
 
+#include "common/data_paths.h"
 #include "engine/hunt_crossley.h"
 #include "model/params.h"
 #include "model/types.h"

@@ -4,5 +4,5 @@ file(GLOB FIVELINK_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(fivelink_render STATIC ${FIVELINK_RENDER_SOURCES})
 target_include_directories(fivelink_render PUBLIC ${CMAKE_SOURCE_DIR}/src)
 # Debian's libmujoco loads GL with dlopen, so OSMesa is linked here explicitly.
-target_link_libraries(fivelink_render PUBLIC mujoco::mujoco fmt::fmt
+target_link_libraries(fivelink_render PUBLIC fivelink_common mujoco::mujoco fmt::fmt
                       PRIVATE ${OSMESA_LIBRARY} ${LODEPNG_LIBRARY})

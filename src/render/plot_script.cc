@@ -1,5 +1,7 @@
 #include "render/plot_script.h"
 
+#include "common/data_paths.h"
+
 #include <fmt/format.h>
 #include <sys/wait.h>
 
@@ -22,7 +24,7 @@ std::string shellQuote(const std::string& s) {
 }  // namespace
 
 std::filesystem::path defaultPlotScript() {
-  return std::filesystem::path(FIVELINK_SOURCE_DIR) / "scripts" / "plots.py";
+  return common::dataPath("scripts/plots.py");
 }
 
 int runPlotScript(const std::filesystem::path& run_dir, bool quiet, const std::filesystem::path& script,

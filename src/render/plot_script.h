@@ -7,7 +7,8 @@
 
 namespace fivelink::render {
 
-/// FIVELINK_SOURCE_DIR/scripts/plots.py (the source tree the binary was built from).
+/// <data root>/scripts/plots.py (common/data_paths.h); throws
+/// common::DataRootError when no data root is found.
 std::filesystem::path defaultPlotScript();
 
 /// Runs `python3 SCRIPT RUN_DIR` (with /usr/bin/python3 when it exists: that is

@@ -10,7 +10,7 @@
 namespace fivelink::gait::testing {
 
 inline std::string committedGaitPath() {
-  return std::string(FIVELINK_SOURCE_DIR) + "/models/gaits/dehghani_step035.json";
+  return std::string(FIVELINK_TEST_SOURCE_DIR) + "/models/gaits/dehghani_step035.json";
 }
 
 struct CommittedGait {

@@ -58,7 +58,7 @@ inline std::string writeScenarioFile(const std::string& file, const std::string&
 
 /// Absolute path of a file in the source tree (e.g. "scenarios/x.toml").
 inline std::string sourcePath(const std::string& rel) {
-  return (fs::path(FIVELINK_SOURCE_DIR) / rel).string();
+  return (fs::path(FIVELINK_TEST_SOURCE_DIR) / rel).string();
 }
 
 /// Reads a scenario file, applies dotted-key overrides with setKey (as a

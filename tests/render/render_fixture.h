@@ -21,7 +21,7 @@ inline std::vector<std::string>& mujocoWarnings() {
   return w;
 }
 
-inline std::filesystem::path sourceDir() { return FIVELINK_SOURCE_DIR; }
+inline std::filesystem::path sourceDir() { return FIVELINK_TEST_SOURCE_DIR; }
 
 /// Root of the images the tests write. $FIVELINK_RENDER_TEST_OUT keeps them
 /// for inspection; by default a per-process temporary folder, removed at exit

@@ -70,7 +70,7 @@ TEST(AllocTest, CounterSeesAllocations) {
 class HarnessStepAllocations : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(HarnessStepAllocations, NoneInTheControlStep) {
-  const Scenario s = loadScenario(std::string(FIVELINK_SOURCE_DIR) + "/" + GetParam());
+  const Scenario s = loadScenario(std::string(FIVELINK_TEST_SOURCE_DIR) + "/" + GetParam());
   const long before = g_allocations.load();
   g_counting = true;
   Session session(s, /*record_trace=*/true, /*record_snapshots=*/false);
@@ -95,7 +95,7 @@ INSTANTIATE_TEST_SUITE_P(Baselines, HarnessStepAllocations,
 class WalkingStepAllocations : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(WalkingStepAllocations, NoneAcrossTouchdowns) {
-  const Scenario s = loadScenario(std::string(FIVELINK_SOURCE_DIR) + "/" + GetParam());
+  const Scenario s = loadScenario(std::string(FIVELINK_TEST_SOURCE_DIR) + "/" + GetParam());
   Session session(s, /*record_trace=*/true, /*record_snapshots=*/true);
   const Count c = countSteps(session, 20000);
   const int touchdowns = session.result(0.0).steps;

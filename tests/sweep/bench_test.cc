@@ -10,7 +10,7 @@ namespace {
 
 TEST(Bench, ReportsStepTimingsAndThroughput) {
   BenchOptions o;
-  o.scenarios = {std::string(FIVELINK_SOURCE_DIR) + "/bench/scenarios/dehghani_stand.toml"};
+  o.scenarios = {std::string(FIVELINK_TEST_SOURCE_DIR) + "/bench/scenarios/dehghani_stand.toml"};
   o.batches = 3;
   o.steps_per_batch = 20;
   o.sweep_runs = 2;
@@ -37,7 +37,7 @@ TEST(Bench, ReportsStepTimingsAndThroughput) {
 
 TEST(Bench, RejectsBadSizesAndScenariosThatEndAtOnce) {
   const Scenario s =
-      loadScenario(std::string(FIVELINK_SOURCE_DIR) + "/scenarios/baseline_dehghani_collapse.toml");
+      loadScenario(std::string(FIVELINK_TEST_SOURCE_DIR) + "/scenarios/baseline_dehghani_collapse.toml");
   EXPECT_THROW(benchSteps(s, 2, 100), std::invalid_argument);
   EXPECT_THROW(benchSteps(s, 3, 5), std::invalid_argument);
   // The passive collapse falls long before 20000 steps (5 s): no steady batch.

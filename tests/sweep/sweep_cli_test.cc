@@ -46,7 +46,7 @@ std::string slurp(const fs::path& p) {
   return os.str();
 }
 
-const std::string kSweep = std::string(FIVELINK_SOURCE_DIR) + "/scenarios/sweeps/baseline_small.toml";
+const std::string kSweep = std::string(FIVELINK_TEST_SOURCE_DIR) + "/scenarios/sweeps/baseline_small.toml";
 
 TEST(SweepCli, TwoShardProcessesMergedEqualOneParallelProcess) {
   const fs::path root = fivelink::testing::tempPath("cli");
@@ -76,7 +76,7 @@ TEST(SweepCli, BadInputExitsOneWithAMessage) {
   EXPECT_EQ(shard.code, 1);
   EXPECT_THAT(shard.err, HasSubstr("fivelink: error: --shard '3/2': expected K/N"));
   const fs::path bad = fivelink::testing::tempPath("fivelink_sweep_cli_bad.toml");
-  std::ofstream(bad) << "base = \"" << FIVELINK_SOURCE_DIR
+  std::ofstream(bad) << "base = \"" << FIVELINK_TEST_SOURCE_DIR
                      << "/scenarios/baseline_muwu_stand.toml\"\nseed = 1\n[[axis]]\n"
                         "key = \"plant.friction\"\nvalues = [0.5, -1.0]\n";
   const Result range = fivelink("sweep '" + bad.string() + "' --out '" + out + "'");

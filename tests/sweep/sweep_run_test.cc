@@ -20,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-const std::string kSource = FIVELINK_SOURCE_DIR;
+const std::string kSource = FIVELINK_TEST_SOURCE_DIR;
 
 fs::path tempDir(const std::string& name) {
   const fs::path d = fivelink::testing::tempPath("run_test") / name;

@@ -17,7 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kBase = std::string(FIVELINK_SOURCE_DIR) + "/scenarios/baseline_muwu_stand.toml";
+const std::string kBase = std::string(FIVELINK_TEST_SOURCE_DIR) + "/scenarios/baseline_muwu_stand.toml";
 
 /// Writes `body` (after a base/name/seed header) into a temp sweep file.
 std::string writeSweep(const std::string& file, const std::string& body,
@@ -215,7 +215,7 @@ values = [0.5]
 TEST(SweepSpec, ExampleSweepFilesLoad) {
   int files = 0;
   for (const char* dir : {"/scenarios/sweeps", "/scenarios/suite_sweeps"}) {
-    const fs::path root = std::string(FIVELINK_SOURCE_DIR) + dir;
+    const fs::path root = std::string(FIVELINK_TEST_SOURCE_DIR) + dir;
     if (!fs::is_directory(root)) continue;
     for (const auto& entry : fs::directory_iterator(root)) {
       if (entry.path().extension() != ".toml") continue;

@@ -1,0 +1,52 @@
+#include "common/data_paths.h"
+
+#include <cstdlib>
+#include <system_error>
+
+namespace fivelink::common {
+namespace fs = std::filesystem;
+
+fs::path executablePath() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::path() : exe;
+}
+
+std::optional<fs::path> findDataRoot(std::vector<std::string>* tried) {
+  auto note = [&](const fs::path& p, const std::string& why) {
+    if (tried) tried->push_back(p.string() + " (" + why + ")");
+  };
+  std::error_code ec;
+  if (const char* env = std::getenv("FIVELINK_DATA_DIR"); env && *env) {
+    const fs::path dir = fs::absolute(env, ec).lexically_normal();
+    if (fs::is_directory(dir, ec)) return dir;
+    note(dir, "FIVELINK_DATA_DIR, not a folder");
+    return std::nullopt;  // an explicit setting that is wrong is not silently replaced
+  }
+  if (tried) tried->push_back("$FIVELINK_DATA_DIR (not set)");
+  const fs::path exe = executablePath();
+  if (exe.empty()) {
+    note("/proc/self/exe", "unreadable");
+    return std::nullopt;
+  }
+  const fs::path up = (exe.parent_path() / "..").lexically_normal();
+  const fs::path share = up / "share" / "fivelink";
+  if (fs::is_directory(share, ec)) return share;
+  note(share, "no such folder");
+  if (fs::is_directory(up / "models", ec)) return up;
+  note(up, "no models/ folder");
+  return std::nullopt;
+}
+
+fs::path dataRoot() {
+  std::vector<std::string> tried;
+  if (auto root = findDataRoot(&tried)) return *root;
+  std::string list;
+  for (const auto& t : tried) list += (list.empty() ? "" : ", ") + t;
+  throw DataRootError("cannot find the fivelink data folder (models/, scenarios/); tried " + list +
+                      "; set FIVELINK_DATA_DIR");
+}
+
+fs::path dataPath(const fs::path& relative) { return dataRoot() / relative; }
+
+}  // namespace fivelink::common

@@ -1,0 +1,34 @@
+#pragma once
+/// The data root: the folder holding models/, scenarios/, bench/scenarios/
+/// and scripts/. Found at run time, in this order:
+///   1. $FIVELINK_DATA_DIR, if set (it must be a folder);
+///   2. <exe dir>/../share/fivelink (the install layout, bin/fivelink);
+///   3. <exe dir>/.. if it holds models/ (the build tree, <repo>/build/fivelink).
+/// The executable's path is read from /proc/self/exe.
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace fivelink::common {
+
+/// Thrown when no data root is found; the message names every place tried.
+struct DataRootError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Absolute path of the running executable (/proc/self/exe); empty if unknown.
+std::filesystem::path executablePath();
+
+/// The data root, or nullopt. Each candidate looked at is appended to `tried`
+/// (as "PATH (why it was rejected)") when `tried` is given.
+std::optional<std::filesystem::path> findDataRoot(std::vector<std::string>* tried = nullptr);
+
+/// The data root; throws DataRootError listing every place tried.
+std::filesystem::path dataRoot();
+
+/// dataRoot() / relative.
+std::filesystem::path dataPath(const std::filesystem::path& relative);
+
+}  // namespace fivelink::common
