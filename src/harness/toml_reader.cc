@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include <fmt/format.h>
 
@@ -18,10 +19,16 @@ TomlReader::TomlReader(const toml::table& table, std::string source, std::string
                        std::map<std::string, uint32_t> lines)
     : table_(&table), lines_(std::move(lines)), source_(std::move(source)), prefix_(std::move(prefix)) {}
 
-std::string TomlReader::where(const std::string& key) const {
+int TomlReader::lineOf(const std::string& key) const {
+  if (key.empty()) return static_cast<int>(table_->source().begin.line);
   const toml::node* n = table_->get(key);
   auto line = n ? n->source().begin.line : table_->source().begin.line;
   if (line == 0 && lines_.count(key)) line = lines_.at(key);
+  return static_cast<int>(line);
+}
+
+std::string TomlReader::where(const std::string& key) const {
+  const int line = lineOf(key);
   // Keys set by a sweep (setKey) have no source line.
   if (line == 0) return fmt::format("{}: key '{}'", source_, dotted(key));
   return fmt::format("{}:{}: key '{}'", source_, line, dotted(key));
@@ -33,6 +40,29 @@ const toml::node* TomlReader::get(const std::string& key) {
 }
 
 bool TomlReader::has(const std::string& key) const { return table_->contains(key); }
+
+void TomlReader::require(const std::string& key) const {
+  if (has(key)) return;
+  const int line = lineOf();
+  throw ScenarioError(line > 0 ? fmt::format("{}:{}: missing key '{}'", source_, line, dotted(key))
+                               : fmt::format("{}: missing key '{}'", source_, dotted(key)));
+}
+
+bool TomlReader::take(const std::string& key) { return get(key) != nullptr; }
+
+const toml::node* TomlReader::node(const std::string& key) { return get(key); }
+
+std::vector<TomlReader> TomlReader::tableArray(const std::string& key) {
+  std::vector<TomlReader> out;
+  const toml::node* n = get(key);
+  if (!n) return out;
+  const toml::array* arr = n->as_array();
+  if (!arr || !arr->is_array_of_tables())
+    throw ScenarioError(fmt::format("{} must be an array of tables [[{}]]", where(key), dotted(key)));
+  for (size_t i = 0; i < arr->size(); ++i)
+    out.emplace_back(*arr->get(i)->as_table(), source_, fmt::format("{}[{}].", dotted(key), i));
+  return out;
+}
 
 double TomlReader::number(const std::string& key, double fallback, double lo, double hi,
                           const std::string& unit, bool lo_open) {
@@ -52,15 +82,19 @@ double TomlReader::number(const std::string& key, double fallback, double lo, do
 }
 
 std::optional<double> TomlReader::optionalNumber(const std::string& key, double lo, double hi,
-                                                 const std::string& unit) {
+                                                 const std::string& unit, bool lo_open) {
   if (!has(key)) {
     read_.insert(key);
     return std::nullopt;
   }
-  return number(key, 0.0, lo, hi, unit);
+  return number(key, 0.0, lo, hi, unit, lo_open);
 }
 
 int TomlReader::integer(const std::string& key, int fallback, int lo, int hi) {
+  return static_cast<int>(integer64(key, fallback, lo, hi));
+}
+
+int64_t TomlReader::integer64(const std::string& key, int64_t fallback, int64_t lo, int64_t hi) {
   const toml::node* n = get(key);
   int64_t v = fallback;
   if (n) {
@@ -70,7 +104,7 @@ int TomlReader::integer(const std::string& key, int fallback, int lo, int hi) {
   }
   if (v < lo || v > hi)
     throw ScenarioError(fmt::format("{} = {} is outside [{}, {}]", where(key), v, lo, hi));
-  return static_cast<int>(v);
+  return v;
 }
 
 bool TomlReader::boolean(const std::string& key, bool fallback) {
@@ -137,12 +171,25 @@ void TomlReader::finish() const {
   for (const auto& [k, v] : *table_) {
     const std::string key(k.str());
     if (!read_.count(key)) {
-      auto line = v.source().begin.line;
-      if (line == 0 && lines_.count(key)) line = lines_.at(key);
+      const int line = lineOf(key);
       if (line == 0) throw ScenarioError(fmt::format("{}: unknown key '{}'", source_, dotted(key)));
       throw ScenarioError(fmt::format("{}:{}: unknown key '{}'", source_, line, dotted(key)));
     }
   }
+}
+
+toml::table readTomlFile(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path))
+    throw ScenarioError(fmt::format("{}: file does not exist", path));
+  toml::table table;
+  try {
+    table = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw ScenarioError(fmt::format("{}:{}: TOML syntax error: {}", path, e.source().begin.line,
+                                    e.description()));
+  }
+  if (table.empty()) throw ScenarioError(fmt::format("{}: no keys (empty file or only comments)", path));
+  return table;
 }
 
 }  // namespace fivelink::harness

@@ -1,7 +1,9 @@
 #pragma once
-/// Strict reading of one TOML table: every key must be read (unknown keys
-/// are errors), every value has a type, a unit and a range. Errors name the
-/// file, the line, the dotted key and the allowed range.
+/// The one strict TOML reader of scenario and sweep files: readTomlFile
+/// parses a file (syntax errors and files without keys name the file), and
+/// TomlReader reads one table of it: every key must be read (unknown keys are
+/// errors), every value has a type, a unit and a range. Errors name the file,
+/// the line, the dotted key and the allowed range.
 #include <map>
 #include <set>
 #include <string>
@@ -24,8 +26,9 @@ class TomlReader {
   double number(const std::string& key, double fallback, double lo, double hi,
                 const std::string& unit, bool lo_open = false);
   std::optional<double> optionalNumber(const std::string& key, double lo, double hi,
-                                       const std::string& unit);
+                                       const std::string& unit, bool lo_open = false);
   int integer(const std::string& key, int fallback, int lo, int hi);
+  int64_t integer64(const std::string& key, int64_t fallback, int64_t lo, int64_t hi);
   bool boolean(const std::string& key, bool fallback);
   std::string string(const std::string& key, const std::string& fallback,
                      const std::vector<std::string>& allowed = {});
@@ -33,6 +36,16 @@ class TomlReader {
   std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback,
                               size_t n, double lo, double hi, const std::string& unit);
   bool has(const std::string& key) const;
+  /// Throws "FILE:LINE: missing key 'a.b'" when the key is absent.
+  void require(const std::string& key) const;
+  /// Marks a key as read; returns whether it is present.
+  bool take(const std::string& key);
+  /// The raw value of a key (marked as read), nullptr if absent.
+  const toml::node* node(const std::string& key);
+  /// Readers of an array of tables ([[key]]), prefixed "key[i]."; empty if absent.
+  std::vector<TomlReader> tableArray(const std::string& key);
+  /// Source line of a key's value (0 if unknown), or of this table for "".
+  int lineOf(const std::string& key = "") const;
   /// Sub-reader for a sub-table (empty table if absent).
   TomlReader sub(const std::string& key);
   /// Marks a key as consumed without reading (e.g. a free-form sub-table).
@@ -54,5 +67,10 @@ class TomlReader {
   std::string source_, prefix_;
   std::set<std::string> read_;
 };
+
+/// Parses a TOML file. Throws ScenarioError "FILE: file does not exist",
+/// "FILE:LINE: TOML syntax error: ..." or "FILE: no keys (empty file or only
+/// comments)".
+toml::table readTomlFile(const std::string& path);
 
 }  // namespace fivelink::harness
