@@ -12,7 +12,12 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "harness/output_files.h"
+#include <fmt/format.h>
+
+#include "harness/decimal_grid.h"
+#include "harness/file_paths.h"
+#include "harness/scenario_keys.h"
+#include "harness/toml_reader.h"
 
 namespace fivelink::harness {
 namespace {
@@ -21,74 +26,16 @@ namespace fs = std::filesystem;
 
 constexpr int64_t kMaxRuns = 100'000'000;  // keeps index arithmetic far from overflow
 
-int lineOf(const toml::node* node) {
-  return node ? static_cast<int>(node->source().begin.line) : 0;
-}
-
-std::string at(const std::string& source, const toml::node* node) {
-  const int line = lineOf(node);
+std::string at(const std::string& source, int line) {
   return line > 0 ? source + ":" + std::to_string(line) : source;
 }
+
+int lineOf(const toml::node& node) { return static_cast<int>(node.source().begin.line); }
 
 std::string describe(const toml::node& node) {
   std::ostringstream os;
   node.visit([&](const auto& v) { os << v; });
   return os.str();
-}
-
-/// Throws for any key of `table` outside `allowed`.
-void checkKeys(const toml::table& table, const std::set<std::string>& allowed,
-               const std::string& source, const std::string& prefix) {
-  for (const auto& [k, v] : table) {
-    const std::string key(k.str());
-    if (allowed.count(key)) continue;
-    std::string list;
-    for (const auto& a : allowed) {
-      if (!list.empty()) list += ", ";
-      list += a;
-    }
-    throw SweepError(at(source, &v) + ": unknown key '" + prefix + key + "' (allowed: " + list +
-                     ")");
-  }
-}
-
-double number(const toml::table& t, const std::string& key, const std::string& source,
-              const std::string& prefix, double lo, double hi) {
-  const toml::node* n = t.get(key);
-  if (!n) throw SweepError(at(source, &t) + ": missing key '" + prefix + key + "'");
-  const auto v = n->value<double>();
-  if (!v || !(n->is_floating_point() || n->is_integer()))
-    throw SweepError(at(source, n) + ": key '" + prefix + key + "' = " + describe(*n) +
-                     " must be a number");
-  if (!std::isfinite(*v) || *v < lo || *v > hi)
-    throw SweepError(at(source, n) + ": key '" + prefix + key + "' = " + describe(*n) +
-                     " is outside [" + formatValue(lo) + ", " + formatValue(hi) + "]");
-  return *v;
-}
-
-int64_t integer(const toml::table& t, const std::string& key, const std::string& source,
-                const std::string& prefix, int64_t lo, int64_t hi) {
-  const toml::node* n = t.get(key);
-  if (!n) throw SweepError(at(source, &t) + ": missing key '" + prefix + key + "'");
-  if (!n->is_integer())
-    throw SweepError(at(source, n) + ": key '" + prefix + key + "' = " + describe(*n) +
-                     " must be an integer in [" + std::to_string(lo) + ", " +
-                     std::to_string(hi) + "]");
-  const int64_t v = *n->value<int64_t>();
-  if (v < lo || v > hi)
-    throw SweepError(at(source, n) + ": key '" + prefix + key + "' = " + std::to_string(v) +
-                     " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  return v;
-}
-
-std::string string(const toml::table& t, const std::string& key, const std::string& source,
-                   const std::string& prefix) {
-  const toml::node* n = t.get(key);
-  if (!n) throw SweepError(at(source, &t) + ": missing key '" + prefix + key + "'");
-  if (!n->is_string())
-    throw SweepError(at(source, n) + ": key '" + prefix + key + "' = " + describe(*n) +
-                     " must be a string");
-  return *n->value<std::string>();
 }
 
 std::optional<SweepValue> scalar(const toml::node& n) {
@@ -112,15 +59,14 @@ void checkDottedKey(const std::string& key, const std::string& where) {
                      "' is not a dotted scenario key (segments of [A-Za-z0-9_-])");
 }
 
-toml::table parseFile(const std::string& path) {
-  const std::string text = readText(path);
-  try {
-    return toml::parse(text, path);
-  } catch (const toml::parse_error& e) {
-    throw SweepError(path + ":" + std::to_string(e.source().begin.line) + ":" +
-                     std::to_string(e.source().begin.column) + ": " +
-                     std::string(e.description()));
-  }
+/// The swept key named by `reader`'s "key": a dotted key of the scenario key table.
+std::string sweptKey(TomlReader& r) {
+  r.require("key");
+  const std::string key = r.string("key", "");
+  const std::string where = at(r.source(), r.lineOf("key"));
+  checkDottedKey(key, where);
+  if (!findScenarioKey(key)) throw SweepError(where + ": unknown scenario key '" + key + "'");
+  return key;
 }
 
 /// Leaf values (scalars or arrays) of a (nested) table as dotted keys.
@@ -141,92 +87,163 @@ std::string canonical(const toml::table& t) {
   return os.str();
 }
 
-SweepAxis parseAxis(const toml::table& t, const std::string& source, size_t i) {
-  const std::string prefix = "axis[" + std::to_string(i) + "].";
-  checkKeys(t, {"key", "values", "grid"}, source, prefix);
+constexpr double kBig = std::numeric_limits<double>::max();
+
+double requiredNumber(TomlReader& r, const std::string& key, double lo = -kBig) {
+  r.require(key);
+  return r.number(key, 0.0, lo, kBig, "");
+}
+
+SweepAxis parseAxis(TomlReader& a) {
+  a.only({"key", "values", "grid"});
   SweepAxis axis;
-  axis.line = lineOf(&t);
-  axis.key = string(t, "key", source, prefix);
-  checkDottedKey(axis.key, at(source, t.get("key")));
-  const toml::node* values = t.get("values");
-  const toml::node* grid = t.get("grid");
-  if ((values != nullptr) == (grid != nullptr))
-    throw SweepError(at(source, &t) + ": axis '" + axis.key +
+  axis.line = a.lineOf();
+  axis.key = sweptKey(a);
+  const bool has_values = a.has("values"), has_grid = a.has("grid");
+  if (has_values == has_grid)
+    throw SweepError(at(a.source(), axis.line) + ": axis '" + axis.key +
                      "' needs exactly one of 'values' (a list) or 'grid' {from, to, count}");
-  if (values) {
+  if (has_values) {
+    const toml::node* values = a.node("values");
     const auto* arr = values->as_array();
     if (!arr || arr->empty() || arr->size() > 100000)
-      throw SweepError(at(source, values) + ": key '" + prefix +
-                       "values' must be a list of 1 to 100000 scalars");
+      throw SweepError(a.where("values") + " must be a list of 1 to 100000 scalars");
     for (const auto& v : *arr) {
       auto s = scalar(v);
       if (!s)
-        throw SweepError(at(source, &v) + ": axis '" + axis.key + "' value " + describe(v) +
+        throw SweepError(at(a.source(), lineOf(v)) + ": axis '" + axis.key + "' value " + describe(v) +
                          " must be a scalar (number, bool or string)");
       axis.values.push_back(*s);
     }
   } else {
-    const auto* g = grid->as_table();
-    if (!g)
-      throw SweepError(at(source, grid) + ": key '" + prefix +
-                       "grid' must be a table {from, to, count}");
-    const std::string gp = prefix + "grid.";
-    checkKeys(*g, {"from", "to", "count"}, source, gp);
-    const double big = std::numeric_limits<double>::max();
-    const double from = number(*g, "from", source, gp, -big, big);
-    const double to = number(*g, "to", source, gp, -big, big);
-    const int64_t count = integer(*g, "count", source, gp, 1, 100000);
-    // linspace: v_j = from + (to − from)·j/(count − 1); the last value is `to` exactly.
-    for (int64_t j = 0; j < count; ++j) {
-      const double v = count == 1 ? from
-                       : j == count - 1
-                           ? to
-                           : from + (to - from) * static_cast<double>(j) /
-                                        static_cast<double>(count - 1);
-      axis.values.emplace_back(v);
-    }
+    TomlReader g = a.sub("grid");
+    g.only({"from", "to", "count"});
+    const double from = requiredNumber(g, "from");
+    const double to = requiredNumber(g, "to");
+    g.require("count");
+    const int64_t count = g.integer64("count", 1, 1, 100000);
+    for (double v : decimalGrid(from, to, count)) axis.values.emplace_back(v);
   }
+  a.finish();
   return axis;
 }
 
-MonteCarloParam parseParam(const toml::table& t, const std::string& source, size_t i) {
-  const std::string prefix = "montecarlo.param[" + std::to_string(i) + "].";
+MonteCarloParam parseParam(TomlReader& t) {
   MonteCarloParam p;
-  p.line = lineOf(&t);
-  p.key = string(t, "key", source, prefix);
-  checkDottedKey(p.key, at(source, t.get("key")));
-  const std::string dist = string(t, "dist", source, prefix);
-  const double big = std::numeric_limits<double>::max();
+  p.line = t.lineOf();
+  t.require("dist");
+  const std::string dist = t.string("dist", "", {"uniform", "normal"});
   if (dist == "uniform") {
-    checkKeys(t, {"key", "dist", "low", "high"}, source, prefix);
+    t.only({"key", "dist", "low", "high"});
+    p.key = sweptKey(t);
     p.dist = Distribution::kUniform;
-    p.low = number(t, "low", source, prefix, -big, big);
-    p.high = number(t, "high", source, prefix, -big, big);
+    p.low = requiredNumber(t, "low");
+    p.high = requiredNumber(t, "high");
     if (!(p.high >= p.low))
-      throw SweepError(at(source, t.get("high")) + ": key '" + prefix +
-                       "high' must be >= low (" + formatValue(p.low) + ")");
-  } else if (dist == "normal") {
-    checkKeys(t, {"key", "dist", "mean", "stddev", "low", "high"}, source, prefix);
-    p.dist = Distribution::kNormal;
-    p.mean = number(t, "mean", source, prefix, -big, big);
-    p.stddev = number(t, "stddev", source, prefix, 0.0, big);
-    const bool has_low = t.contains("low"), has_high = t.contains("high");
-    if (has_low != has_high)
-      throw SweepError(at(source, &t) + ": '" + prefix +
-                       "': a normal clip needs both 'low' and 'high'");
-    if (has_low) {
-      p.clip = true;
-      p.low = number(t, "low", source, prefix, -big, big);
-      p.high = number(t, "high", source, prefix, -big, big);
-      if (!(p.high >= p.low))
-        throw SweepError(at(source, t.get("high")) + ": key '" + prefix +
-                         "high' must be >= low (" + formatValue(p.low) + ")");
-    }
+      throw SweepError(t.where("high") + " must be >= low (" + formatValue(p.low) + ")");
   } else {
-    throw SweepError(at(source, t.get("dist")) + ": key '" + prefix + "dist' = \"" + dist +
-                     "\" is not one of uniform, normal");
+    t.only({"key", "dist", "mean", "stddev", "low", "high"});
+    p.key = sweptKey(t);
+    p.dist = Distribution::kNormal;
+    p.mean = requiredNumber(t, "mean");
+    p.stddev = requiredNumber(t, "stddev", 0.0);
+    if (t.has("low") != t.has("high"))
+      throw SweepError(at(t.source(), p.line) + ": '" + t.prefix() +
+                       "': a normal clip needs both 'low' and 'high'");
+    if (t.has("low")) {
+      p.clip = true;
+      p.low = requiredNumber(t, "low");
+      p.high = requiredNumber(t, "high");
+      if (!(p.high >= p.low))
+        throw SweepError(t.where("high") + " must be >= low (" + formatValue(p.low) + ")");
+    }
   }
+  t.finish();
   return p;
+}
+
+/// [set]: each leaf is checked against the scenario key table at the sweep
+/// file's line; a relative path is looked up from the sweep file's folder.
+void applySet(SweepSpec& spec, const toml::table& set) {
+  std::vector<std::pair<std::string, const toml::node*>> leaves;
+  flatten(set, "", leaves);
+  for (const auto& [key, node] : leaves) {
+    const int line = lineOf(*node);
+    checkDottedKey(key, at(spec.source, line));
+    const ScenarioKey& k = checkScenarioKey(key, *node, spec.source, line);
+    const auto written = node->value<std::string>();
+    if (k.type == KeyType::kPath && written && !written->empty()) {
+      const FileLookup f = findFile(*written, spec.source);
+      if (!f.found())
+        throw SweepError(at(spec.source, line) + ": key 'set." + key + "' = \"" + *written +
+                         "\": no such file (tried " + f.triedList() + ")");
+      setKey(spec.base, key, toml::value<std::string>(f.path));
+    } else {
+      setKey(spec.base, key, *node);
+    }
+    spec.set_keys.push_back(key);
+  }
+}
+
+SweepSpec parseSweepTable(const toml::table& table, const std::string& source) {
+  TomlReader r(table, source);
+  r.only({"base", "name", "seed", "set", "axis", "montecarlo"});
+  SweepSpec spec;
+  spec.source = source;
+
+  spec.name = r.string("name", fs::path(source).stem().string());
+  bool name_ok = !spec.name.empty();
+  for (char c : spec.name)
+    name_ok = name_ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-');
+  if (!name_ok) throw SweepError(r.where("name") + " = \"" + spec.name + "\" must match [A-Za-z0-9_-]+");
+  r.require("seed");
+  spec.seed = static_cast<uint64_t>(r.integer64("seed", 0, 0, std::numeric_limits<int64_t>::max()));
+
+  r.require("base");
+  const std::string base = r.string("base", "");
+  const FileLookup found = findFile(base, source);
+  if (!found.found())
+    throw SweepError(r.where("base") + " = \"" + base + "\": no such scenario file (tried " +
+                     found.triedList() + ")");
+  spec.base_path = found.path;
+  spec.base = readTomlFile(spec.base_path);
+
+  if (r.has("set")) {
+    const toml::table* set = r.rawTable("set");
+    applySet(spec, *set);
+  }
+  for (TomlReader& a : r.tableArray("axis")) spec.axes.push_back(parseAxis(a));
+
+  if (r.has("montecarlo")) {
+    TomlReader mc = r.sub("montecarlo");
+    mc.only({"count", "param"});
+    mc.require("count");
+    spec.mc_count = mc.integer64("count", 1, 1, kMaxRuns);
+    std::vector<TomlReader> params = mc.tableArray("param");
+    if (params.empty())
+      throw SweepError(at(source, mc.lineOf()) + ": [montecarlo] needs at least one [[montecarlo.param]] table");
+    for (TomlReader& p : params) spec.mc.push_back(parseParam(p));
+    mc.finish();
+  }
+  r.finish();
+
+  std::set<std::string> seen;
+  for (const auto& key : spec.paramKeys())
+    if (!seen.insert(key).second)
+      throw SweepError(source + ": key '" + key + "' is swept twice");
+  for (const auto& key : spec.set_keys)
+    if (seen.count(key))
+      throw SweepError(source + ": key '" + key + "' is both in [set] and swept");
+
+  double total = 1.0;  // overflow-safe size check
+  for (const auto& a : spec.axes) total *= static_cast<double>(a.values.size());
+  total *= static_cast<double>(std::max<int64_t>(spec.mc_count, 1));
+  if (total > static_cast<double>(kMaxRuns))
+    throw SweepError(source + ": the sweep has " + formatValue(total) + " runs, more than " +
+                     std::to_string(kMaxRuns));
+
+  spec.hash = fnv1a64(canonical(spec.base), fnv1a64(canonical(table)));
+  return spec;
 }
 
 /// Uniform double in [0, 1) from the top 53 bits of a splitmix64 stream.
@@ -283,84 +300,24 @@ ShardSpec ShardSpec::parse(const std::string& text) {
 }
 
 SweepSpec parseSweep(const toml::table& table, const std::string& source) {
-  checkKeys(table, {"base", "name", "seed", "set", "axis", "montecarlo"}, source, "");
-  SweepSpec spec;
-  spec.source = source;
-
-  spec.name = table.contains("name") ? string(table, "name", source, "")
-                                      : fs::path(source).stem().string();
-  bool name_ok = !spec.name.empty();
-  for (char c : spec.name)
-    name_ok = name_ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-');
-  if (!name_ok)
-    throw SweepError(at(source, table.get("name")) + ": key 'name' = \"" + spec.name +
-                     "\" must match [A-Za-z0-9_-]+");
-  spec.seed = static_cast<uint64_t>(
-      integer(table, "seed", source, "", 0, std::numeric_limits<int64_t>::max()));
-
-  const std::string base = string(table, "base", source, "");
-  fs::path base_path(base);
-  if (base_path.is_relative()) base_path = fs::path(source).parent_path() / base_path;
-  spec.base_path = base_path.lexically_normal().string();
-  if (!fs::is_regular_file(spec.base_path))
-    throw SweepError(at(source, table.get("base")) + ": key 'base' = \"" + base +
-                     "\": no such scenario file " + spec.base_path);
-  spec.base = parseFile(spec.base_path);
-
-  if (const toml::node* set = table.get("set")) {
-    const auto* t = set->as_table();
-    if (!t) throw SweepError(at(source, set) + ": key 'set' must be a table of scenario keys");
-    std::vector<std::pair<std::string, const toml::node*>> leaves;
-    flatten(*t, "", leaves);
-    for (const auto& [key, node] : leaves) {
-      checkDottedKey(key, at(source, node));
-      setKey(spec.base, key, *node);
-      spec.set_keys.push_back(key);
-    }
+  try {
+    return parseSweepTable(table, source);
+  } catch (const SweepError&) {
+    throw;
+  } catch (const ScenarioError& e) {
+    throw SweepError(e.what());
   }
-
-  if (const toml::node* axes = table.get("axis")) {
-    const auto* arr = axes->as_array();
-    if (!arr || !arr->is_array_of_tables())
-      throw SweepError(at(source, axes) + ": key 'axis' must be an array of tables [[axis]]");
-    for (size_t i = 0; i < arr->size(); ++i)
-      spec.axes.push_back(parseAxis(*arr->get(i)->as_table(), source, i));
-  }
-
-  if (const toml::node* mc = table.get("montecarlo")) {
-    const auto* t = mc->as_table();
-    if (!t) throw SweepError(at(source, mc) + ": key 'montecarlo' must be a table");
-    checkKeys(*t, {"count", "param"}, source, "montecarlo.");
-    spec.mc_count = integer(*t, "count", source, "montecarlo.", 1, kMaxRuns);
-    const toml::node* params = t->get("param");
-    const auto* arr = params ? params->as_array() : nullptr;
-    if (!arr || !arr->is_array_of_tables() || arr->empty())
-      throw SweepError(at(source, params ? params : mc) +
-                       ": [montecarlo] needs at least one [[montecarlo.param]] table");
-    for (size_t i = 0; i < arr->size(); ++i)
-      spec.mc.push_back(parseParam(*arr->get(i)->as_table(), source, i));
-  }
-
-  std::set<std::string> seen;
-  for (const auto& key : spec.paramKeys())
-    if (!seen.insert(key).second)
-      throw SweepError(source + ": key '" + key + "' is swept twice");
-  for (const auto& key : spec.set_keys)
-    if (seen.count(key))
-      throw SweepError(source + ": key '" + key + "' is both in [set] and swept");
-
-  double total = 1.0;  // overflow-safe size check
-  for (const auto& a : spec.axes) total *= static_cast<double>(a.values.size());
-  total *= static_cast<double>(std::max<int64_t>(spec.mc_count, 1));
-  if (total > static_cast<double>(kMaxRuns))
-    throw SweepError(source + ": the sweep has " + formatValue(total) + " runs, more than " +
-                     std::to_string(kMaxRuns));
-
-  spec.hash = fnv1a64(canonical(spec.base), fnv1a64(canonical(table)));
-  return spec;
 }
 
-SweepSpec loadSweep(const std::string& path) { return parseSweep(parseFile(path), path); }
+SweepSpec loadSweep(const std::string& path) {
+  toml::table table;
+  try {
+    table = readTomlFile(path);
+  } catch (const ScenarioError& e) {
+    throw SweepError(e.what());
+  }
+  return parseSweep(table, path);
+}
 
 SweepRun expandRun(const SweepSpec& spec, int64_t index) {
   if (index < 0 || index >= spec.runCount())
@@ -469,8 +426,7 @@ std::string formatValue(const SweepValue& value) {
         using T = std::decay_t<decltype(v)>;
         char buf[64];
         if constexpr (std::is_same_v<T, double>) {
-          std::snprintf(buf, sizeof buf, "%.17g", v);
-          return buf;
+          return fmt::format("{}", v);  // shortest text that reads back as v
         } else if constexpr (std::is_same_v<T, int64_t>) {
           std::snprintf(buf, sizeof buf, "%lld", static_cast<long long>(v));
           return buf;

@@ -1,7 +1,7 @@
 #pragma once
 /// Sweep files (TOML, scenarios/sweeps/*.toml): a base scenario plus axes.
 ///
-///   base = "../baseline_muwu_stand.toml"   # relative to the sweep file
+///   base = "../baseline_muwu_stand.toml"   # the sweep file's folder, then the data root
 ///   name = "friction_x_mass"               # [A-Za-z0-9_-]+, default: file stem
 ///   seed = 12345                           # sweep seed, [0, 2^63), required
 ///   [set]                                  # fixed overrides for every run
@@ -9,7 +9,7 @@
 ///   [[axis]]                               # list axis
 ///   key = "plant.scale.torso.mass"
 ///   values = [0.9, 1.0, 1.1]
-///   [[axis]]                               # grid axis (linspace, endpoints exact)
+///   [[axis]]                               # grid axis (decimal_grid.h: -0.02, not -0.019999999999999997)
 ///   key = "plant.friction"
 ///   grid = { from = 0.3, to = 1.0, count = 8 }
 ///   [montecarlo]                           # count samples per grid point
@@ -104,8 +104,10 @@ struct ShardSpec {
   std::string str() const { return std::to_string(k) + "/" + std::to_string(n); }
 };
 
-/// Parse a sweep table read from `source`; relative `base` paths resolve
-/// against the directory of `source`. Throws SweepError.
+/// Parse a sweep table read from `source`; a relative `base` follows the path
+/// rule of file_paths.h (the sweep file's folder, then the data root). Keys in
+/// [set], axes and Monte Carlo params are checked against the scenario key
+/// table at the sweep file's line. Throws SweepError.
 SweepSpec parseSweep(const toml::table& table, const std::string& source);
 SweepSpec loadSweep(const std::string& path);
 
@@ -129,7 +131,8 @@ Scenario runScenarioOf(const SweepSpec& spec, const SweepRun& run);
 /// the base scenario (SweepError naming file:line, key and value).
 void validateSweepValues(const SweepSpec& spec);
 
-/// CSV cell text: doubles %.17g, integers %lld, bools true/false, strings raw.
+/// CSV cell text: doubles the shortest text that reads back exactly, integers
+/// %lld, bools true/false, strings raw.
 std::string formatValue(const SweepValue& value);
 /// setKey() with the TOML node of `value`.
 void setValue(toml::table& table, const std::string& key, const SweepValue& value);

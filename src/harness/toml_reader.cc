@@ -71,12 +71,12 @@ double TomlReader::number(const std::string& key, double fallback, double lo, do
   if (n) {
     if (auto d = n->value_exact<double>()) v = *d;
     else if (auto i = n->value_exact<int64_t>()) v = static_cast<double>(*i);
-    else throw ScenarioError(fmt::format("{} must be a number ({})", where(key), unit));
+    else throw ScenarioError(fmt::format("{} must be a number{}", where(key), unit.empty() ? "" : " (" + unit + ")"));
   }
   const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
   if (!ok) {
-    throw ScenarioError(fmt::format("{} = {} is outside {}{}, {}] {}", where(key), v,
-                                    lo_open ? "(" : "[", lo, hi, unit));
+    throw ScenarioError(fmt::format("{} = {} is outside {}{}, {}]{}", where(key), v,
+                                    lo_open ? "(" : "[", lo, hi, unit.empty() ? "" : " " + unit));
   }
   return v;
 }
@@ -165,6 +165,16 @@ const toml::table* TomlReader::rawTable(const std::string& key) {
   const toml::table* t = n->as_table();
   if (!t) throw ScenarioError(fmt::format("{} must be a table", where(key)));
   return t;
+}
+
+void TomlReader::only(const std::vector<std::string>& allowed) const {
+  for (const auto& [k, v] : *table_) {
+    const std::string key(k.str());
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+    const int line = lineOf(key);
+    const std::string at = line > 0 ? fmt::format("{}:{}", source_, line) : source_;
+    throw ScenarioError(fmt::format("{}: unknown key '{}' (allowed: {})", at, dotted(key), fmt::join(allowed, ", ")));
+  }
 }
 
 void TomlReader::finish() const {

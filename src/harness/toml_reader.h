@@ -50,6 +50,9 @@ class TomlReader {
   TomlReader sub(const std::string& key);
   /// Marks a key as consumed without reading (e.g. a free-form sub-table).
   const toml::table* rawTable(const std::string& key);
+  /// Throws "unknown key ... (allowed: ...)" for a key not in `allowed`
+  /// (check a table's keys before reading them).
+  void only(const std::vector<std::string>& allowed) const;
   /// Throws for the first key that was never read.
   void finish() const;
 

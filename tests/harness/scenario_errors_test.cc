@@ -311,7 +311,7 @@ TEST(ScenarioErrors, HuntCrossleyKeys) {
                                      "contact = \"rigid\"\n"      // 2
                                      "[plant.hunt_crossley]\n"    // 3
                                      "delta_v = 1e6\n");          // 4
-  EXPECT_THAT(msg, AllOf(HasSubstr(path + ":"), HasSubstr("'plant.hunt_crossley'"),
+  EXPECT_THAT(msg, AllOf(HasSubstr(path + ":4:"), HasSubstr("'plant.hunt_crossley.delta_v'"),
                          HasSubstr("needs plant.contact = \"hunt_crossley\"")));
   const auto [path2, msg2] = loadError("hc_range.toml",
                                        "[plant]\n"                     // 1

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <set>
 
+#include "harness/decimal_grid.h"
 #include "harness/sweep_spec.h"
 
 namespace fivelink::harness {
@@ -51,8 +52,8 @@ grid = { from = 0.3, to = 1.0, count = 8 }
   EXPECT_EQ(asDouble(expandRun(spec, 8).values[0]), 1.0);
   EXPECT_EQ(asDouble(expandRun(spec, 8).values[1]), 0.3);
   EXPECT_EQ(asDouble(expandRun(spec, 23).values[0]), 1.1);
-  // Interior linspace point: 0.3 + 0.7·3/7, to 1 ulp-ish (4e-16 is 2 ulp at 0.6).
-  EXPECT_NEAR(asDouble(expandRun(spec, 3).values[1]), 0.6, 4e-16);
+  // Interior points are the decimals: 0.3 + 3·0.1 is 0.6, not 0.6000000000000001.
+  EXPECT_EQ(asDouble(expandRun(spec, 3).values[1]), 0.6);
   EXPECT_THROW(expandRun(spec, 24), std::out_of_range);
   EXPECT_THROW(expandRun(spec, -1), std::out_of_range);
 }
@@ -246,9 +247,12 @@ TEST(SweepSpec, BadFilesNameTheFileTheKeyAndTheValue) {
   EXPECT_THAT(errorOf("sede = 3\n"), HasSubstr("bad.toml:4: unknown key 'sede'"));
   EXPECT_THAT(errorOf("[[axis]]\nkey = \"plant.friction\"\nvalues = [1.0]\nstep = 2\n"),
               HasSubstr("unknown key 'axis[0].step'"));
-  // Unknown scenario key: the scenario parser's message, prefixed with the axis.
+  // Unknown scenario key: named at the line of the axis key in the sweep file.
   EXPECT_THAT(errorOf("[[axis]]\nkey = \"plant.frobnicate\"\nvalues = [1.0]\n"),
-              HasSubstr("bad.toml:4: axis 'plant.frobnicate' value 1 is invalid"));
+              HasSubstr("bad.toml:5: unknown scenario key 'plant.frobnicate'"));
+  EXPECT_THAT(errorOf("[montecarlo]\ncount = 3\n[[montecarlo.param]]\nkey = \"plant.frikshun\"\n"
+                      "dist = \"uniform\"\nlow = 0.1\nhigh = 1.0\n"),
+              HasSubstr("bad.toml:7: unknown scenario key 'plant.frikshun'"));
   // Out-of-range value (friction is [0, 5]).
   const std::string range = errorOf("[[axis]]\nkey = \"plant.friction\"\nvalues = [0.5, 7.5]\n");
   EXPECT_THAT(range, HasSubstr("axis 'plant.friction' value 7.5 is invalid"));
@@ -256,7 +260,7 @@ TEST(SweepSpec, BadFilesNameTheFileTheKeyAndTheValue) {
   // Bad distribution.
   EXPECT_THAT(errorOf("[montecarlo]\ncount = 3\n[[montecarlo.param]]\nkey = \"plant.friction\"\n"
                       "dist = \"cauchy\"\nlow = 0.1\nhigh = 1.0\n"),
-              HasSubstr("bad.toml:8: key 'montecarlo.param[0].dist' = \"cauchy\" is not one of uniform, normal"));
+              HasSubstr("bad.toml:8: key 'montecarlo.param[0].dist' = \"cauchy\" is not one of: uniform, normal"));
   EXPECT_THAT(errorOf("[montecarlo]\ncount = 3\n[[montecarlo.param]]\nkey = \"plant.friction\"\n"
                       "dist = \"uniform\"\nlow = 1.0\nhigh = 0.5\n"),
               HasSubstr("high' must be >= low"));
@@ -284,6 +288,89 @@ TEST(SweepSpec, BadFilesNameTheFileTheKeyAndTheValue) {
               HasSubstr("must match [A-Za-z0-9_-]+"));
   EXPECT_THAT(errorOf("", "base = \"nowhere.toml\"\nseed = 1\n"), HasSubstr("no such scenario file"));
   EXPECT_THAT(errorOf("[[axis]\n"), HasSubstr("bad.toml:4:"));
+}
+
+TEST(SweepSpec, GridValuesAreTheWrittenDecimals) {
+  const SweepSpec spec = loadSweep(writeSweep("decimals.toml", R"(
+[[axis]]
+key = "plant.step.height"
+grid = { from = -0.04, to = 0.04, count = 5 }
+[[axis]]
+key = "plant.friction"
+grid = { from = 0.1, to = 0.9, count = 9 }
+)"));
+  std::vector<std::string> heights, frictions;
+  for (const auto& v : spec.axes[0].values) heights.push_back(formatValue(v));
+  for (const auto& v : spec.axes[1].values) frictions.push_back(formatValue(v));
+  EXPECT_EQ(heights, (std::vector<std::string>{"-0.04", "-0.02", "0", "0.02", "0.04"}));
+  EXPECT_EQ(frictions, (std::vector<std::string>{"0.1", "0.2", "0.3", "0.4", "0.5", "0.6", "0.7", "0.8", "0.9"}));
+  EXPECT_EQ(asDouble(spec.axes[0].values[1]), -0.02);  // the value used, not only its text
+  EXPECT_EQ(asDouble(spec.axes[0].values[3]), 0.02);
+}
+
+TEST(SweepSpec, DecimalGridRule) {
+  // The step 0.0125 needs 4 decimals (2 more than from/to).
+  EXPECT_EQ(decimalGrid(0.0, 0.05, 5), (std::vector<double>{0.0, 0.0125, 0.025, 0.0375, 0.05}));
+  // Integers stay integers.
+  EXPECT_EQ(decimalGrid(1, 9, 5), (std::vector<double>{1, 3, 5, 7, 9}));
+  // A step that is no short decimal (1/3) keeps the linspace, endpoints exact.
+  const std::vector<double> thirds = decimalGrid(0.0, 1.0, 4);
+  ASSERT_EQ(thirds.size(), 4u);
+  EXPECT_EQ(thirds.front(), 0.0);
+  EXPECT_EQ(thirds.back(), 1.0);
+  EXPECT_DOUBLE_EQ(thirds[1], 1.0 / 3.0);
+  EXPECT_EQ(decimalGrid(0.25, 7.0, 1), std::vector<double>{0.25});
+  EXPECT_EQ(decimalsOf(-0.04), 2);
+  EXPECT_EQ(decimalsOf(3.0), 0);
+}
+
+TEST(SweepSpec, SetKeyErrorsNameTheSweepFileAndLine) {
+  using ::testing::HasSubstr;
+  using ::testing::Not;
+  const std::string typo = errorOf("[set]\nstop.duration = 0.5\nplant.frction = 0.5\n");
+  EXPECT_THAT(typo, HasSubstr("bad.toml:6: unknown scenario key 'plant.frction'"));
+  EXPECT_THAT(typo, Not(HasSubstr("baseline_muwu_stand")));  // not blamed on the base file
+  EXPECT_THAT(errorOf("[set]\nplant.step.height = 0.5\n"),
+              HasSubstr("bad.toml:5: key 'plant.step.height' = 0.5 is outside [-0.1, 0.1] m"));
+  EXPECT_THAT(errorOf("[set]\nstop.duration = \"long\"\n"),
+              HasSubstr("bad.toml:5: key 'stop.duration' must be a number (s)"));
+  EXPECT_THAT(errorOf("[set.plant]\nstep = 3\n"), HasSubstr("bad.toml:5: unknown scenario key 'plant.step'"));
+  // Keys inside controller.options are the controller factory's: accepted here.
+  EXPECT_EQ(errorOf("[set]\ncontroller.options.kind = \"equivalent\"\n"), "(no error)");
+}
+
+TEST(SweepSpec, FilesWithoutKeysAreErrors) {
+  using ::testing::HasSubstr;
+  const fs::path dir = fivelink::testing::tempPath("spec_test");
+  fs::create_directories(dir);
+  for (const char* text : {"", "  \n\t\n", "# only a comment\n\n# another\n"}) {
+    const fs::path path = dir / "empty_sweep.toml";
+    std::ofstream(path) << text;
+    try {
+      loadSweep(path.string());
+      ADD_FAILURE() << "no error for '" << text << "'";
+    } catch (const SweepError& e) {
+      EXPECT_THAT(e.what(), HasSubstr(path.string() + ": no keys"));
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+    }
+  }
+  // An empty base scenario is named too.
+  const fs::path base = dir / "empty_base.toml";
+  std::ofstream(base) << "# nothing\n";
+  EXPECT_THAT(errorOf("", "base = \"" + base.string() + "\"\nseed = 1\n"),
+              HasSubstr(base.string() + ": no keys"));
+}
+
+TEST(SweepSpec, BaseFollowsThePathRuleAndListsEveryPlaceTried) {
+  using ::testing::HasSubstr;
+  const std::string msg = errorOf("", "base = \"scenarios/nowhere.toml\"\nseed = 1\n");
+  const fs::path dir = fivelink::testing::tempPath("spec_test");
+  EXPECT_THAT(msg, HasSubstr("bad.toml:1: key 'base'"));
+  EXPECT_THAT(msg, HasSubstr((dir / "scenarios/nowhere.toml").string()));  // beside the sweep file
+  EXPECT_THAT(msg, HasSubstr(std::string(FIVELINK_TEST_SOURCE_DIR) + "/scenarios/nowhere.toml"));  // data root
+  // Found through the data root (the build tree's source folder) from a sweep file elsewhere.
+  const SweepSpec spec = loadSweep(writeSweep("data_root_base.toml", "", "base = \"scenarios/baseline_muwu_stand.toml\"\nseed = 1\n"));
+  EXPECT_EQ(spec.base_path, kBase);
 }
 
 TEST(SweepSpec, ShardSpecs) {
