@@ -1,4 +1,4 @@
-// `fivelink gait optimize|analyze`: seed 002 stable-gait design (issue 4).
+// `fivelink gait optimize|analyze`: seed 002 stable-gait design.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>

@@ -1,7 +1,10 @@
 #pragma once
-/// Scenario files (TOML, scenarios/*.toml): every key has a unit and a range.
-/// An unknown key, a wrong type or an out-of-range value throws
-/// ScenarioError "FILE:LINE: key 'a.b' = V is outside [lo, hi] unit".
+/// Scenario files (TOML, scenarios/*.toml): every key has a type, a unit and
+/// a range, declared once in the key table (harness/scenario_keys.h), which
+/// also generates scenario.resolved.toml and docs/scenarios.md. An unknown
+/// key, a wrong type or an out-of-range value throws ScenarioError
+/// "FILE:LINE: key 'a.b' = V is outside [lo, hi] unit"; a file without keys
+/// throws "FILE: no keys ...". Relative paths follow harness/file_paths.h.
 ///
 /// Loading goes through a toml::table so a sweep can set any dotted key
 /// (setKey) before the scenario is parsed and validated.
@@ -100,12 +103,13 @@ struct Scenario {
   InitialSpec initial;
   StopSpec stop;
   RecordSpec record;
-  toml::table resolved;    ///< every key with its resolved value
+  toml::table resolved;    ///< every key with its resolved value (paths absolute)
 };
 
 /// Parse a scenario from a table (source = file name for messages).
 Scenario parseScenario(const toml::table& table, const std::string& source);
-/// Read and parse a file; toml syntax errors keep toml++'s text with FILE:LINE.
+/// Read and parse a file (readTomlFile): toml syntax errors keep toml++'s
+/// text with FILE:LINE; a file without keys is an error.
 toml::table readToml(const std::string& path);
 Scenario loadScenario(const std::string& path);
 /// Set a dotted key (e.g. "plant.scale.torso_mass") in a table, creating

@@ -8,8 +8,9 @@
 /// then every numeric (or bool, as 0/1) leaf of RunResult::metrics with a
 /// dotted name, sorted by name (the union over the rows; a row without the
 /// metric has an empty cell). Wall-clock metrics (wall_s, real_time_factor)
-/// are left out: they are not reproducible. Numbers are printed with %.17g
-/// (round-trip exact), so the file is byte-reproducible. Rows are sorted by
+/// are left out: they are not reproducible. Metrics are printed with %.17g,
+/// parameter values the shortest way that reads back exactly (formatValue:
+/// a grid value -0.02 prints as -0.02), so the file is byte-reproducible. Rows are sorted by
 /// index. Cells with , " CR LF are quoted as in RFC 4180.
 #include <cstdint>
 #include <map>

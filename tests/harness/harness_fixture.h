@@ -1,5 +1,5 @@
 #pragma once
-/// Helpers of the scenario-harness tests (issue 3, issue 6): a per-process
+/// Helpers of the scenario-harness tests: a per-process
 /// scratch directory under /tmp that is deleted at exit, scenario files
 /// written from strings, scenario loading with dotted-key overrides, and the
 /// text of the ScenarioError a call throws.

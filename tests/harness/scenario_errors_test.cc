@@ -1,4 +1,4 @@
-// Bad scenario input (issue 3): every error is one line naming the file, the
+// Bad scenario input: every error is one line naming the file, the
 // line of the offending value (FILE:LINE), the dotted key and the allowed
 // range or values. Parser errors come from loadScenario/parseScenario;
 // builder errors (controller type, controller options, reference duration)
@@ -149,6 +149,27 @@ TEST(ScenarioErrors, MissingFilesAreNamed) {
               AllOf(HasSubstr(absent), HasSubstr("does not exist")));
 }
 
+TEST(ScenarioErrors, FilesWithoutKeysNameTheFile) {
+  for (const char* text : {"", " \n\t\n\n", "# a comment\n   # another\n"}) {
+    const auto [path, msg] = loadError("no_keys.toml", text);
+    EXPECT_THAT(msg, HasSubstr(path + ": no keys")) << "'" << text << "'";
+    EXPECT_EQ(msg.find('\n'), std::string::npos);
+  }
+}
+
+TEST(ScenarioErrors, PathErrorsListEveryPlaceTried) {
+  const auto [path, msg] = loadError("missing_mjcf_tried.toml",
+                                     "[plant]\n"                       // 1
+                                     "mjcf = \"no_such_plant.xml\"\n");  // 2
+  EXPECT_THAT(msg, AllOf(HasSubstr(path + ":2: key 'plant.mjcf'"),
+                         HasSubstr((scratchRoot() / "no_such_plant.xml").string()),  // beside the file
+                         HasSubstr(sourcePath("no_such_plant.xml"))));               // the data root
+  // The rule's second place: a path relative to the data root, from a file elsewhere.
+  const Scenario s = loadScenario(writeScenarioFile("gait_from_root.toml",
+                                                    "[initial]\ngait = \"models/gaits/dehghani_step035.json\"\n"));
+  EXPECT_EQ(s.initial.gait, sourcePath("models/gaits/dehghani_step035.json"));
+}
+
 // ---- builder errors (Session construction inside runScenario) -------------
 
 const char* kMuwuDspHead =
@@ -206,7 +227,7 @@ TEST(ScenarioErrors, WalkingControllerNeedsAGait) {
 }
 
 // ---- FILE:LINE of the offending value -------------------------------------
-// Issue 3: every error names the line. Checked separately from the key and
+// Every error names the line. Checked separately from the key and
 // range above so that a lost line number shows up as its own failure:
 // toml++ does not copy source regions when a table is copied, so a reader
 // or a scenario that copies a table must carry the lines itself.

@@ -1,4 +1,4 @@
-// No heap allocation in the harness control step (issue 3): global operator
+// No heap allocation in the harness control step: global operator
 // new/delete are replaced in this executable to count allocations while
 // Session::step() runs the baseline controllers on both plants.
 #include <gtest/gtest.h>
