@@ -112,6 +112,17 @@ TEST(KeysCli, PathErrorNamesEveryPlaceTried) {
   EXPECT_EQ(good.code, 0) << good.err;
 }
 
+TEST(KeysCli, AWrongDataDirIsNamed) {
+  const fs::path dir = scratch("data_dir");
+  std::ofstream(dir / "plain.toml") << "[stop]\nduration = 0.05\n";  // default MJCF: from the data root
+  const std::string cmd = "cd '" + dir.string() + "' && FIVELINK_DATA_DIR=/nonexistent/fivelink '" +
+                          FIVELINK_BINARY + "' run plain.toml --out out --quiet --no-plots 2> err.txt";
+  EXPECT_NE(std::system(cmd.c_str()), 0);
+  const std::string err = slurp(dir / "err.txt");
+  EXPECT_THAT(err, HasSubstr("/nonexistent/fivelink (FIVELINK_DATA_DIR, not a folder)"));
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+}
+
 TEST(KeysCli, ResolvedFileRerunsToTheSameResultFromAnotherFolder) {
   const fs::path first = scratch("resolved_first");
   const fs::path elsewhere = scratch("resolved_elsewhere");
