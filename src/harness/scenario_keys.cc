@@ -225,6 +225,8 @@ std::vector<ScenarioKey> buildKeys() {
     k.store = [own](Scenario& s, const KeyRead& r) {
       const std::string family = s.plant.contact == "hunt_crossley" ? "rigid" : s.plant.contact;
       s.plant.mjcf = common::dataPath("models/" + s.plant.params + "_" + family + ".xml").string();
+      if (!r.given && !fs::is_regular_file(s.plant.mjcf))
+        throw ScenarioError(fmt::format("{}: default MJCF file '{}' does not exist", r.where, s.plant.mjcf));
       own(s, r);
     };
     add(k);
