@@ -6,5 +6,5 @@ file(GLOB FIVELINK_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(fivelink_render STATIC ${FIVELINK_RENDER_SOURCES})
 target_include_directories(fivelink_render PUBLIC ${CMAKE_SOURCE_DIR}/src)
 # Debian's libmujoco loads GL with dlopen, so OSMesa is linked here explicitly.
-target_link_libraries(fivelink_render PUBLIC fivelink_engine fmt::fmt
+target_link_libraries(fivelink_render PUBLIC fivelink_engine fivelink_common fmt::fmt
                       PRIVATE mujoco::mujoco ${OSMESA_LIBRARY} ${LODEPNG_LIBRARY})
