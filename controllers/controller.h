@@ -4,7 +4,7 @@
 /// A controller sees only analytic-model types: the harness maps MuJoCo's
 /// state into an Observation (absolute angles, base = the controller's chain
 /// base foot) and applies the returned joint torques. Controllers never see
-/// mjData. Internal state (s, ṡ, ∫e) lives in explicit structs inside the
+/// engine data. Internal state (s, ṡ, ∫e) lives in explicit structs inside the
 /// implementations and is reset through reset()/onTouchdown().
 #include <array>
 #include <string>

@@ -68,9 +68,11 @@ high = 1.1
 ```
 
 `fivelink sweep FILE --out DIR [--jobs N] [--shard K/N]` writes
-`results.csv` (one row per run) and `summary.json`. The summary's metric
-statistics cover the runs that did not fall; its `fell`, `errors` and
-`fall_reasons` count the others.
+`results.csv` (one row per run, with its `status`, `fall_category` and
+`fall_detail`) and `summary.json`. The summary counts each status
+(`status_counts`: completed, fell, diverged, error), the completed walking
+runs whose ζ0 settled (`completed_settled`) and the falls per category
+(`fall_categories`); its metric statistics cover the completed runs.
 
 A grid axis takes the decimals a person writes: value i is
 from + i·(to − from)/(count − 1), rounded to D decimals, where D is the
@@ -87,13 +89,22 @@ key or a `[set]` value of the wrong type or range is reported at the sweep
 file's line. A path in `[set]` (e.g. `initial.gait`) follows the path rule
 from the sweep file's folder.
 
-## Walking keys in `summary.json` (law40)
+## Keys of `summary.json`
+
+Every run folder holds `schema.json`, which lists every `summary.json` key
+and every `trace.csv` column with its unit and meaning (written from
+`src/harness/output_schema.cc` and the trace recorder). Every run has
+`status` (`completed`, `fell`, `diverged`, `error`); a fall adds
+`fall_category` (`hip_low`, `torso_tilt`, `non_foot_contact`) and
+`fall_detail`; `wall_time_s` is the whole run and `wall_time_per_phase_s`
+splits it (stepping, replay, outputs, plots, renders). The walking keys
+(law40):
 
 | key | meaning |
 | --- | --- |
 | `zeta0` | ζ0 = B⊥Dθ̇ about the stance foot: [0] the start, [k] just after touchdown k |
 | `zeta0_predicted` | the gait's Poincaré fixed point ζ0* (`fivelink gait analyze`) |
-| `zeta0_converged`, `zeta0_offset` | mean of the last 3 ζ0, and (converged − predicted)/predicted; null if the run fell or has < 3 touchdowns |
+| `zeta0_converged`, `zeta0_offset` | mean of the last 3 ζ0, and (converged − predicted)/predicted; null if the run did not complete or has < 3 touchdowns |
 | `zeta0_settled` | the last 3 ζ0 agree within 0.5 % |
 | `steps_to_converge` | first index after which ζ0 stays within 2 % of `zeta0_converged`; null if not settled |
 | `stair_touchdown`, `steps_to_reconverge` | with a step: the ζ0 index of the first touchdown past the edge, and the touchdowns from it until ζ0 stays within 2 % |
@@ -101,7 +112,7 @@ from the sweep file's folder.
 | `max_friction_ratio` | over the run: \|F_t\|/F_n in the contact frames of a loaded foot (> 5 % of the weight), after `settle_time`; `metrics` adds `max_friction_ratio_single_support` and `max_friction_ratio_steady` (5 ms after a contact event left out) |
 | `min_normal_force` | per foot: the stance foot in single support when walking, both feet in double support (DSP); `metrics` adds `min_normal_force_steady` |
 | `mu` | the ground's friction coefficient (LuGre β on Hunt-Crossley) |
-| `per_step[k]` | the step ending at touchdown k+1: `t_touchdown`, `duration`, `length`, `zeta0` (= zeta0[k+1]), `peak_swing_height`, `max_friction_ratio` (single support), `max_friction_ratio_transfer` (both feet down), `min_normal_force` (single support), `stance_slip_mm` (of the contact point), `peak_normal_force`, `peak_torque` (by role), `rms_tracking_error_rad` |
+| `per_step[k]` | the step ending at touchdown k+1: `t_touchdown`, `x_touchdown` (world x of the foot that landed), `duration`, `length`, `zeta0` (= zeta0[k+1]), `peak_swing_height`, `max_friction_ratio` (single support), `max_friction_ratio_transfer` (both feet down), `min_normal_force` (single support), `stance_slip_mm` (of the contact point), `peak_normal_force`, `peak_torque` (by role), `rms_tracking_error_rad` |
 )md";
 
 }  // namespace fivelink::harness::docs_text

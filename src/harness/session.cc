@@ -153,7 +153,7 @@ bool Session::step() {
   ++engine_steps_;
   const engine::WarningReport w = plant_.warnings();
   if (w.any()) {
-    // MuJoCo 2.2 resets mjData (time included) on BADQACC: report the step's time.
+    // MuJoCo 2.2 resets its data (time included) on BADQACC: report the step's time.
     diverged_at_ = t_before + dt;
     diverge(RunStatus::kDiverged, fmt::format("t = {:.4f} s: MuJoCo diverged: {}", diverged_at_, w.describe()));
     return false;

@@ -88,7 +88,7 @@ class Session {
   bool finished_ = false;
   RunStatus status_ = RunStatus::kCompleted;
   std::string error_;
-  double diverged_at_ = -1.0;  ///< s, end time of a diverged run (MuJoCo resets mjData)
+  double diverged_at_ = -1.0;  ///< s, end time of a diverged run (MuJoCo resets its data)
 
   // observers, in the order they see each sample
   std::unique_ptr<ContactMetrics> contact_;

@@ -1,4 +1,4 @@
-// The fully resolved scenario (issue 3): parseScenario of a resolved table
+// The fully resolved scenario: parseScenario of a resolved table
 // gives the same resolved table, both in memory and through the
 // scenario.resolved.toml file a run writes beside its results.
 #include <gmock/gmock.h>

@@ -57,7 +57,7 @@ std::map<std::string, double> numbers(const nlohmann::json& j, const std::string
   if (j.is_object() || j.is_array()) {
     for (auto it = j.begin(); it != j.end(); ++it) {
       const std::string key = j.is_object() ? it.key() : std::to_string(std::distance(j.begin(), it));
-      if (key == "wall_time_s" || key == "real_time_factor") continue;
+      if (key.rfind("wall_time", 0) == 0 || key.rfind("real_time_factor", 0) == 0) continue;  // clocks, not results
       for (const auto& [k, v] : numbers(*it, at + "/" + key)) out[k] = v;
     }
   } else if (j.is_number()) {
