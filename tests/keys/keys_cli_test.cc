@@ -3,6 +3,8 @@
 // installed copy (cmake --install) run from a folder outside the source tree.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include "test_io.h"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -27,12 +29,7 @@ fs::path scratch(const std::string& name) {
   return dir;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
+using fivelink::testing::slurp;
 
 struct Result {
   int code = -1;

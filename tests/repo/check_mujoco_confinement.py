@@ -14,6 +14,9 @@ import os
 import re
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import repo_check_main  # noqa: E402
+
 ALLOWED = ("src/engine/", "src/render/", "tests/engine/", "tests/render/")
 SUFFIXES = (".h", ".hpp", ".cc", ".cpp")
 PATTERNS = [
@@ -56,18 +59,7 @@ def scan(root):
 
 
 def main(argv):
-    if len(argv) != 2 or not os.path.isdir(argv[1]):
-        print(__doc__.strip().splitlines()[-1], file=sys.stderr)
-        return 2
-    findings = scan(argv[1])
-    for f in findings:
-        print(f)
-    if findings:
-        print(f"{len(findings)} MuJoCo use(s) outside src/engine and src/render "
-              "(move them behind an engine:: or render:: API)")
-        return 1
-    print("MuJoCo is confined to src/engine, src/render, tests/engine and tests/render")
-    return 0
+    return repo_check_main.run(argv, __doc__, scan, "{n} MuJoCo use(s) outside src/engine and src/render (move them behind an engine:: or render:: API)", "MuJoCo is confined to src/engine, src/render, tests/engine and tests/render")
 
 
 if __name__ == "__main__":

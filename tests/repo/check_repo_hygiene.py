@@ -18,6 +18,9 @@ import re
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import repo_check_main  # noqa: E402
+
 SELF = "tests/repo/check_repo_hygiene.py"
 PATTERNS = [
     ("points outside the repository", re.compile(r"\.\./shared|SEED-NOTES|MUJOCO-NOTES|HOUSE-STYLE")),
@@ -55,17 +58,7 @@ def scan(root):
 
 
 def main(argv):
-    if len(argv) != 2 or not os.path.isdir(argv[1]):
-        print(__doc__.strip().splitlines()[-1], file=sys.stderr)
-        return 2
-    findings = scan(argv[1])
-    for f in findings:
-        print(f)
-    if findings:
-        print(f"{len(findings)} finding(s): cite the paper equation or docs/conventions.md instead")
-        return 1
-    print("no pointer outside the repository and no work-item citation")
-    return 0
+    return repo_check_main.run(argv, __doc__, scan, "{n} finding(s): cite the paper equation or docs/conventions.md instead", "no pointer outside the repository and no work-item citation")
 
 
 if __name__ == "__main__":

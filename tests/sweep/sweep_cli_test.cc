@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "test_io.h"
+
 #include "sweep/temp_path.h"
 
 #include <sys/wait.h>
@@ -39,12 +41,7 @@ Result fivelink(const std::string& args) {
   return r;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
+using fivelink::testing::slurp;
 
 const std::string kSweep = std::string(FIVELINK_TEST_SOURCE_DIR) + "/scenarios/sweeps/baseline_small.toml";
 

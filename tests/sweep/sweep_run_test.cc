@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "test_io.h"
+
 #include "sweep/temp_path.h"
 
 #include <filesystem>
@@ -29,12 +31,7 @@ fs::path tempDir(const std::string& name) {
   return d;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
+using fivelink::testing::slurp;
 
 SweepSpec sweepOf(const std::string& body, const std::string& name) {
   const fs::path path = tempDir("specs_" + name) / (name + ".toml");
