@@ -8,6 +8,12 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The Python module (python/, pybind11) links the static libraries into one
+# shared object, so they are built position-independent when it is enabled.
+option(FIVELINK_PYTHON "Build the Python module fivelink (python/, needs pybind11-dev python3-dev)" ON)
+if(FIVELINK_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # Debian bookworm packages only (scripts/bootstrap.sh installs them).
@@ -48,6 +54,9 @@ install(DIRECTORY scripts/ DESTINATION ${FIVELINK_DATA_DEST}/scripts FILES_MATCH
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+if(FIVELINK_PYTHON)
+  add_subdirectory(python)
 endif()
 if(EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)

@@ -3,12 +3,14 @@
 /// analytic replay, the output files, plots and renders), each timed.
 /// Outputs (summary.json, schema.json, trace.csv, scenario.resolved.toml,
 /// frames/, stick.png, plots/) are written atomically.
+#include <functional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "harness/run_summary.h"
 #include "harness/scenario.h"
+#include "harness/session.h"
 
 namespace fivelink::harness {
 
@@ -17,6 +19,14 @@ struct RunOptions {
   bool render = false;    ///< frames/ and stick.png
   bool plots = true;      ///< run scripts/plots.py when out_dir is set
   bool quiet = false;     ///< no progress on stderr
+  /// Builds the controller instead of the scenario's controller.type (the
+  /// Python module's controllers); empty = the controller factory.
+  ControllerSource controller;
+  /// Record the trace in memory even without out_dir (read it in on_finished).
+  bool record_trace = false;
+  /// Called once the loop is over, before the post-run phases, with the
+  /// finished session (its trace, plant and summary).
+  std::function<void(const Session&)> on_finished;
 };
 
 /// A finished run: the typed summary, and its "metrics" object as written
@@ -28,6 +38,21 @@ struct RunResult : RunSummary {
 
 /// Run the scenario. Never throws for a fall or divergence (recorded in the
 /// status); throws ScenarioError / std::runtime_error for bad input or I/O.
+/// A ControllerError during the run ends it with status "error"; with
+/// out_dir, its detail (or the error text) is written to error.log.
 RunResult runScenario(const Scenario& scenario, const RunOptions& options);
+
+/// Cost of a harness step with a given controller (the Python module's
+/// bench): median thread-CPU ns per bare engine step and per Session::step()
+/// (trace recorded), timed as `fivelink bench` does: each batch builds a
+/// fresh session, takes one step, then times `steps` bare engine steps on a
+/// copy of its plant and `steps` session steps. Batches in which the run
+/// ends are dropped.
+struct StepCost {
+  double bare_step_ns = 0.0, harness_step_ns = 0.0, ratio = 0.0;
+  int batches = 0, steps_per_batch = 0;
+};
+StepCost timeSessionSteps(const Scenario& scenario, const ControllerSource& controller, int batches,
+                          int steps);
 
 }  // namespace fivelink::harness

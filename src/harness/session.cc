@@ -9,14 +9,16 @@
 
 namespace fivelink::harness {
 
-Session::Session(const Scenario& s, bool record_trace, bool record_snapshots)
+Session::Session(const Scenario& s, bool record_trace, bool record_snapshots,
+                 const ControllerSource& controller)
     : scenario_(s), plant_(buildPlant(s)), truth_(truthModel(s)), stop_(s.stop, plant_) {
   // Seed 002 eqs. (41)-(42), Table 3: the harness computes the ground force of
   // each foot and applies it through xfrc_applied; MuJoCo's foot contact is off.
   if (s.plant.contact == "hunt_crossley")
     hunt_crossley_ = std::make_unique<engine::HuntCrossleyGround>(plant_, s.plant.hunt_crossley);
 
-  ControllerBuild build = buildController(s, plant_, initialState(s, plant_));
+  ControllerBuild build = controller ? controller(s, plant_, initialState(s, plant_))
+                                     : buildController(s, plant_, initialState(s, plant_));
   controller_ = std::move(build.controller);
   replay_ = std::move(build.replay);
   plant_.setState(build.initial);
@@ -31,9 +33,13 @@ Session::Session(const Scenario& s, bool record_trace, bool record_snapshots)
   ctrl_.assign(actuators_.size(), 0.0);
 
   observe();
-  controller_->reset(obs_);
+  try {
+    controller_->reset(obs_);
+  } catch (const ControllerError& e) {
+    fail(e);  // the observers are still built: the summary reports the error
+  }
   contacts_ = plant_.footContacts();
-  controller_->signalValues(signals_.data());
+  if (!finished_) controller_->signalValues(signals_.data());
   plant_.copyCtrl(ctrl_.data());
 
   // ---- observers ----
@@ -110,6 +116,11 @@ void Session::diverge(RunStatus status, const std::string& message) {
   finished_ = true;
 }
 
+void Session::fail(const ControllerError& e) {
+  diverge(RunStatus::kError, e.what());
+  error_detail_ = e.detail;
+}
+
 void Session::handleTouchdown() {
   const model::Leg new_stance = model::other(controller_->stance());
   obs_.state = plant_.state(new_stance);
@@ -128,6 +139,15 @@ void Session::handleTouchdown() {
 
 bool Session::step() {
   if (finished_) return false;
+  try {
+    return stepUnguarded();
+  } catch (const ControllerError& e) {
+    fail(e);
+    return false;
+  }
+}
+
+bool Session::stepUnguarded() {
   const double dt = plant_.timestep();
   // obs_ already holds the current state: the constructor and the previous
   // step (or its touchdown relabelling) observed it.

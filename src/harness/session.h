@@ -11,8 +11,10 @@
 ///    rules, and the recorders of the trace and the qpos snapshots.
 /// summary() gathers those results; runner.cc adds the post-run phases
 /// (analytic replay, files, plots, renders).
+#include <functional>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -22,6 +24,7 @@
 #include "engine/touchdown.h"
 #include "harness/analytic_replay.h"
 #include "harness/contact_metrics.h"
+#include "harness/controller_factory.h"
 #include "harness/dsp_force_check.h"
 #include "harness/run_summary.h"
 #include "harness/scenario.h"
@@ -33,11 +36,27 @@
 
 namespace fivelink::harness {
 
+/// Builds the controller of a session in place of buildController() (same
+/// arguments: the scenario, the plant, the scenario's initial state), e.g. a
+/// controller written in another language. Empty = buildController().
+using ControllerSource =
+    std::function<ControllerBuild(const Scenario&, const engine::Plant&, const model::FloatingState&)>;
+
+/// Thrown by a controller's reset(), compute(), touchdownArmed() or
+/// onTouchdown() to end the run with status "error": what() is the one-line
+/// error of the summary, `detail` (e.g. a full traceback) goes to error.log.
+struct ControllerError : std::runtime_error {
+  ControllerError(const std::string& message, std::string detail_text)
+      : std::runtime_error(message), detail(std::move(detail_text)) {}
+  std::string detail;
+};
+
 class Session {
  public:
   /// Builds plant + controller; throws ScenarioError / std::runtime_error on
   /// bad input (MJCF load, bad option).
-  Session(const Scenario& scenario, bool record_trace, bool record_snapshots);
+  Session(const Scenario& scenario, bool record_trace, bool record_snapshots,
+          const ControllerSource& controller = {});
   ~Session();
 
   /// One control step + one engine step. Returns false once the run is over
@@ -59,6 +78,8 @@ class Session {
   const std::vector<double>& frameSnapshots() const;
   const std::vector<double>& stickSnapshots() const;
   int nq() const { return plant_.nq(); }
+  /// The ControllerError detail of a run that ended with status "error".
+  const std::string& errorDetail() const { return error_detail_; }
 
  private:
   StepSample sample() const;
@@ -66,6 +87,8 @@ class Session {
   void diverge(RunStatus status, const std::string& message);
   void handleTouchdown();
   void publishStart();
+  bool stepUnguarded();
+  void fail(const ControllerError& e);
 
   const Scenario& scenario_;
   engine::Plant plant_;
@@ -88,6 +111,7 @@ class Session {
   bool finished_ = false;
   RunStatus status_ = RunStatus::kCompleted;
   std::string error_;
+  std::string error_detail_;
   double diverged_at_ = -1.0;  ///< s, end time of a diverged run (MuJoCo resets its data)
 
   // observers, in the order they see each sample
