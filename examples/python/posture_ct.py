@@ -22,14 +22,15 @@ class PostureCT:
     def __init__(self, robot_name, stance=0, kp=400.0, kd=40.0, theta_desired=None, ankle_torque=False):
         self.robot = fivelink.Robot(robot_name, stance)
         self._stance = stance
-        self.kp, self.kd = float(kp), float(kd)
+        # gains as 5-vectors: array-array products are the cheap numpy path (same numbers)
+        self.kp, self.kd = np.full(5, float(kp)), np.full(5, float(kd))
         self.theta_d = None if theta_desired is None else np.array(theta_desired, dtype=float)
         self.ankle = ankle_torque
         S = fivelink.joint_torque_map()
         self.S_inv = np.linalg.inv(S)
-        self.internal_pinv = np.linalg.pinv(S[:, 1:])
+        # row 0 (the passive ankle) is zero: tau_joint = P tau_gen in one product
+        self.internal_pinv = np.vstack([np.zeros((1, 5)), np.linalg.pinv(S[:, 1:])])
         self.error = np.zeros(5)
-        self.tau = np.zeros(5)
 
     def name(self):
         return "posture_ct_py"
@@ -46,11 +47,7 @@ class PostureCT:
         self.error = self.theta_d - th
         a = self.kp * self.error - self.kd * dth
         tau_gen = self.robot.inverse_dynamics(th, dth, a)
-        if self.ankle:
-            return self.S_inv @ tau_gen
-        self.tau[0] = 0.0
-        self.tau[1:] = self.internal_pinv @ tau_gen
-        return self.tau
+        return (self.S_inv if self.ankle else self.internal_pinv).dot(tau_gen)
 
     def signals(self):
         return [{"name": f"err_theta{i}", "unit": "rad", "quantity": "tracking_error",

@@ -27,6 +27,33 @@ using namespace fivelink;
 using model::Vec2;
 using model::Vec5;
 
+/// A 5-vector argument: any sequence of 5 numbers; a contiguous float64
+/// numpy array is read directly (the per-step path of Python controllers).
+struct In5 {
+  Vec5 v;
+  operator const Vec5&() const { return v; }
+};
+
+namespace pybind11::detail {
+template <>
+struct type_caster<In5> {
+  PYBIND11_TYPE_CASTER(In5, const_name("numpy.ndarray[float64[5]]"));
+  bool load(handle src, bool) {
+    if (array_t<double>::check_(src)) {
+      const auto* a = array_proxy(src.ptr());
+      if ((a->flags & npy_api::NPY_ARRAY_C_CONTIGUOUS_) && a->nd == 1 && a->dimensions[0] == 5) {
+        std::memcpy(value.v.data(), a->data, 5 * sizeof(double));
+        return true;
+      }
+    }
+    const auto arr = array_t<double, array::c_style | array::forcecast>::ensure(src);
+    if (!arr || arr.size() != 5) return false;
+    std::memcpy(value.v.data(), arr.data(), 5 * sizeof(double));
+    return true;
+  }
+};
+}  // namespace pybind11::detail
+
 namespace {
 
 // ---------------------------------------------------------------- model
@@ -48,7 +75,7 @@ py::array_t<double> vec2(const Vec2& v) {
   return a;
 }
 
-py::dict kinematicsDict(const Robot& r, const Vec5& th) {
+py::dict kinematicsDict(const Robot& r, const In5& th) {
   const model::ChainModel& ch = r.chain();
   const model::ChainKinematics k = ch.kinematics(th);
   py::array_t<double> com({5, 2});
@@ -113,21 +140,21 @@ void bindModel(py::module_& m) {
       .def_property_readonly("params", [](const Robot& r) { return paramsDict(r.model.params()); })
       .def_property_readonly("total_mass", [](const Robot& r) { return r.chain().totalMass(); })
       .def(
-          "mass_matrix", [](const Robot& r, const Vec5& th) { return r.chain().massMatrix(th); },
+          "mass_matrix", [](const Robot& r, const In5& th) { return r.chain().massMatrix(th); },
           py::arg("theta"), "D(theta), 5 x 5, kg m^2 (seed 000 (A1))")
       .def(
-          "coriolis", [](const Robot& r, const Vec5& th, const Vec5& dth) { return r.chain().coriolis(th, dth); },
+          "coriolis", [](const Robot& r, const In5& th, const In5& dth) { return r.chain().coriolis(th, dth); },
           py::arg("theta"), py::arg("dtheta"), "C(theta, dtheta) dtheta, N m (A2)")
       .def(
           "coriolis_matrix",
-          [](const Robot& r, const Vec5& th, const Vec5& dth) { return r.chain().coriolisMatrix(th, dth); },
+          [](const Robot& r, const In5& th, const In5& dth) { return r.chain().coriolisMatrix(th, dth); },
           py::arg("theta"), py::arg("dtheta"), "C(theta, dtheta), 5 x 5")
       .def(
-          "gravity", [](const Robot& r, const Vec5& th) { return r.chain().gravityVector(th); }, py::arg("theta"),
+          "gravity", [](const Robot& r, const In5& th) { return r.chain().gravityVector(th); }, py::arg("theta"),
           "G(theta), N m (A3, sign per docs/conventions.md)")
       .def(
           "bias",
-          [](const Robot& r, const Vec5& th, const Vec5& dth) {
+          [](const Robot& r, const In5& th, const In5& dth) {
             const model::ChainModel& ch = r.chain();
             return Vec5(ch.coriolis(th, dth) + ch.gravityVector(th));
           },
@@ -135,53 +162,53 @@ void bindModel(py::module_& m) {
           "C(theta, dtheta) dtheta + G(theta), N m: D theta_ddot + bias = tau_gen")
       .def(
           "inverse_dynamics",
-          [](const Robot& r, const Vec5& th, const Vec5& dth, const Vec5& ddth) {
+          [](const Robot& r, const In5& th, const In5& dth, const In5& ddth) {
             const model::ChainModel& ch = r.chain();
-            return Vec5(ch.massMatrix(th) * ddth + ch.coriolis(th, dth) + ch.gravityVector(th));
+            return Vec5(ch.massMatrix(th) * ddth.v + ch.coriolis(th, dth) + ch.gravityVector(th));
           },
           py::arg("theta"), py::arg("dtheta"), py::arg("ddtheta"),
           "tau_gen = D(theta) ddtheta + C dtheta + G, N m (generalised forces on absolute angles)")
       .def(
           "forward_dynamics",
-          [](const Robot& r, const Vec5& th, const Vec5& dth, const Vec5& tau) {
+          [](const Robot& r, const In5& th, const In5& dth, const In5& tau) {
             return r.chain().forwardDynamics(th, dth, tau);
           },
           py::arg("theta"), py::arg("dtheta"), py::arg("tau_gen"), "theta_ddot = D^-1 (tau_gen - C dtheta - G)")
       .def(
           "kinetic_energy",
-          [](const Robot& r, const Vec5& th, const Vec5& dth) { return r.chain().kineticEnergy(th, dth); },
+          [](const Robot& r, const In5& th, const In5& dth) { return r.chain().kineticEnergy(th, dth); },
           py::arg("theta"), py::arg("dtheta"), "J")
       .def(
-          "potential_energy", [](const Robot& r, const Vec5& th) { return r.chain().potentialEnergy(th); },
+          "potential_energy", [](const Robot& r, const In5& th) { return r.chain().potentialEnergy(th); },
           py::arg("theta"), "J, from the stance foot height")
       .def(
-          "zeta", [](const Robot& r, const Vec5& th, const Vec5& dth) { return r.chain().zeta(th, dth); },
+          "zeta", [](const Robot& r, const In5& th, const In5& dth) { return r.chain().zeta(th, dth); },
           py::arg("theta"), py::arg("dtheta"),
           "angular momentum about the stance foot, kg m^2/s, + forward")
       .def(
-          "com", [](const Robot& r, const Vec5& th) { return vec2(r.chain().com(th)); }, py::arg("theta"),
+          "com", [](const Robot& r, const In5& th) { return vec2(r.chain().com(th)); }, py::arg("theta"),
           "total COM (x, y), m")
       .def(
-          "com_jacobian", [](const Robot& r, const Vec5& th) { return r.chain().comJacobian(th); },
+          "com_jacobian", [](const Robot& r, const In5& th) { return r.chain().comJacobian(th); },
           py::arg("theta"), "2 x 5")
       .def(
-          "hip", [](const Robot& r, const Vec5& th) { return vec2(r.chain().hip(th)); }, py::arg("theta"),
+          "hip", [](const Robot& r, const In5& th) { return vec2(r.chain().hip(th)); }, py::arg("theta"),
           "hip (x, y), m")
       .def(
-          "swing_foot", [](const Robot& r, const Vec5& th) { return vec2(r.chain().swingFoot(th)); },
+          "swing_foot", [](const Robot& r, const In5& th) { return vec2(r.chain().swingFoot(th)); },
           py::arg("theta"), "swing foot (x, y), m")
       .def(
-          "swing_foot_jacobian", [](const Robot& r, const Vec5& th) { return r.chain().swingFootJacobian(th); },
+          "swing_foot_jacobian", [](const Robot& r, const In5& th) { return r.chain().swingFootJacobian(th); },
           py::arg("theta"), "2 x 5")
       .def("kinematics", &kinematicsDict, py::arg("theta"),
            "dict of knee_stance, hip, torso_top, knee_swing, swing_foot, com (m) and link_com (5 x 2)")
       .def(
           "impact",
-          [](const Robot& r, const Vec5& th, const Vec5& dth) {
+          [](const Robot& r, const In5& th, const In5& dth) {
             model::FloatingState pre;
             pre.stance = r.stance;
-            pre.theta = th;
-            pre.dtheta = dth;
+            pre.theta = th.v;
+            pre.dtheta = dth.v;
             const model::ImpactResult out = model::rigidImpact(pre, r.model);
             py::dict d = stateDict(out.post);
             d["impulse"] = vec2(out.impulse);
@@ -193,11 +220,11 @@ void bindModel(py::module_& m) {
           "v_W_base (the new base foot) and impulse (N s)")
       .def(
           "relabel",
-          [](const Robot& r, const Vec5& th, const Vec5& dth) {
+          [](const Robot& r, const In5& th, const In5& dth) {
             model::FloatingState s;
             s.stance = r.stance;
-            s.theta = th;
-            s.dtheta = dth;
+            s.theta = th.v;
+            s.dtheta = dth.v;
             return stateDict(model::relabel(s, r.model));
           },
           py::arg("theta"), py::arg("dtheta"), "leg relabelling only (no velocity jump)");
