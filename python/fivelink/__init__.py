@@ -138,8 +138,8 @@ def program():
 
 def sweep(sweep_file, out, jobs=1):
     """Run a sweep file as `jobs` processes of `fivelink sweep --shard K/jobs
-    --jobs 1`, then `fivelink merge` them into `out` (results.csv,
-    summary.json, sweep.json). Returns the merged summary.json object;
+    --jobs 1` (shard folders out/shards/K), then `fivelink merge` them into
+    `out` (results.csv, summary.json, sweep.json). Returns the merged summary.json object;
     raises RuntimeError with the program's stderr when a process fails."""
     exe = program()
     out = _os.fspath(out)
