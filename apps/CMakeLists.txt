@@ -4,7 +4,7 @@ file(GLOB FIVELINK_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 add_executable(fivelink ${FIVELINK_APP_SOURCES})
 target_include_directories(fivelink PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fivelink PRIVATE fivelink_model CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
-foreach(lib fivelink_gait fivelink_controllers fivelink_engine fivelink_render fivelink_harness)
+foreach(lib fivelink_gait fivelink_engine fivelink_render fivelink_harness)
   if(TARGET ${lib})
     target_link_libraries(fivelink PRIVATE ${lib})
   endif()

@@ -8,20 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "controllers/time_scale_tracker.h"
+#include "controllers/controller_registry.h"
 #include "model/five_link_model.h"
 
 namespace fivelink::harness {
 
-/// What a time-scale walking controller's builder hands the harness so that
-/// the harness can replay its start analytically.
-struct ReplaySpec {
-  std::shared_ptr<const controllers::TimeScaleTracker> tracker;  ///< a copy of the controller's law
-  model::ChainState x0;                                           ///< pinned-chain start
-  model::Leg stance0 = model::Leg::kLeft;
-  controllers::TimeScaleState phase0;
-  int steps = 0;  ///< controller.options.analytic_steps; 0 = no replay
-};
+/// The replay's specification, given by the walking controller's builder
+/// (controllers/controller_registry.h).
+using controllers::ReplaySpec;
 
 struct ReplayResult {
   std::vector<double> zeta0_analytic;  ///< same layout as the engine's zeta0

@@ -1,48 +1,49 @@
 #pragma once
-/// Builds the controller a scenario names, with its believed model
-/// (controller.believed_params with controller.mismatch applied) and its
-/// validated controller.options. A controller may also choose the initial
+/// Builds the controller a scenario names, from the controller registry
+/// (controllers/controller_registry.h): the believed model
+/// (controller.believed_params with controller.mismatch applied), the
+/// [controller.options] checked against the type's declared keys, and the
+/// model-side facts of the plant. A controller may also choose the initial
 /// state (e.g. "start on gait G with ζ0 scaled by k").
-#include <functional>
-#include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
-#include "controllers/controller.h"
-#include "engine/plant.h"
+#include <toml++/toml.h>
+
+#include "controllers/controller_registry.h"
 #include "harness/analytic_replay.h"
 #include "harness/scenario.h"
-#include "harness/toml_reader.h"
-#include "model/five_link_model.h"
+#include "model/types.h"
 
 namespace fivelink::harness {
 
-struct ControllerBuild {
-  std::unique_ptr<controllers::Controller> controller;
-  model::FloatingState initial;  ///< state the run starts from
-  /// Model-side facts for the harness's evaluation (never used to control):
-  /// the fixed point ζ0* of the tracked gait's Poincaré map, and what the
-  /// analytic replay needs.
-  std::optional<double> zeta0_predicted;
-  std::optional<ReplaySpec> replay;
-};
-
-/// Context handed to a controller builder.
-struct BuildContext {
-  const Scenario& scenario;
-  const engine::Plant& plant;
-  const model::FiveLinkModel& believed;  ///< the controller's (possibly wrong) model
-  const model::FiveLinkModel& truth;     ///< the plant's model, for evaluation facts only
-  model::FloatingState initial;          ///< from [initial]; a builder may replace it
-  TomlReader& options;                   ///< controller.options, strict
-};
-
-using ControllerBuilder = std::function<ControllerBuild(BuildContext&)>;
+using controllers::ControllerBuild;
 
 /// Every known controller type, in a fixed order (for error messages).
 std::vector<std::string> controllerTypes();
-ControllerBuild buildController(const Scenario& scenario, const engine::Plant& plant,
-                                const model::FloatingState& initial);
+
+/// Whether the named robot (plant.params) has actuated ankles with flat feet.
+bool robotHasActuatedAnkles(const std::string& robot);
+
+/// The scenario's [controller.options] checked against the declared keys of
+/// controller.type (unknown key, type, range, allowed values: ScenarioError
+/// "FILE:LINE: key 'controller.options.k' ..."), with defaults filled in.
+/// An unknown controller.type throws the list of types.
+controllers::Options resolveControllerOptions(const Scenario& s);
+
+/// scenario.resolved.toml's [controller.options]: every declared key's
+/// resolved value (derived defaults that were not given are left out); the
+/// scenario's own table when the type is unknown or the options do not
+/// pass the check (buildController reports that).
+toml::table resolvedControllerOptions(const Scenario& s);
+
+ControllerBuild buildController(const Scenario& scenario, const model::FloatingState& initial);
+
+/// Compatibility overload for callers holding the plant: the plant is not
+/// passed to the builder (builders see the model side only).
+template <class PlantT>
+ControllerBuild buildController(const Scenario& scenario, const PlantT&, const model::FloatingState& initial) {
+  return buildController(scenario, initial);
+}
 
 }  // namespace fivelink::harness

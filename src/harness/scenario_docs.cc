@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "controllers/controller_registry.h"
 #include "harness/scenario_docs_text.h"
 #include "harness/scenario_keys.h"
 
@@ -65,6 +66,53 @@ std::string defaultText(const ScenarioKey& k) {
       k.fallback);
 }
 
+/// A declared controller option as a key-table row (same columns).
+ScenarioKey asScenarioKey(const controllers::OptionKey& o) {
+  ScenarioKey k;
+  k.key = o.key;
+  k.unit = o.unit;
+  k.lo = o.lo;
+  k.hi = o.hi;
+  k.lo_open = o.lo_open;
+  k.count = o.count;
+  k.allowed = o.allowed;
+  k.default_doc = o.default_doc;
+  k.meaning = o.meaning;
+  switch (o.type) {
+    case controllers::OptionType::kNumber: k.type = KeyType::kNumber; break;
+    case controllers::OptionType::kInteger: k.type = KeyType::kInteger; break;
+    case controllers::OptionType::kBool: k.type = KeyType::kBool; break;
+    case controllers::OptionType::kString: k.type = KeyType::kString; break;
+    case controllers::OptionType::kNumberList: k.type = KeyType::kNumberList; break;
+  }
+  std::visit([&](const auto& v) {
+    using T = std::decay_t<decltype(v)>;
+    if constexpr (!std::is_same_v<T, std::monostate>) k.fallback = v;
+  }, o.fallback);
+  if (o.type == controllers::OptionType::kNumberList && k.default_doc.empty())
+    if (const auto* v = std::get_if<std::vector<double>>(&o.fallback))
+      k.default_doc = fmt::format("[{}]", fmt::join(*v, ", "));
+  return k;
+}
+
+/// One table of [controller.options] per registered controller type.
+std::string controllerOptionsMarkdown() {
+  std::ostringstream md;
+  for (const auto& [name, type] : controllers::controllerRegistry()) {
+    md << fmt::format("\n### `controller.type = \"{}\"`\n\n{}.\n\n", name, type.summary);
+    if (type.options.empty()) {
+      md << "No options.\n";
+      continue;
+    }
+    md << "| key | default | range / values | meaning |\n| --- | --- | --- | --- |\n";
+    for (const controllers::OptionKey& o : type.options) {
+      const ScenarioKey k = asScenarioKey(o);
+      md << fmt::format("| `{}` | {} | {} | {} |\n", k.key, defaultText(k), rangeText(k), k.meaning);
+    }
+  }
+  return md.str();
+}
+
 }  // namespace
 
 std::string scenarioKeysMarkdown() {
@@ -79,7 +127,8 @@ std::string scenarioKeysMarkdown() {
           k.doc_key.empty() ? fmt::format("`{}`", k.key.substr(std::string(section.prefix).size())) : k.doc_key;
       md << fmt::format("| {} | {} | {} | {} |\n", label, defaultText(k), rangeText(k), k.meaning);
     }
-    if (std::string(section.prefix) == "controller.") md << "\n" << docs_text::kControllerOptions;
+    if (std::string(section.prefix) == "controller.")
+      md << "\n" << docs_text::kControllerOptions << controllerOptionsMarkdown();
   }
   md << "\n" << docs_text::kSweepsAndSummary;
   return md.str();

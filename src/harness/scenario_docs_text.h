@@ -19,7 +19,7 @@ from any folder.
 The tables below are generated from the key table in
 `src/harness/scenario_keys.cc`, which the parser also reads: the ranges are
 printed the way the error messages print them. Controller options are
-checked by `src/harness/controller_factory.cc`.
+declared by each controller type (tables below the `[controller]` keys).
 
 **Paths.** A relative path (`plant.mjcf`, `initial.gait`, a sweep's `base`)
 is tried first relative to the folder of the file that names it, then
@@ -28,20 +28,11 @@ folder is `$FIVELINK_DATA_DIR` if set, else `<bin>/../share/fivelink` (an
 installed `fivelink`), else the source tree above `build/fivelink`.
 )md";
 
-inline constexpr const char* kControllerOptions = R"md(`[controller.options]` for `law40` (seed 002 eq. 40):
-
-| key | default | range | meaning |
-| --- | --- | --- | --- |
-| `kv`, `kp` | 37.5, 350 | (0, 1e4] 1/s, (0, 1e6] 1/s² | eq. (37) gains |
-| `arm_s` | 0.6 | [0.05, 0.95] | a touchdown is accepted once s > arm_s |
-| `late_touchdown` | quadratic | quadratic, quintic | q_d(s) past s = 1: its quadratic Taylor series at 1, or the extrapolated quintic |
-| `analytic_steps` | 0 | [0, 1000] | steps of the analytic hybrid replay from the same start |
-
-For `dsp` (seed 000): `kind` (smc_tanh, smc_sgn, equivalent, joint_pd),
-`reference` (step, regulation, hold), `load_sharing`, `zero_lead_ankle`,
-`min_share` [0, 0.49], `bandwidth` (0, 1e3] 1/s, `epsilon` (3 values),
-`integral_surface`, and `hold_p` / `foot_offset` for the hold reference. For
-`posture_ct`: `kp`, `kd`, `theta_desired`, `ankle_torque`.
+inline constexpr const char* kControllerOptions = R"md(`[controller.options]` holds the keys that the chosen `controller.type`
+declares (each controller registers itself with its option keys,
+`controllers/controller_registry.h`; docs/extending.md shows how). They are
+checked like every other key (an unknown key lists the declared ones) and
+written with their resolved values into `scenario.resolved.toml`.
 )md";
 
 inline constexpr const char* kSweepsAndSummary = R"md(## Sweep files

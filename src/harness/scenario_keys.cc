@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "harness/controller_factory.h"
 #include "harness/file_paths.h"
 
 namespace fivelink::harness {
@@ -301,14 +302,14 @@ std::vector<ScenarioKey> buildKeys() {
   addFactors(keys, "controller.mismatch", true, controllerMismatch, "factors of the controller's model");
   {
     ScenarioKey k{.key = "controller.options", .type = KeyType::kTable, .default_doc = "{}",
-                  .meaning = "controller-specific keys, checked by the controller factory (below)"};
+                  .meaning = "the keys the controller type declares (below)"};
     k.store = [](Scenario& s, const KeyRead& r) {
       if (const toml::table* t = as<toml::table>(r)) {
         s.controller.options = *t;
         s.controller.option_lines = r.lines;
       }
     };
-    k.resolved = [](const Scenario& s) -> KeyValue { return s.controller.options; };
+    k.resolved = [](const Scenario& s) -> KeyValue { return resolvedControllerOptions(s); };
     add(k);
   }
 

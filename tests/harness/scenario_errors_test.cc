@@ -183,7 +183,7 @@ TEST(ScenarioErrors, UnknownControllerTypeListsTheTypes) {
   const auto [path, msg] = anyStageError("bad_type.toml", std::string(kMuwuDspHead) +
                                                               "type = \"walkk\"\n");  // 5
   EXPECT_THAT(msg, AllOf(HasSubstr(path), HasSubstr("'controller.type' = \"walkk\""),
-                         HasSubstr("dsp, law40, passive, posture_ct")));
+                         HasSubstr("dsp, law40, passive, pd_walk, posture_ct")));
 }
 
 TEST(ScenarioErrors, UnknownControllerOptionNamesTheDottedKey) {

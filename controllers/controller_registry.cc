@@ -1,0 +1,123 @@
+#include "controllers/controller_registry.h"
+
+#include <fmt/format.h>
+
+namespace fivelink::controllers {
+namespace {
+std::map<std::string, ControllerType>& registry() {
+  static std::map<std::string, ControllerType> r;
+  return r;
+}
+}  // namespace
+
+OptionKey numberOption(std::string key, double fallback, double lo, double hi, std::string unit,
+                       std::string meaning, bool lo_open) {
+  OptionKey k;
+  k.key = std::move(key);
+  k.type = OptionType::kNumber;
+  k.unit = std::move(unit);
+  k.lo = lo;
+  k.hi = hi;
+  k.lo_open = lo_open;
+  k.fallback = fallback;
+  k.meaning = std::move(meaning);
+  return k;
+}
+
+OptionKey integerOption(std::string key, int64_t fallback, int64_t lo, int64_t hi, std::string meaning) {
+  OptionKey k;
+  k.key = std::move(key);
+  k.type = OptionType::kInteger;
+  k.lo = static_cast<double>(lo);
+  k.hi = static_cast<double>(hi);
+  k.fallback = fallback;
+  k.meaning = std::move(meaning);
+  return k;
+}
+
+OptionKey boolOption(std::string key, bool fallback, std::string meaning) {
+  OptionKey k;
+  k.key = std::move(key);
+  k.type = OptionType::kBool;
+  k.fallback = fallback;
+  k.meaning = std::move(meaning);
+  return k;
+}
+
+OptionKey stringOption(std::string key, std::string fallback, std::vector<std::string> allowed,
+                       std::string meaning) {
+  OptionKey k;
+  k.key = std::move(key);
+  k.type = OptionType::kString;
+  k.allowed = std::move(allowed);
+  k.fallback = std::move(fallback);
+  k.meaning = std::move(meaning);
+  return k;
+}
+
+OptionKey numbersOption(std::string key, std::vector<double> fallback, size_t count, double lo, double hi,
+                        std::string unit, std::string meaning, std::string default_doc) {
+  OptionKey k;
+  k.key = std::move(key);
+  k.type = OptionType::kNumberList;
+  k.unit = std::move(unit);
+  k.lo = lo;
+  k.hi = hi;
+  k.count = count;
+  if (!fallback.empty()) k.fallback = std::move(fallback);
+  k.default_doc = std::move(default_doc);
+  k.meaning = std::move(meaning);
+  return k;
+}
+
+const OptionValue& Options::at(const std::string& key) const {
+  const auto it = values_.find(key);
+  if (it == values_.end()) throw BuildError(fmt::format("controller option '{}' is not declared", key));
+  return it->second;
+}
+
+template <class T>
+static const T& typed(const OptionValue& v, const std::string& key, const char* what) {
+  if (const T* p = std::get_if<T>(&v)) return *p;
+  throw BuildError(fmt::format("controller option '{}' is not {}", key, what));
+}
+
+double Options::number(const std::string& key) const { return typed<double>(at(key), key, "a number"); }
+int64_t Options::integer(const std::string& key) const { return typed<int64_t>(at(key), key, "an integer"); }
+bool Options::boolean(const std::string& key) const { return typed<bool>(at(key), key, "a boolean"); }
+const std::string& Options::string(const std::string& key) const {
+  return typed<std::string>(at(key), key, "a string");
+}
+const std::vector<double>& Options::numbers(const std::string& key) const {
+  static const std::vector<double> kNone;
+  const OptionValue& v = at(key);
+  if (std::holds_alternative<std::monostate>(v)) return kNone;
+  return typed<std::vector<double>>(v, key, "a list of numbers");
+}
+
+std::string Options::where(const std::string& key) const {
+  const auto it = where_.find(key);
+  return it == where_.end() ? fmt::format("key 'controller.options.{}'", key) : it->second;
+}
+
+void Options::set(const std::string& key, OptionValue v, bool given, std::string where) {
+  values_[key] = std::move(v);
+  if (given) given_.insert(key);
+  where_[key] = std::move(where);
+}
+
+const std::map<std::string, ControllerType>& controllerRegistry() { return registry(); }
+
+const ControllerType* findControllerType(const std::string& name) {
+  const auto it = registry().find(name);
+  return it == registry().end() ? nullptr : &it->second;
+}
+
+bool registerController(ControllerType type) {
+  const std::string name = type.name;
+  if (!registry().emplace(name, std::move(type)).second)
+    throw std::logic_error(fmt::format("controller type '{}' registered twice", name));
+  return true;
+}
+
+}  // namespace fivelink::controllers

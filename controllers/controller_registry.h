@@ -1,0 +1,165 @@
+#pragma once
+/// Registry of controller types. Each controller type is registered from its
+/// own .cc file in controllers/ with FIVELINK_REGISTER_CONTROLLER: a name
+/// (the scenario's controller.type), a one-line summary, the
+/// [controller.options] keys it declares and a builder. The harness checks a
+/// scenario's options against the declared keys (type, range, allowed values,
+/// unknown keys), writes their resolved values into scenario.resolved.toml and
+/// documents them per type in docs/scenarios.md.
+///
+/// A builder sees model-side inputs only (BuildInputs): the believed robot,
+/// the true plant model for evaluation facts, the gait, the initial state,
+/// the run's duration and the resolved options. It never sees the simulation
+/// engine. This header depends on controllers/, src/model and src/gait only.
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "controllers/controller.h"
+#include "controllers/time_scale_tracker.h"
+#include "gait/gait_file.h"
+#include "model/five_link_model.h"
+
+namespace fivelink::controllers {
+
+/// What a time-scale walking controller's builder hands the harness so that
+/// the harness can replay its start in the analytic hybrid simulation
+/// (harness/analytic_replay.h).
+struct ReplaySpec {
+  std::shared_ptr<const TimeScaleTracker> tracker;  ///< a copy of the controller's law
+  model::ChainState x0;                             ///< pinned-chain start
+  model::Leg stance0 = model::Leg::kLeft;
+  TimeScaleState phase0;
+  int steps = 0;  ///< controller.options.analytic_steps; 0 = no replay
+};
+
+/// What a builder returns.
+struct ControllerBuild {
+  std::unique_ptr<Controller> controller;
+  model::FloatingState initial;  ///< state the run starts from
+  /// Model-side facts for the harness's evaluation (never used to control):
+  /// the fixed point ζ0* of the tracked gait's Poincaré map, and what the
+  /// analytic replay needs.
+  std::optional<double> zeta0_predicted;
+  std::optional<ReplaySpec> replay;
+};
+
+/// A set-up error of a builder; the harness reports it as a scenario error.
+struct BuildError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+// ---------------------------------------------------------------- options
+
+enum class OptionType { kNumber, kInteger, kBool, kString, kNumberList };
+
+/// An option's value; monostate = none (a derived default).
+using OptionValue = std::variant<std::monostate, double, int64_t, bool, std::string, std::vector<double>>;
+
+/// One declared [controller.options] key: the same fields as a row of the
+/// scenario key table (harness/scenario_keys.h).
+struct OptionKey {
+  std::string key;  ///< leaf name, e.g. "kp"
+  OptionType type = OptionType::kNumber;
+  std::string unit;  ///< printed after ranges
+  double lo = 0.0, hi = 0.0;  ///< kNumber, kInteger, kNumberList (each element)
+  bool lo_open = false;       ///< kNumber: (lo, hi]
+  size_t count = 0;           ///< kNumberList: number of elements
+  std::vector<std::string> allowed;  ///< kString: allowed values (empty = any)
+  OptionValue fallback;              ///< default; monostate = derived (default_doc says how)
+  std::string default_doc;           ///< docs text of a derived default
+  std::string meaning;               ///< one line for the docs
+};
+
+OptionKey numberOption(std::string key, double fallback, double lo, double hi, std::string unit,
+                       std::string meaning, bool lo_open = false);
+OptionKey integerOption(std::string key, int64_t fallback, int64_t lo, int64_t hi, std::string meaning);
+OptionKey boolOption(std::string key, bool fallback, std::string meaning);
+OptionKey stringOption(std::string key, std::string fallback, std::vector<std::string> allowed,
+                       std::string meaning);
+/// `fallback` empty = derived default, described by `default_doc`.
+OptionKey numbersOption(std::string key, std::vector<double> fallback, size_t count, double lo, double hi,
+                        std::string unit, std::string meaning, std::string default_doc = "");
+
+/// The resolved options of one run: every declared key's value (the
+/// scenario's, else the default), checked by the harness against the
+/// declarations before the builder runs.
+class Options {
+ public:
+  double number(const std::string& key) const;
+  int64_t integer(const std::string& key) const;
+  bool boolean(const std::string& key) const;
+  const std::string& string(const std::string& key) const;
+  /// kNumberList; empty for a derived default that was not given.
+  const std::vector<double>& numbers(const std::string& key) const;
+  /// Whether the scenario sets the key.
+  bool given(const std::string& key) const { return given_.count(key) > 0; }
+  /// "FILE:LINE: key 'controller.options.k'" for a builder's messages.
+  std::string where(const std::string& key) const;
+
+  void set(const std::string& key, OptionValue v, bool given, std::string where);
+  const std::map<std::string, OptionValue>& values() const { return values_; }
+
+ private:
+  const OptionValue& at(const std::string& key) const;
+  std::map<std::string, OptionValue> values_;
+  std::set<std::string> given_;
+  std::map<std::string, std::string> where_;
+};
+
+// ---------------------------------------------------------------- builders
+
+/// Everything a builder may use: the model side of the scenario only.
+struct BuildInputs {
+  const model::FiveLinkModel& believed;  ///< the controller's (possibly wrong) model
+  /// The plant's model (plant.params with plant.scale), for evaluation facts
+  /// only (e.g. ζ0* of the gait), never to control.
+  const model::FiveLinkModel& truth;
+  /// The named robot of the plant (plant.params) and its unscaled model.
+  std::string robot;
+  const model::FiveLinkModel& robot_nominal;
+  /// The robot has actuated ankles with flat feet (muwu2004); otherwise point
+  /// feet with passive ankles (dehghani).
+  bool actuated_ankles = false;
+  const gait::GaitFile* gait = nullptr;  ///< initial.gait, loaded; nullptr when unset
+  double zeta_scale = 1.0;               ///< initial.zeta_scale
+  model::FloatingState initial;          ///< from [initial]
+  double duration = 0.0;                 ///< stop.duration, s
+  std::string duration_where;            ///< "FILE:LINE: key 'stop.duration'"
+  std::string source;                    ///< the scenario file
+  const Options& options;                ///< resolved [controller.options]
+};
+
+using Builder = std::function<ControllerBuild(const BuildInputs&)>;
+
+struct ControllerType {
+  std::string name;     ///< controller.type
+  std::string summary;  ///< one line for the docs
+  std::vector<OptionKey> options;
+  Builder build;
+};
+
+/// Every registered type, by name.
+const std::map<std::string, ControllerType>& controllerRegistry();
+/// nullptr when unknown.
+const ControllerType* findControllerType(const std::string& name);
+/// Registers a type (used by FIVELINK_REGISTER_CONTROLLER); throws on a
+/// duplicate name.
+bool registerController(ControllerType type);
+
+}  // namespace fivelink::controllers
+
+#define FIVELINK_CONTROLLER_CONCAT_INNER(a, b) a##b
+#define FIVELINK_CONTROLLER_CONCAT(a, b) FIVELINK_CONTROLLER_CONCAT_INNER(a, b)
+/// FIVELINK_REGISTER_CONTROLLER("name", "summary", {option keys...}, builder);
+#define FIVELINK_REGISTER_CONTROLLER(name, summary, options, builder)           \
+  static const bool FIVELINK_CONTROLLER_CONCAT(fivelink_controller_registered_, __LINE__) = \
+      ::fivelink::controllers::registerController(                              \
+          ::fivelink::controllers::ControllerType{name, summary, options, builder})
