@@ -29,6 +29,7 @@
 
 #include "controllers/controller.h"
 #include "controllers/controller_registry.h"
+#include "controllers/walking_signals.h"
 #include "gait/gait_file.h"
 #include "model/five_link_model.h"
 
@@ -86,16 +87,7 @@ class PdWalker final : public Controller {
   }
 
   std::vector<SignalInfo> signals() const override {
-    std::vector<SignalInfo> out{
-        {"s", "1", "phase", "phase s of the gait's reference q_d(s) (seed 002 eq. 34)", 0, "", "", ""},
-        {"sdot", "1/s", "phase_rate", "ds/dt", 0, "", "", ""}};
-    for (int i = 1; i <= 5; ++i)
-      out.push_back({"err_theta" + std::to_string(i), "rad", "tracking_error",
-                     "e = q_d(s) - theta of link " + std::to_string(i), i, "", "", ""});
-    for (int i = 1; i <= 5; ++i)
-      out.push_back({"ref_theta" + std::to_string(i), "rad", "reference_angle",
-                     "q_d(s) of link " + std::to_string(i), i, "", "", ""});
-    return out;
+    return phaseTrackingSignals("phase s of the gait's reference q_d(s)");
   }
   void signalValues(double* out) const override {
     out[0] = s_;

@@ -1,5 +1,7 @@
 #include "controllers/walking_harness_controller.h"
 
+#include "controllers/walking_signals.h"
+
 #include <algorithm>
 
 #include <cmath>
@@ -64,16 +66,7 @@ void WalkingHarnessController::showReference(const model::Vec5& theta) {
 }
 
 std::vector<SignalInfo> WalkingHarnessController::signals() const {
-  std::vector<SignalInfo> out{{"s", "1", "phase", "time-scale phase s of seed 002 eq. (40)", 0, "", "", ""},
-                              {"sdot", "1/s", "phase_rate", "ds/dt", 0, "", "", ""}};
-  for (int i = 1; i <= 5; ++i)
-    out.push_back({"err_theta" + std::to_string(i), "rad", "tracking_error",
-                   "e = q_d(s) - theta of link " + std::to_string(i), i, "", "", ""});
-  // The reference q_d(s) (seed 002 Fig. 2 draws it next to θ).
-  for (int i = 1; i <= 5; ++i)
-    out.push_back({"ref_theta" + std::to_string(i), "rad", "reference_angle",
-                   "q_d(s) of link " + std::to_string(i), i, "", "", ""});
-  return out;
+  return phaseTrackingSignals("time-scale phase s of seed 002 eq. (40)");
 }
 
 void WalkingHarnessController::signalValues(double* out) const {

@@ -14,6 +14,7 @@
 
 #include <fmt/format.h>
 
+#include "harness/bench.h"
 #include "harness/runner.h"
 #include "harness/scenario.h"
 #include "harness/session.h"
@@ -289,7 +290,7 @@ harness::Scenario loadScenario(const py::object& scenario) {
 
 harness::ControllerSource pythonSource(const py::object& controller) {
   if (controller.is_none()) return {};
-  return [controller](const harness::Scenario&, const engine::Plant&, const model::FloatingState& initial) {
+  return [controller](const harness::Scenario&, const model::FloatingState& initial) {
     harness::ControllerBuild b;
     b.controller = std::make_unique<python::PyController>(controller);
     b.initial = initial;

@@ -31,9 +31,9 @@ double median(std::vector<double> v) {
 /// copy of the session's plant.
 /// Batches in which the run ends are dropped.
 void timeBatches(const Scenario& s, int batches, int steps, std::vector<double>& harness_ns,
-                 std::vector<double>* bare_ns) {
+                 std::vector<double>* bare_ns, const ControllerSource& controller = {}) {
   for (int b = 0; b < batches; ++b) {
-    Session session(s, /*record_trace=*/true, /*record_snapshots=*/false);
+    Session session(s, /*record_trace=*/true, /*record_snapshots=*/false, controller);
     if (!session.step()) continue;  // ctrl now holds the controller's torques
     double bare_batch = 0.0;
     if (bare_ns) {
@@ -197,6 +197,29 @@ std::string BenchReport::text() const {
         t.jobs, t.jobs == 1 ? "" : "s", t.runs_per_s, t.runs, t.duration_s, t.wall_s, t.cpu_s,
         t.wall_s > 0 ? t.cpu_s / t.wall_s : 0.0);
   return out;
+}
+
+StepCost timeSessionSteps(const Scenario& scenario, const ControllerSource& controller, int batches,
+                          int steps) {
+  if (batches < 3 || batches > 10000 || steps < 10 || steps > 100000)
+    throw std::invalid_argument(fmt::format(
+        "bench: batches = {} must be in [3, 10000], steps per batch = {} in [10, 100000]", batches, steps));
+  Scenario s = scenario;  // long enough that a batch never reaches the end
+  s.stop.duration = std::max(s.stop.duration, 1.0);
+  s.stop.max_steps = 0;
+  std::vector<double> bare_ns, harness_ns;
+  timeBatches(s, batches, steps, harness_ns, &bare_ns, controller);
+  if (harness_ns.size() < 3)
+    throw std::runtime_error(fmt::format("bench: scenario '{}' ends within {} steps in {} of {} batches",
+                                         s.name, steps + 1, batches - static_cast<int>(harness_ns.size()),
+                                         batches));
+  StepCost c;
+  c.batches = static_cast<int>(harness_ns.size());
+  c.steps_per_batch = steps;
+  c.bare_step_ns = median(bare_ns);
+  c.harness_step_ns = median(harness_ns);
+  c.ratio = c.harness_step_ns / c.bare_step_ns;
+  return c;
 }
 
 }  // namespace fivelink::harness

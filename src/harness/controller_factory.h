@@ -39,11 +39,4 @@ toml::table resolvedControllerOptions(const Scenario& s);
 
 ControllerBuild buildController(const Scenario& scenario, const model::FloatingState& initial);
 
-/// Compatibility overload for callers holding the plant: the plant is not
-/// passed to the builder (builders see the model side only).
-template <class PlantT>
-ControllerBuild buildController(const Scenario& scenario, const PlantT&, const model::FloatingState& initial) {
-  return buildController(scenario, initial);
-}
-
 }  // namespace fivelink::harness

@@ -8,7 +8,6 @@
 
 #include <fmt/format.h>
 
-#include "engine/bare_step_timer.h"
 #include "harness/output_files.h"
 #include "harness/output_schema.h"
 #include "harness/render_outputs.h"
@@ -26,11 +25,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 }  // namespace
 
@@ -92,42 +86,5 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   return result;
 }
 
-StepCost timeSessionSteps(const Scenario& scenario, const ControllerSource& controller, int batches,
-                          int steps) {
-  if (batches < 3 || batches > 10000 || steps < 10 || steps > 100000)
-    throw std::invalid_argument(fmt::format(
-        "bench: batches = {} must be in [3, 10000], steps per batch = {} in [10, 100000]", batches, steps));
-  Scenario s = scenario;  // long enough that a batch never reaches the end
-  s.stop.duration = std::max(s.stop.duration, 1.0);
-  s.stop.max_steps = 0;
-  std::vector<double> bare_ns, harness_ns;
-  for (int b = 0; b < batches; ++b) {
-    Session session(s, /*record_trace=*/true, /*record_snapshots=*/false, controller);
-    if (!session.step()) continue;  // ctrl now holds the controller's torques
-    engine::Plant bare(session.plant());
-    const double bare_batch = engine::timeBareSteps(bare, steps);
-    int done = 0;
-    const double t0 = engine::threadCpuNs();
-    while (done < steps) {
-      ++done;
-      if (!session.step()) break;
-    }
-    const double harness_batch = (engine::threadCpuNs() - t0) / steps;
-    if (done < steps) continue;
-    harness_ns.push_back(harness_batch);
-    bare_ns.push_back(bare_batch);
-  }
-  if (harness_ns.size() < 3)
-    throw std::runtime_error(fmt::format("bench: scenario '{}' ends within {} steps in {} of {} batches",
-                                         s.name, steps + 1, batches - static_cast<int>(harness_ns.size()),
-                                         batches));
-  StepCost c;
-  c.batches = static_cast<int>(harness_ns.size());
-  c.steps_per_batch = steps;
-  c.bare_step_ns = median(bare_ns);
-  c.harness_step_ns = median(harness_ns);
-  c.ratio = c.harness_step_ns / c.bare_step_ns;
-  return c;
-}
 
 }  // namespace fivelink::harness

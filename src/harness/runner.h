@@ -42,17 +42,4 @@ struct RunResult : RunSummary {
 /// out_dir, its detail (or the error text) is written to error.log.
 RunResult runScenario(const Scenario& scenario, const RunOptions& options);
 
-/// Cost of a harness step with a given controller (the Python module's
-/// bench): median thread-CPU ns per bare engine step and per Session::step()
-/// (trace recorded), timed as `fivelink bench` does: each batch builds a
-/// fresh session, takes one step, then times `steps` bare engine steps on a
-/// copy of its plant and `steps` session steps. Batches in which the run
-/// ends are dropped.
-struct StepCost {
-  double bare_step_ns = 0.0, harness_step_ns = 0.0, ratio = 0.0;
-  int batches = 0, steps_per_batch = 0;
-};
-StepCost timeSessionSteps(const Scenario& scenario, const ControllerSource& controller, int batches,
-                          int steps);
-
 }  // namespace fivelink::harness

@@ -17,8 +17,8 @@ Session::Session(const Scenario& s, bool record_trace, bool record_snapshots,
   if (s.plant.contact == "hunt_crossley")
     hunt_crossley_ = std::make_unique<engine::HuntCrossleyGround>(plant_, s.plant.hunt_crossley);
 
-  ControllerBuild build = controller ? controller(s, plant_, initialState(s, plant_))
-                                     : buildController(s, plant_, initialState(s, plant_));
+  const model::FloatingState start = initialState(s, plant_);
+  ControllerBuild build = controller ? controller(s, start) : buildController(s, start);
   controller_ = std::move(build.controller);
   replay_ = std::move(build.replay);
   plant_.setState(build.initial);

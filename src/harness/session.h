@@ -37,10 +37,10 @@
 namespace fivelink::harness {
 
 /// Builds the controller of a session in place of buildController() (same
-/// arguments: the scenario, the plant, the scenario's initial state), e.g. a
-/// controller written in another language. Empty = buildController().
-using ControllerSource =
-    std::function<ControllerBuild(const Scenario&, const engine::Plant&, const model::FloatingState&)>;
+/// arguments: the scenario and its initial state; like every builder it
+/// never sees the plant), e.g. a controller written in another language.
+/// Empty = buildController().
+using ControllerSource = std::function<ControllerBuild(const Scenario&, const model::FloatingState&)>;
 
 /// Thrown by a controller's reset(), compute(), touchdownArmed() or
 /// onTouchdown() to end the run with status "error": what() is the one-line
