@@ -17,7 +17,10 @@ namespace {
 // ---------------------------------------------------------------- passive
 
 ControllerBuild buildPassive(const BuildInputs& in) {
-  return {.controller = std::make_unique<PassiveController>(in.initial.stance), .initial = in.initial};
+  ControllerBuild b;
+  b.controller = std::make_unique<PassiveController>(in.initial.stance);
+  b.initial = in.initial;
+  return b;
 }
 
 FIVELINK_REGISTER_CONTROLLER("passive", "zero torque at every joint (a passive collapse)", {}, buildPassive);
@@ -48,8 +51,10 @@ ControllerBuild buildPostureCt(const BuildInputs& in) {
   // robot's gravity moment, which a 15 cm foot cannot transmit (it tips);
   // by default the ankle is left passive and the rear-foot contact carries it.
   const bool ankle = o.boolean("ankle_torque") && in.actuated_ankles;
-  return {.controller = std::make_unique<PostureComputedTorque>(in.believed, in.initial.stance, theta_d, g, ankle),
-          .initial = in.initial};
+  ControllerBuild b;
+  b.controller = std::make_unique<PostureComputedTorque>(in.believed, in.initial.stance, theta_d, g, ankle);
+  b.initial = in.initial;
+  return b;
 }
 
 FIVELINK_REGISTER_CONTROLLER("posture_ct",

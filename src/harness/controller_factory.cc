@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "gait/gait_file.h"
+#include "harness/plant_setup.h"
 #include "harness/toml_reader.h"
 #include "model/five_link_model.h"
 
@@ -108,7 +109,7 @@ ControllerBuild buildController(const Scenario& s, const model::FloatingState& i
   const controllers::Options options = resolveControllerOptions(s);
   const model::FiveLinkModel believed(
       model::applyMismatch(model::namedParams(s.controller.believed_params), s.controller.mismatch));
-  const model::FiveLinkModel truth(model::applyMismatch(model::namedParams(s.plant.params), s.plant.scale));
+  const model::FiveLinkModel truth = truthModel(s);
   const model::FiveLinkModel robot_nominal(model::namedParams(s.plant.params));
   std::optional<gait::GaitFile> gait;
   if (!s.initial.gait.empty()) gait = gait::loadGaitFile(s.initial.gait);

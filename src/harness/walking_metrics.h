@@ -65,7 +65,7 @@ class WalkingMetrics final : public StepObserver {
   WalkingResult result(bool fell) const;
 
  private:
-  model::FiveLinkModel truth_;
+  const model::FiveLinkModel& truth_;  // owned by the session, which outlives its observers
   const ContactMetrics& contact_;
   std::optional<double> zeta0_predicted_, stair_x_;
   int phase_signal_;  ///< index of the controller's phase signal, -1 if none

@@ -73,9 +73,10 @@ TEST(Walking, NominalSixStepsMatchTheAnalyticReplay) {
       EXPECT_TRUE(st.contains(key) && !st[key].is_null()) << "per_step[" << k << "] lacks '" << key << "'";
     EXPECT_DOUBLE_EQ(st["zeta0"].get<double>(), z[k + 1]);
     // Touchdown x chains the step lengths: x_k - x_(k-1) = length_k.
-    if (k > 0)
+    if (k > 0) {
       EXPECT_NEAR(st["x_touchdown"].get<double>() - per_step[k - 1]["x_touchdown"].get<double>(),
                   st["length"].get<double>(), 1e-12);
+    }
     // The gait lifts the swing foot ~50 mm (observed 49.98-50.01 mm).
     EXPECT_NEAR(st["peak_swing_height"].get<double>(), 0.05, 0.005) << k;
     // Tracking stays tight on the rigid plant: observed 3-4e-4 rad RMS.
