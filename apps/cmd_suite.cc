@@ -1,8 +1,9 @@
 // `fivelink suite [--out DIR] [--scenarios DIR] [--no-render]`: the main job.
 // Runs every scenarios/*.toml with `suite = true`, writes each run's folder
-// (with renders) under DIR, prints one results table and writes
-// DIR/suite.json. Exit code 1 when a run errors (divergence / bad input);
-// falls are results, and each scenario may say whether it is expected to fall.
+// (with renders) under DIR, prints one results table, writes DIR/suite.json,
+// then the report DIR/index.html (scripts/report.py) and prints its path.
+// Exit code 1 when the report fails; falls and divergences are results, and
+// each scenario may say whether it is expected to fall.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -171,7 +172,15 @@ std::function<int()> setupSuite(CLI::App& app) {
     text += timing;
     fivelink::harness::writeJsonAtomic((fs::path(args->out) / "suite.json").string(), table);
     fivelink::harness::writeFileAtomic((fs::path(args->out) / "suite.txt").string(), text);
-    std::cout << text;
+    std::cout << text << std::flush;
+    // The report a person reads: DIR/index.html (scripts/report.py), then its path.
+    const int report_rc = fivelink::render::runPlotScript(args->out, false,
+                                                          fivelink::common::dataPath("scripts/report.py"));
+    if (report_rc != 0) {
+      std::fprintf(stderr, "suite: scripts/report.py exited with %d, no %s/index.html\n", report_rc,
+                   args->out.c_str());
+      return 1;
+    }
     // Falls and divergences are results of the suite (the table says which);
     // only bad input (an exception) makes the main job fail.
     if (errors && !args->quiet) std::fprintf(stderr, "suite: %d run(s) diverged, see the table\n", errors);
