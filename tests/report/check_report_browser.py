@@ -14,6 +14,8 @@ descriptors 3 and 4, messages ending in NUL), standard library only. Fails
   file on disk, a #fragment's element in the page);
 - the page requests anything that is not a file: or data: URL (the report
   must work with no network).
+With `--expect-problems A,B,...` it checks a page broken on purpose: exit 0
+only when a problem naming each of A, B, ... is reported.
 Saves a screenshot of the first screen at 1366x768 (a laptop) to
 SCREENSHOT_PNG, one of the claims section beside it (NAME_claims.png), and
 prints a summary of what was checked.
@@ -38,7 +40,7 @@ class Browser:
         args = [chromium, "--headless=new", "--remote-debugging-pipe", "--no-first-run",
                 "--no-default-browser-check", "--disable-gpu", "--disable-extensions",
                 "--disable-background-networking", "--disable-sync", "--disable-component-update",
-                "--mute-audio", "--hide-scrollbars", f"--user-data-dir={profile}", "about:blank"]
+                "--mute-audio", "--hide-scrollbars", "--disable-dev-shm-usage", f"--user-data-dir={profile}", "about:blank"]
         if os.geteuid() == 0:
             args.insert(1, "--no-sandbox")  # Chromium refuses to run as root with its sandbox
 
@@ -130,6 +132,10 @@ CHECK_JS = r"""
 
 
 def main(argv):
+    expect = []
+    if len(argv) == 5 and argv[3] == "--expect-problems":
+        expect = argv[4].split(",")
+        argv = argv[:3]
     if len(argv) != 3:
         sys.exit(__doc__)
     chromium, index, shot = argv
@@ -205,6 +211,11 @@ def main(argv):
             problems.append(f"link leaves the output folder: {link}")
     for p in problems:
         print(f"check_report_browser.py: {p}")
+    if expect:  # a page made broken on purpose: each named problem must be reported
+        missed = [e for e in expect if not any(e in p for p in problems)]
+        for e in missed:
+            print(f"check_report_browser.py: expected a problem with '{e}', none reported")
+        return 1 if missed else 0
     print(f"checked {len(dom['imgs'])} images, {len(dom['videos'])} videos, {len(dom['links'])} links, "
           f"{len(requests)} requests, {dom['claims']} claims rows; screenshot {shot}")
     if not dom["imgs"] or not dom["claims"]:

@@ -1,0 +1,110 @@
+#!/usr/bin/env python3
+"""A small main job for the report tests: make_small_suite.py FIVELINK SOURCE_ROOT WORK_DIR.
+
+Writes WORK_DIR/scenarios/: short copies of four suite scenarios (the same
+names, so the claims that read them apply: at most 3 steps / 3 s each) and
+suite_sweeps/dehghani_friction_sweep.toml (2 runs of 2 steps over
+plant.friction = 0.5, 1.0). Runs `FIVELINK suite --scenarios WORK_DIR/scenarios
+--out WORK_DIR/out` (which writes WORK_DIR/out/index.html), then adds what
+later parts of the main job will write, so the page shows each kind: a
+walk.gif in one run folder, a map.png in the sweep folder, and an extra
+section WORK_DIR/out/gait_front/front.json; and writes the report again
+with scripts/report.py. Exit status of the first failing step.
+"""
+import os
+import shutil
+import subprocess
+import sys
+import tomllib
+
+SCENARIOS = ("dehghani_nominal", "dehghani_stair20", "muwu_dsp_nominal", "baseline_dehghani_collapse")
+
+
+def toml_value(v):
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, (int, float)):
+        return repr(v)
+    if isinstance(v, str):
+        return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(v, list):
+        return "[" + ", ".join(toml_value(e) for e in v) + "]"
+    raise TypeError(v)
+
+
+def toml_dump(doc, prefix=""):
+    """TOML for nested tables of scalars and arrays (what scenario files hold)."""
+    lines = [f"{k} = {toml_value(v)}" for k, v in doc.items() if not isinstance(v, dict)]
+    for k, v in doc.items():
+        if isinstance(v, dict):
+            name = f"{prefix}.{k}" if prefix else k
+            lines += ["", f"[{name}]", toml_dump(v, name)]
+    return "\n".join(lines)
+
+
+def shorten(doc):
+    stop = doc.setdefault("stop", {})
+    stop["duration"] = min(float(stop.get("duration", 3.0)), 3.0)
+    if "max_steps" in stop:
+        stop["max_steps"] = min(int(stop["max_steps"]), 3)
+    opts = doc.get("controller", {}).get("options", {})
+    if "analytic_steps" in opts:
+        opts["analytic_steps"] = min(int(opts["analytic_steps"]), 3)
+    doc["suite"] = True
+    doc.pop("record", {}).get("compare_with")  # no comparison with a run left out
+    doc["record"] = {"trace_every": 8, "frame_fps": 4, "stick_dt": 0.15}
+    return doc
+
+
+TINY_SWEEP = '''base = "../dehghani_nominal.toml"
+name = "dehghani_friction_sweep"
+seed = 50
+
+[set]
+suite = false
+stop.max_steps = 2
+controller.options.analytic_steps = 0
+
+[[axis]]
+key = "plant.friction"
+values = [0.5, 1.0]
+'''
+
+
+def main(argv):
+    fivelink, root, work = argv
+    scen = os.path.join(work, "scenarios")
+    out = os.path.join(work, "out")
+    for d in (scen, out):
+        shutil.rmtree(d, ignore_errors=True)
+    os.makedirs(os.path.join(scen, "suite_sweeps"))
+    for name in SCENARIOS:
+        with open(os.path.join(root, "scenarios", name + ".toml"), "rb") as f:
+            doc = shorten(tomllib.load(f))
+        with open(os.path.join(scen, name + ".toml"), "w") as f:
+            f.write(toml_dump(doc) + "\n")
+    with open(os.path.join(scen, "suite_sweeps", "dehghani_friction_sweep.toml"), "w") as f:
+        f.write(TINY_SWEEP)
+    rc = subprocess.call([fivelink, "suite", "--scenarios", scen, "--out", out, "--jobs", "2", "--quiet"])
+    if rc != 0:
+        print(f"make_small_suite.py: fivelink suite exited with {rc}")
+        return rc
+    if not os.path.isfile(os.path.join(out, "index.html")):
+        print("make_small_suite.py: fivelink suite wrote no index.html")
+        return 1
+    # What later parts of the main job add: a video, a sweep map, an extra JSON section.
+    from PIL import Image
+    frames = sorted(os.listdir(os.path.join(out, "dehghani_nominal", "frames")))[:3]
+    imgs = [Image.open(os.path.join(out, "dehghani_nominal", "frames", f)).convert("P") for f in frames]
+    imgs[0].save(os.path.join(out, "dehghani_nominal", "walk.gif"), save_all=True, append_images=imgs[1:],
+                 duration=250, loop=0)
+    shutil.copy(os.path.join(out, "dehghani_nominal", "stick.png"),
+                os.path.join(out, "sweeps", "dehghani_friction_sweep", "map.png"))
+    os.makedirs(os.path.join(out, "gait_front"), exist_ok=True)
+    with open(os.path.join(out, "gait_front", "front.json"), "w") as f:
+        f.write('{"points": [{"step_length_m": 0.35, "zeta0": 10.9}], "note": "test section"}\n')
+    return subprocess.call(["/usr/bin/python3", os.path.join(root, "scripts", "report.py"), out])
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
