@@ -14,8 +14,9 @@ from what `fivelink suite` wrote there:
   stick diagram, walk.mp4 / walk.webm / walk.gif when present, plots/*.png
   (captioned from plots/manifest.json), a strip of frames;
 - a section per sweep (every folder under OUT_DIR with results.csv and
-  summary.json): counts, the metric percentiles, the per-run table, and
-  every PNG in the folder (a map);
+  summary.json): counts, the tables of docs/report_views.toml
+  (scripts/report_views.py), the metric percentiles, the per-run table,
+  and every PNG in the folder (a map);
 - every other folder or JSON file under OUT_DIR as a generic section
   (its JSON flattened to a table, its PNGs, links to the rest);
 - the papers' claims (docs/claims.toml, scripts/report_claims.py), each
@@ -42,7 +43,8 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 import report_claims  # noqa: E402
 import report_docs_check  # noqa: E402
-from report_format import esc, sig, with_unit  # noqa: E402
+import report_views  # noqa: E402
+from report_format import esc, plain, sig, with_unit  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 VIDEO_NAMES = ("walk.mp4", "walk.webm", "walk.gif")
@@ -347,8 +349,11 @@ def run_card(out_dir, r):
     return "\n".join(x for x in parts if x)
 
 
+MAX_AXIS_VALUES = 20  # a swept column with more distinct values is a Monte Carlo draw, left out of the table
+
+
 def sweep_axes(d, header_cols):
-    """The swept columns of results.csv: those between "seed" and "status"."""
+    """The swept columns of results.csv: sweep.json's "params", else those between "seed" and "status"."""
     spec = read_json(os.path.join(d, "sweep.json"), {})
     axes = [a for a in spec.get("params", []) if isinstance(a, str)] if isinstance(spec, dict) else []
     if axes and all(a in header_cols for a in axes):
@@ -358,7 +363,7 @@ def sweep_axes(d, header_cols):
     return []
 
 
-def sweep_section(out_dir, d):
+def sweep_section(out_dir, d, views):
     name = rel(out_dir, d)
     sm = read_json(os.path.join(d, "summary.json"), {}) or {}
     with open(os.path.join(d, "results.csv"), newline="") as f:
@@ -394,13 +399,19 @@ def sweep_section(out_dir, d):
         parts.append(f'<details><summary>metric percentiles over {esc(over)} ({len(metrics)} metrics)</summary>'
                      f'<div class="scroll"><table><tr><th>metric</th>' + "".join(f"<th>{s}</th>" for s in stats)
                      + f"<th>count</th></tr>{body}</table></div></details>")
-    axes = sweep_axes(d, cols)
+    dict_rows = [dict(zip(cols, r)) for r in rows]
+    for v in views:
+        if v["sweep"] == os.path.basename(d):
+            parts.append(report_views.render(v, cols, dict_rows))
+    axes = [a for a in sweep_axes(d, cols)
+            if len({r[cols.index(a)] for r in rows if cols.index(a) < len(r)}) <= MAX_AXIS_VALUES]
     show = ["index"] * ("index" in cols) + axes + ["status"] * ("status" in cols)
     show += [k for k, *_ in KEY_NUMBERS if k.removeprefix("metrics.") in cols and k not in show][:4]
     show = [c if c in cols else c.removeprefix("metrics.") for c in show]
     idx = [cols.index(c) for c in show if c in cols]
     body = "".join("<tr>" + "".join((f'<td>{status_badge(r[i])}</td>' if cols[i] == "status" else
-                                     f'<td class="num">{esc(fmt_cell(r[i]))}</td>') for i in idx if i < len(r))
+                                     f'<td class="num">{esc(fmt_cell(r[i], cols[i] in axes))}</td>')
+                                    for i in idx if i < len(r))
                    + "</tr>" for r in rows)
     table = (f'<div class="scroll"><table><tr>' + "".join(f"<th>{esc(cols[i])}</th>" for i in idx)
              + f"</tr>{body}</table></div>")
@@ -412,9 +423,9 @@ def sweep_section(out_dir, d):
     return "\n".join(parts)
 
 
-def fmt_cell(text):
+def fmt_cell(text, is_set_value=False):
     try:
-        return sig(float(text))
+        return plain(float(text)) if is_set_value else sig(float(text))
     except ValueError:
         return text
 
@@ -523,7 +534,7 @@ def docs_section(out_dir, docs_root):
 
 # ----------------------------------------------------------------------------- page
 
-def build(out_dir, claims_path, docs_root):
+def build(out_dir, claims_path, docs_root, views_path):
     if not os.path.isdir(out_dir):
         raise ReportError(f"{out_dir}: no such folder (run `fivelink suite --out {out_dir}` first)")
     suite = read_json(os.path.join(out_dir, "suite.json"), [])
@@ -549,6 +560,7 @@ def build(out_dir, claims_path, docs_root):
         elif entry.endswith(".json") and entry != "suite.json":
             extras.append(p)
     runs.sort(key=lambda r: (order.index(r["name"]) if r["name"] in order else len(order), r["name"]))
+    views = report_views.load_views(views_path)
     claims_html, results = claims_section(out_dir, claims_path)
     docs_html, bad = docs_section(out_dir, docs_root)
     counts = {s: sum(1 for r in runs if r["status"] == s) for s in sorted({r["status"] for r in runs})}
@@ -566,7 +578,7 @@ def build(out_dir, claims_path, docs_root):
             f'<section id="docs"><h2>Docs numbers against this run</h2>{docs_html}</section>',
             '<section id="runs"><h2>Runs</h2>', *[run_card(out_dir, r) for r in runs], "</section>"]
     if sweeps:
-        body += ['<section id="sweeps"><h2>Sweeps</h2>', *[sweep_section(out_dir, d) for d in sweeps], "</section>"]
+        body += ['<section id="sweeps"><h2>Sweeps</h2>', *[sweep_section(out_dir, d, views) for d in sweeps], "</section>"]
     if extras:
         body += ['<section id="extras"><h2>Other outputs</h2>', *[extra_section(out_dir, e) for e in extras],
                  "</section>"]
@@ -583,11 +595,12 @@ def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("out_dir")
     ap.add_argument("--claims", default=os.path.join(ROOT, "docs", "claims.toml"))
+    ap.add_argument("--views", default=os.path.join(ROOT, "docs", "report_views.toml"))
     ap.add_argument("--docs", default=ROOT, help="folder with README.md and docs/ (numbers tied to keys)")
     a = ap.parse_args(argv)
     try:
-        page, bad = build(a.out_dir, a.claims, a.docs)
-    except (ReportError, report_claims.ClaimsError, OSError) as e:
+        page, bad = build(a.out_dir, a.claims, a.docs, a.views)
+    except (ReportError, report_claims.ClaimsError, report_views.ViewsError, OSError) as e:
         sys.stderr.write(f"report.py: error: {e}\n")
         return 2
     path = os.path.join(a.out_dir, "index.html")

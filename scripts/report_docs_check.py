@@ -7,18 +7,61 @@ an HTML comment right after it (invisible on a rendered page):
     an offset of −1.7<!--src dehghani_nominal metrics.zeta0_offset ×100--> %
 
 `src RUN KEY` reads OUT/RUN/summary.json; `src sweeps/NAME KEY` reads
-OUT/sweeps/NAME/summary.json. A trailing `×F` multiplies the key's value by
-F before the comparison. The number agrees when the key's value, rounded to
+OUT/sweeps/NAME/summary.json; `src sweeps/NAME[col=v;col=v] COLUMN` reads
+COLUMN of the one row of OUT/sweeps/NAME/results.csv whose columns have
+those values; `src path/in/the/repo.json KEY` reads a file of the
+repository (e.g. a gait file), checked on every run. A trailing `×F`
+multiplies the key's value by F before the comparison. The number agrees when the key's value, rounded to
 as many decimals as the docs show, equals it. A marker whose run is not in
 the output folder is skipped (a small suite), and one whose key is absent
 from a present run is a disagreement.
 """
+import csv
 import glob
 import json
 import os
 import re
 
 from report_claims import lookup
+
+ROW = re.compile(r"^(sweeps/[^\[]+)\[(.*)\]$")
+
+
+def _row_value(out_dir, source, key):
+    """(value, present) of `sweeps/NAME[col=v;...]` COLUMN; value None unless exactly one row matches."""
+    m = ROW.match(source)
+    path = os.path.join(out_dir, m.group(1), "results.csv")
+    if not os.path.isfile(path):
+        return None, False
+    want = dict(kv.split("=", 1) for kv in m.group(2).split(";") if "=" in kv)
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+
+    def same(cell, v):
+        try:
+            return abs(float(cell) - float(v)) <= 1e-9 * max(1.0, abs(float(v)))
+        except ValueError:
+            return cell == v
+    rows = [r for r in rows if all(c in r and same(r[c], v) for c, v in want.items())]
+    if len(rows) != 1:
+        return None, True
+    try:
+        return float(rows[0].get(key, "")), True
+    except ValueError:
+        return None, True
+
+
+def source_value(root, out_dir, source, key, cache):
+    """(value, present): present is False when the run is not in out_dir."""
+    if ROW.match(source):
+        return _row_value(out_dir, source, key)
+    path = os.path.join(root, source) if source.endswith(".json") else os.path.join(out_dir, source, "summary.json")
+    if not os.path.isfile(path):
+        return None, source.endswith(".json")
+    if path not in cache:
+        with open(path) as f:
+            cache[path] = json.load(f)
+    return lookup(cache[path], key), True
 
 MARKER = re.compile(r"([−+-]?\d+(?:\.\d+)?)\s*<!--\s*src\s+(\S+)\s+(\S+)(?:\s+×\s*([0-9.eE+-]+))?\s*-->")
 
@@ -47,15 +90,11 @@ def check(root, out_dir):
     checked, skipped, bad = 0, 0, []
     cache = {}
     for rel, line, shown, run, key, factor in markers(root):
-        summary = os.path.join(out_dir, run, "summary.json")
-        if not os.path.isfile(summary):
+        value, present = source_value(root, out_dir, run, key, cache)
+        if not present:
             skipped += 1
             continue
-        if summary not in cache:
-            with open(summary) as f:
-                cache[summary] = json.load(f)
         checked += 1
-        value = lookup(cache[summary], key)
         shown_v = float(shown.replace("−", "-"))
         decimals = len(shown.split(".")[1]) if "." in shown else 0
         ok = isinstance(value, (int, float)) and not isinstance(value, bool) and \

@@ -12,10 +12,10 @@ def sig(v, digits=3):
         return "yes" if v else "no"
     if isinstance(v, str):
         return v
-    if isinstance(v, int) or (isinstance(v, float) and v.is_integer() and abs(v) < 1e6):
-        return str(int(v))
     if not math.isfinite(v):
         return "nan" if math.isnan(v) else ("∞" if v > 0 else "−∞")
+    if float(f"{v:.12g}").is_integer() and abs(v) < 1e6:  # 25, and -10.000000000000002 from a grid
+        return str(int(round(v))).replace("-", "−")
     if v == 0:
         return "0"
     e = math.floor(math.log10(abs(v)))
@@ -25,6 +25,13 @@ def sig(v, digits=3):
         return f"{mant}×10{sup}".replace("-", "−")
     decimals = max(0, digits - 1 - e)
     return f"{v:.{decimals}f}".replace("-", "−")
+
+
+def plain(v):
+    """A set value (a swept parameter) as written: up to 6 significant figures, no trailing zeros."""
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+        return sig(v)
+    return f"{v:.6g}".replace("-", "−")
 
 
 def with_unit(v, unit, digits=3):

@@ -134,6 +134,21 @@ class DocsNumbers(unittest.TestCase):
             _, _, bad = report_docs_check.check(root, out)
             self.assertEqual(sorted(b["key"] for b in bad), ["metrics.missing", "metrics.z"])
 
+    def test_sweep_rows_and_repository_files(self):
+        with tempfile.TemporaryDirectory() as root:
+            write(os.path.join(root, "models", "g.json"), json.dumps({"predicted": {"dz": 0.8107}}))
+            write(os.path.join(root, "README.md"),
+                  "Δζ² = 0.811<!--src models/g.json predicted.dz--> and 11<!--src sweeps/s[h=-0.03;c=a] n--> "
+                  "and 9<!--src sweeps/s[h=-0.02] n--> and 4<!--src sweeps/s[h=0.5] n-->\n")
+            out = os.path.join(root, "out")
+            write(os.path.join(out, "sweeps", "s", "results.csv"),
+                  "index,h,c,n\n0,-0.03,a,11\n1,-0.03,b,12\n2,-0.02,a,9\n")
+            checked, skipped, bad = report_docs_check.check(root, out)
+            self.assertEqual((checked, skipped), (4, 0))
+            self.assertEqual([b["run"] for b in bad], ["sweeps/s[h=0.5]"])  # no such row
+            write(os.path.join(root, "models", "g.json"), json.dumps({"predicted": {"dz": 0.85}}))
+            self.assertEqual(len(report_docs_check.check(root, out)[2]), 2)
+
 
 if __name__ == "__main__":
     unittest.main(verbosity=1)
