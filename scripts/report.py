@@ -49,6 +49,7 @@ from report_format import esc, plain, sig, with_unit  # noqa: E402
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 VIDEO_NAMES = ("walk.mp4", "walk.webm", "walk.gif")
 FRAMES_SHOWN = 8
+NOT_OUTPUTS = ("reference",)  # renders/reference: the repository's reference images, not this run's
 RESULTS_ROWS_INLINE = 40  # larger sweeps put their per-run table in a collapsed <details>
 
 # Key numbers of the suite table: (key in summary.json, label, scale, unit when
@@ -77,7 +78,7 @@ th { background: var(--bg2); } td.num { text-align: right; font-variant-numeric:
 .scroll { overflow-x: auto; max-width: 100%; }
 img { max-width: 100%; height: auto; } img.thumb { max-width: 14rem; max-height: 6rem; }
 figure { display: inline-block; margin: .3rem; vertical-align: top; max-width: 24rem; }
-figure.wide { display: block; max-width: 100%; } figcaption { font-size: .8rem; color: #57606a; }
+figure.wide { display: block; max-width: 100%; } figure.wide img { max-height: 22rem; width: auto; } figcaption { font-size: .8rem; color: #57606a; }
 .frames img { width: 9rem; margin: .1rem; }
 .card { border: 1px solid var(--line); border-radius: 6px; padding: .2rem 1rem .8rem; margin: 1rem 0; break-inside: avoid-page; }
 .status, .verdict { font-weight: 600; padding: 0 .35rem; border-radius: 3px; white-space: nowrap; }
@@ -99,7 +100,7 @@ class ReportError(Exception):
     pass
 
 
-# ----------------------------------------------------------------------------- helpers
+# ----------------------------------------------------------------------------- small readers
 
 def read_json(path, default=None):
     try:
@@ -144,13 +145,25 @@ def status_of(summary):
     return "unknown"
 
 
+def note_of(summary):
+    """Why a run ended early, in the harness's words ('' for a completed run)."""
+    for k in ("error", "status_detail", "fall_detail", "fall_reason"):
+        if isinstance(summary.get(k), str) and summary[k]:
+            return summary[k]
+    return ""
+
+
 def status_badge(status):
     return f'<span class="status status-{esc(status)}">{esc(status)}</span>'
 
 
-def verdict_badge(verdict):
+def verdict_badge(verdict, words=None):
+    """The verdict by colour and by word (a mark for a black-and-white print); `words` renames
+    (reproduced, not reproduced) for other checks."""
     marks = {"reproduced": "✓", "not reproduced": "✗", "not applicable": "–"}
-    return (f'<span class="verdict v-{verdict.replace(" ", "-")}">{marks[verdict]} {esc(verdict)}</span>')
+    word = verdict if not words else dict(zip(("reproduced", "not reproduced"), words)).get(verdict, verdict)
+    return f'<span class="verdict v-{verdict.replace(" ", "-")}">{marks[verdict]} {esc(word)}</span>'
+
 
 
 def git(*args):
@@ -197,8 +210,7 @@ def sections(out_dir):
                 if inside:
                     m = SECTION_LINE.match(line)
                     if not m:
-                        inside = bool(line.strip()) and False
-                        continue
+                        break
                     out.append((m.group(1), float(m.group(2))))
     except OSError:
         pass
@@ -262,7 +274,7 @@ def suite_table(out_dir, runs):
                  f'alt="stick diagram of {esc(r["name"])}"></a>') if os.path.isfile(stick) else "–"
         wall = lookup(s, "wall_time_s")
         wall = wall if isinstance(wall, (int, float)) else lookup(s, "wall.total_s")
-        note = s.get("error") or s.get("fall_detail") or ""
+        note = note_of(s)
         rows.append(f'<tr id="row-{esc(r["name"])}"><td><a href="#run-{esc(r["name"])}">{esc(r["name"])}</a></td>'
                     f'<td>{status_badge(r["status"])}{"<br><small>" + esc(note) + "</small>" if note else ""}</td>'
                     f'<td class="num">{with_unit(lookup(s, "duration_s"), "s")}</td>'
@@ -329,6 +341,8 @@ def run_card(out_dir, r):
     parts = [f'<section class="card" id="run-{esc(r["name"])}"><h3>{esc(r["name"])} {status_badge(r["status"])}</h3>']
     if desc:
         parts.append(f"<p>{esc(desc)}</p>")
+    if note_of(s):
+        parts.append(f"<p><strong>{esc(r['status'])}:</strong> {esc(note_of(s))}</p>")
     parts.append(f"<p>files: {links}</p>")
     stick = os.path.join(d, "stick.png")
     if os.path.isfile(stick):
@@ -519,17 +533,28 @@ def claims_section(out_dir, claims_path):
     return "\n".join(parts), results
 
 
-def docs_section(out_dir, docs_root):
-    checked, skipped, bad = report_docs_check.check(docs_root, out_dir)
-    if not bad:
-        p = (f"<p>All {checked} numbers the docs tie to a key of this run agree with it"
-             + (f" ({skipped} tied to runs not in this output were skipped)" if skipped else "") + ".</p>")
-        return p, bad
+def docs_table(entries):
     rows = "".join(f"<tr><td><code>{esc(b['file'])}:{b['line']}</code></td><td class=\"num\">{esc(b['shown'])}</td>"
-                   f"<td class=\"num\">{esc(sig(b['value'], 6))}</td><td><code>{esc(b['run'])} {esc(b['key'])}</code></td></tr>"
-                   for b in bad)
-    return (f"<p>{len(bad)} of {checked} numbers the docs tie to a key of this run disagree with it:</p>"
-            f"<table><tr><th>where</th><th>docs say</th><th>this run</th><th>source key</th></tr>{rows}</table>"), bad
+                   f"<td class=\"num\">{esc(sig(b['value'], 6))}</td>"
+                   f"<td><code>{esc(b['run'])} {esc(b['key'])}</code>"
+                   f"{' ×' + sig(b['factor']) if b['factor'] != 1.0 else ''}</td>"
+                   f"<td>{verdict_badge('reproduced' if b['ok'] else 'not reproduced', ('agrees', 'disagrees'))}</td></tr>"
+                   for b in entries)
+    return (f"<div class=\"scroll\"><table><tr><th>where</th><th>docs say</th><th>this run</th><th>source key</th>"
+            f"<th></th></tr>{rows}</table></div>")
+
+
+def docs_section(out_dir, docs_root):
+    every = []
+    checked, skipped, bad = report_docs_check.check(docs_root, out_dir, every)
+    skip = f" ({skipped} tied to runs not in this output were skipped)" if skipped else ""
+    intro = ("<p>README.md and docs/ tie each number they keep to the key it was read from "
+             "(<code>&lt;!--src RUN KEY--&gt;</code>, scripts/report_docs_check.py). ")
+    if not bad:
+        return (intro + f"All {checked} agree with this run{skip}.</p>"
+                f"<details><summary>every checked number</summary>{docs_table(every)}</details>"), bad
+    return (intro + f"<strong>{len(bad)} of {checked} disagree with this run</strong>{skip}:</p>{docs_table(bad)}"
+            f"<details><summary>every checked number</summary>{docs_table(every)}</details>"), bad
 
 
 # ----------------------------------------------------------------------------- page
@@ -543,6 +568,8 @@ def build(out_dir, claims_path, docs_root, views_path):
     runs, sweeps, extras = [], [], []
     for entry in sorted(os.listdir(out_dir)):
         p = os.path.join(out_dir, entry)
+        if entry in NOT_OUTPUTS:
+            continue
         if os.path.isdir(p) and is_run_dir(p):
             s = read_json(os.path.join(p, "summary.json"))
             units = summary_units(read_json(os.path.join(p, "schema.json")))

@@ -84,9 +84,10 @@ def markers(root):
     return out
 
 
-def check(root, out_dir):
+def check(root, out_dir, every=None):
     """(checked, skipped, disagreements) where each disagreement is a dict
-    with file, line, shown, run, key and this run's value (None when absent)."""
+    with file, line, shown, run, key and this run's value (None when absent).
+    `every`, a list, receives the same dict for every checked number, with "ok"."""
     checked, skipped, bad = 0, 0, []
     cache = {}
     for rel, line, shown, run, key, factor in markers(root):
@@ -99,8 +100,11 @@ def check(root, out_dir):
         decimals = len(shown.split(".")[1]) if "." in shown else 0
         ok = isinstance(value, (int, float)) and not isinstance(value, bool) and \
             abs(round(float(value) * factor, decimals) - shown_v) <= 0.5 * 10 ** -decimals * 1.0001
+        entry = {"file": rel, "line": line, "shown": shown, "run": run, "key": key, "factor": factor, "ok": ok,
+                 "value": value * factor if isinstance(value, (int, float)) and not isinstance(value, bool)
+                 else value}
+        if every is not None:
+            every.append(entry)
         if not ok:
-            bad.append({"file": rel, "line": line, "shown": shown, "run": run, "key": key, "factor": factor,
-                        "value": value * factor if isinstance(value, (int, float)) and not isinstance(value, bool)
-                        else value})
+            bad.append(entry)
     return checked, skipped, bad
