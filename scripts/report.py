@@ -38,6 +38,7 @@ import re
 import socket
 import subprocess
 import sys
+import tomllib
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
@@ -79,7 +80,8 @@ th { background: var(--bg2); } td.num { text-align: right; font-variant-numeric:
 .scroll { overflow-x: auto; max-width: 100%; }
 img { max-width: 100%; height: auto; } img.thumb { max-width: 14rem; max-height: 6rem; }
 figure { display: inline-block; margin: .3rem; vertical-align: top; max-width: 24rem; }
-figure.wide { display: block; max-width: 100%; } figure.wide img { max-height: 22rem; width: auto; } figcaption { font-size: .8rem; color: #57606a; }
+figure.wide { display: block; max-width: 100%; } figure.wide img { max-height: 22rem; width: auto; }
+figure.media { max-width: 48%; } figure.media img, figure.media video { max-height: 20rem; width: auto; max-width: 100%; } figcaption { font-size: .8rem; color: #57606a; }
 .frames img { width: 9rem; margin: .1rem; }
 .card { border: 1px solid var(--line); border-radius: 6px; padding: .2rem 1rem .8rem; margin: 1rem 0; break-inside: avoid-page; }
 .status, .verdict { font-weight: 600; padding: 0 .35rem; border-radius: 3px; white-space: nowrap; }
@@ -297,7 +299,9 @@ def manifest_captions(plots_dir):
         def collect(o):
             if isinstance(o, dict):
                 for k, v in o.items():
-                    if k in ("column", "columns", "key", "keys", "source", "sources"):
+                    if k == "x" and v == "t":
+                        continue  # time is on every plot's x axis
+                    if k in ("x", "y", "column", "columns", "key", "keys", "source", "sources"):
                         cols.update([v] if isinstance(v, str) else [x for x in v if isinstance(x, str)]
                                     if isinstance(v, list) else [])
                     else:
@@ -308,6 +312,15 @@ def manifest_captions(plots_dir):
         collect(entry)
         out[os.path.basename(str(name))] = sorted(cols)
     return out
+
+
+def resolved_description(d):
+    """The scenario's `description` from its scenario.resolved.toml ('' when absent)."""
+    try:
+        with open(os.path.join(d, "scenario.resolved.toml"), "rb") as f:
+            return str(tomllib.load(f).get("description", ""))
+    except (OSError, tomllib.TOMLDecodeError):
+        return ""
 
 
 def frames_strip(out_dir, d):
@@ -327,8 +340,8 @@ def video(out_dir, d):
         if os.path.isfile(p):
             u = href(out_dir, p)
             if name.endswith(".gif"):
-                return f'<figure class="wide"><img src="{u}" alt="video of the run"><figcaption>{name}</figcaption></figure>'
-            return (f'<figure class="wide"><video src="{u}" controls muted preload="metadata"></video>'
+                return f'<figure class="media"><img src="{u}" alt="video of the run"><figcaption>{name}</figcaption></figure>'
+            return (f'<figure class="media"><video src="{u}" controls muted preload="metadata"></video>'
                     f'<figcaption><a href="{u}">{name}</a></figcaption></figure>')
     return ""
 
@@ -338,16 +351,20 @@ def run_card(out_dir, r):
     files = [f for f in ("summary.json", "trace.csv", "schema.json", "scenario.resolved.toml")
              if os.path.isfile(os.path.join(d, f))]
     links = ", ".join(f'<a href="{href(out_dir, os.path.join(d, f))}">{f}</a>' for f in files)
-    desc = s.get("description") or ""
+    desc = s.get("description") or resolved_description(d)
     parts = [f'<section class="card" id="run-{esc(r["name"])}"><h3>{esc(r["name"])} {status_badge(r["status"])}</h3>']
     if desc:
         parts.append(f"<p>{esc(desc)}</p>")
     if note_of(s):
         parts.append(f"<p><strong>{esc(r['status'])}:</strong> {esc(note_of(s))}</p>")
+    phases = s.get("wall_time_per_phase_s")
+    if isinstance(phases, dict) and phases:
+        links += "; wall time per phase: " + ", ".join(
+            f"{esc(k)} {sig(v, 2)} s" for k, v in phases.items() if isinstance(v, (int, float)))
     parts.append(f"<p>files: {links}</p>")
     stick = os.path.join(d, "stick.png")
     if os.path.isfile(stick):
-        parts.append(f'<figure class="wide"><img src="{href(out_dir, stick)}" alt="stick diagram of {esc(r["name"])}">'
+        parts.append(f'<figure class="media"><img src="{href(out_dir, stick)}" alt="stick diagram of {esc(r["name"])}">'
                      f'<figcaption>stick diagram</figcaption></figure>')
     parts.append(video(out_dir, d))
     plots_dir = os.path.join(d, "plots")
