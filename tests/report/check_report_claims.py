@@ -123,6 +123,8 @@ def problems_of(page, claims, out):
             problems.append(f"{c['id']}: no row in the report")
             continue
         value, present = source_value(out, c)
+        for src in c.get("inputs", {}).values():
+            present = present and source_value(out, src)[1]
         shown_value = json.loads(row["attrs"]["data-value"])
         verdict = row["attrs"]["data-verdict"]
         cell = "".join(row["cells"][2]) if len(row["cells"]) > 2 else ""
@@ -140,8 +142,12 @@ def problems_of(page, claims, out):
         elif shown_value != value:
             problems.append(f"{c['id']}: data-value {shown_value!r} but the source has {value!r}")
         names = {"x": value}
-        if value is None or c.get("inputs"):
-            continue  # rules with inputs: report_claims's unit tests cover them
+        for name, src in c.get("inputs", {}).items():
+            names[name], _ = source_value(out, src)
+        if any(v is None for v in names.values()):
+            if verdict != "not reproduced":
+                problems.append(f"{c['id']}: a value is absent but the verdict is '{verdict}'")
+            continue
         want = "reproduced" if eval(c["rule"], {"__builtins__": {"abs": abs, "min": min, "max": max}},  # noqa: S307
                                     names) else "not reproduced"
         if verdict != want:
