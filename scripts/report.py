@@ -92,8 +92,12 @@ code { font-size: .85em; background: var(--bg2); padding: 0 .2rem; }
 nav ul { columns: 3 16rem; } dl.meta { display: grid; grid-template-columns: max-content 1fr; gap: 0 1rem; }
 dl.meta dt { font-weight: 600; }
 @media print {
-  body { max-width: none; font-size: 10pt; } nav, details:not([open]) > :not(summary) { display: none; }
-  .card, figure, table { break-inside: avoid; } a { color: inherit; text-decoration: none; }
+  @page { size: A4; margin: 12mm; }
+  body { max-width: none; font-size: 9pt; padding: 0; } nav { display: none; }
+  .scroll { overflow: visible; } table { font-size: 7.5pt; width: 100%; } th, td { padding: .1rem .25rem; }
+  tr, figure, h2, h3, h4 { break-inside: avoid; } h2, h3, h4 { break-after: avoid; }
+  img.thumb { max-width: 7rem; max-height: 4rem; } figure { max-width: 45%; } .frames img { width: 6rem; }
+  .card { border: none; padding: 0; } a { color: inherit; text-decoration: none; }
   .status, .verdict { -webkit-print-color-adjust: exact; print-color-adjust: exact; }
 }
 """
