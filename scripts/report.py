@@ -39,6 +39,7 @@ import socket
 import subprocess
 import sys
 import tomllib
+import urllib.parse
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
@@ -123,8 +124,7 @@ def rel(out_dir, path):
 
 def href(out_dir, path):
     """A relative URL for path (percent-encoding what a file name may hold)."""
-    from urllib.parse import quote
-    return quote(rel(out_dir, path))
+    return urllib.parse.quote(rel(out_dir, path))
 
 
 def lookup(doc, key):
@@ -449,7 +449,7 @@ def sweep_section(out_dir, d, views):
                                      f'<td class="num">{esc(fmt_cell(r[i], cols[i] in axes))}</td>')
                                     for i in idx if i < len(r))
                    + "</tr>" for r in rows)
-    table = (f'<div class="scroll"><table><tr>' + "".join(f"<th>{esc(cols[i])}</th>" for i in idx)
+    table = ('<div class="scroll"><table><tr>' + "".join(f"<th>{esc(cols[i])}</th>" for i in idx)
              + f"</tr>{body}</table></div>")
     if len(rows) <= RESULTS_ROWS_INLINE:
         parts.append(table)
@@ -515,7 +515,7 @@ def claims_section(out_dir, claims_path):
         return f"<p>No claims file at <code>{esc(claims_path)}</code>.</p>", []
     papers, claims = report_claims.load_claims(claims_path)
     results = []
-    parts = [f"<p>Every claim of the two papers that the project tests, from <code>docs/claims.toml</code>: "
+    parts = ["<p>Every claim of the two papers that the project tests, from <code>docs/claims.toml</code>: "
              f"the paper's value, the value this run measured, and the verdict of the rule written next to "
              f"the claim (<em>x</em> is the measured value in the unit shown). "
              f"A claim whose run is not in this output is not applicable.</p>"]
@@ -536,7 +536,7 @@ def claims_section(out_dir, claims_path):
             run = c.get("run") or "sweeps/" + c["sweep"]
             link = (f'<a href="{href(out_dir, src)}">{esc(run)}</a>' if os.path.isfile(src) else esc(run))
             inputs = "".join(f"<br><small>{esc(k)} = {esc(sig(v))}</small>" for k, v in e["inputs"].items())
-            raw = json.dumps(e["value"]) if not isinstance(e["value"], str) else json.dumps(e["value"])
+            raw = json.dumps(e["value"])  # full precision, for tests/report/check_report_claims.py
             rows.append(
                 f'<tr class="claim" data-claim="{esc(c["id"])}" data-source="{esc(e["source"])}" '
                 f'data-key="{esc(c.get("key") or c.get("column") or "")}" data-value="{esc(raw)}" '
