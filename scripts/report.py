@@ -516,9 +516,9 @@ def claims_section(out_dir, claims_path):
     papers, claims = report_claims.load_claims(claims_path)
     results = []
     parts = ["<p>Every claim of the two papers that the project tests, from <code>docs/claims.toml</code>: "
-             f"the paper's value, the value this run measured, and the verdict of the rule written next to "
-             f"the claim (<em>x</em> is the measured value in the unit shown). "
-             f"A claim whose run is not in this output is not applicable.</p>"]
+             "the paper's value, the value this run measured, and the verdict of the rule written next to "
+             "the claim (<em>x</em> is the measured value in the unit shown). "
+             "A claim whose run is not in this output is not applicable.</p>"]
     for pid, title in papers.items():
         rows = []
         for c in (c for c in claims if c["paper"] == pid):
