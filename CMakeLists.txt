@@ -50,7 +50,7 @@ set(FIVELINK_DATA_DEST ${CMAKE_INSTALL_DATADIR}/fivelink)
 install(DIRECTORY models scenarios DESTINATION ${FIVELINK_DATA_DEST})
 install(DIRECTORY bench/scenarios DESTINATION ${FIVELINK_DATA_DEST}/bench)
 install(DIRECTORY scripts/ DESTINATION ${FIVELINK_DATA_DEST}/scripts FILES_MATCHING PATTERN "*.py")
-install(FILES docs/claims.toml DESTINATION ${FIVELINK_DATA_DEST}/docs)
+install(FILES docs/claims.toml docs/report_views.toml DESTINATION ${FIVELINK_DATA_DEST}/docs)
 
 include(CTest)
 if(BUILD_TESTING)
