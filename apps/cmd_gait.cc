@@ -1,10 +1,12 @@
-// `fivelink gait optimize|analyze`: seed 002 stable-gait design (§3.2, eqs. (12)-(34)).
+// `fivelink gait optimize|analyze|front`: seed 002 stable-gait design (§3.2, eqs. (12)-(34))
+// and the front of actuator work against convergence rate (harness/gait_front.h).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -18,6 +20,8 @@
 #include "gait/inverse_kinematics.h"
 #include "gait/gait_design.h"
 #include "gait/optimize.h"
+#include "gait/posture_spec.h"
+#include "harness/gait_front.h"
 #include "model/five_link_model.h"
 #include "model/params.h"
 
@@ -27,11 +31,37 @@ using namespace fivelink;
 
 struct OptimizeArgs {
   std::string params = "dehghani";
-  double step = 0.35;
+  double step = 0.0;  ///< 0: the posture file's step_length
   double mu = 0.5;
   std::string out;
   int max_evals = 3000;
+  std::string postures;  ///< posture file; default models/gaits/table2_postures.toml
+  bool free_postures = false;
+  double max_delta_zeta_sq = 0.95;
 };
+
+struct FrontArgs {
+  harness::FrontOptions o;
+  std::string modes = "table2,free";
+  std::string c_values;
+};
+
+/// "a,b,c" -> {a, b, c}; throws naming the option on a bad entry.
+std::vector<std::string> splitList(const std::string& s) {
+  std::vector<std::string> out;
+  size_t i = 0;
+  while (i <= s.size()) {
+    const size_t j = std::min(s.find(',', i), s.size());
+    if (j > i) out.push_back(s.substr(i, j - i));
+    i = j + 1;
+  }
+  return out;
+}
+
+/// Posture file of `gait optimize` / `gait front`: the option or the data root's Table 2 file.
+std::string postureFile(const std::string& given) {
+  return given.empty() ? fivelink::common::dataPath("models/gaits/table2_postures.toml").string() : given;
+}
 
 struct AnalyzeArgs {
   std::string file;
@@ -76,12 +106,21 @@ nlohmann::json hybridCheck(const model::FiveLinkModel& m, const gait::GaitFile& 
 }
 
 int runOptimize(const OptimizeArgs& args) {
+  if (!(args.max_delta_zeta_sq > 0.0 && args.max_delta_zeta_sq < 1.0))
+    throw std::invalid_argument(fmt::format(
+        "gait optimize: --max-delta-zeta-sq = {} is outside (0, 1)", args.max_delta_zeta_sq));
+  if (!(args.step == 0.0 || (args.step > 0.0 && args.step <= 0.6)))
+    throw std::invalid_argument(fmt::format("gait optimize: --step = {} m is outside (0, 0.6]", args.step));
   gait::OptimizeOptions o;
-  o.step_length = args.step;
+  const gait::PostureSpec spec = gait::loadPostureSpec(postureFile(args.postures));
+  o.postures = spec.atStep(args.step > 0.0 ? args.step : spec.step_length);
+  o.free_postures = args.free_postures;
+  o.max_delta_zeta_sq = args.max_delta_zeta_sq;
   o.mu = args.mu;
   o.max_evals = args.max_evals;
-  std::fprintf(stderr, "gait optimize: %s, step %.3f m, mu %.2f ...\n", args.params.c_str(),
-               args.step, args.mu);
+  std::fprintf(stderr, "gait optimize: %s, step %.3f m, mu %.2f, dz2 <= %.4f, %s postures ...\n",
+               args.params.c_str(), o.postures.step_length, args.mu, args.max_delta_zeta_sq,
+               args.free_postures ? "free" : "fixed");
   const gait::GaitDesign d = gait::designGait(args.params, o);
   gait::saveGaitFile(args.out, d.file);
   const gait::GaitAnalysis& a = d.analysis;
@@ -93,6 +132,24 @@ int runOptimize(const OptimizeArgs& args) {
   const auto failures = gait::gaitFailures(a, args.mu);
   for (const auto& f : failures) std::fprintf(stderr, "gait optimize: FAILED %s\n", f.c_str());
   return failures.empty() ? 0 : 1;
+}
+
+int runFront(FrontArgs& a) {
+  if (!(a.o.min_points >= 2 && a.o.min_points <= 100))
+    throw std::invalid_argument(fmt::format("gait front: --points = {} is outside [2, 100]", a.o.min_points));
+  if (!(a.o.jobs >= 1 && a.o.jobs <= 256))
+    throw std::invalid_argument(fmt::format("gait front: --jobs = {} is outside [1, 256]", a.o.jobs));
+  a.o.modes = splitList(a.modes);
+  for (const std::string& c : splitList(a.c_values)) {
+    char* end = nullptr;
+    const double v = std::strtod(c.c_str(), &end);
+    if (end == c.c_str() || *end != '\0' || !(v > 0.0 && v < 1.0))
+      throw std::invalid_argument(fmt::format("gait front: --c entry '{}' is not a number in (0, 1)", c));
+    a.o.c_values.push_back(v);
+  }
+  const harness::FrontOutcome r = harness::runGaitFront(a.o);
+  std::cout << r.text << fmt::format("gait front: {:.1f} s -> {}/front.json\n", r.wall_s, a.o.out_dir);
+  return 0;
 }
 
 int runAnalyze(const AnalyzeArgs& args) {
@@ -158,10 +215,28 @@ std::function<int()> setupGait(CLI::App& parent) {
   auto oa = std::make_shared<OptimizeArgs>();
   auto* opt = gait->add_subcommand("optimize", "optimise a stable gait (seed 002 §3.2)");
   opt->add_option("--params", oa->params, "parameter set")->capture_default_str();
-  opt->add_option("--step", oa->step, "step length (m), (0, 0.6]")->capture_default_str();
+  opt->add_option("--step", oa->step, "step length (m), (0, 0.6]; default: the posture file's");
   opt->add_option("--mu", oa->mu, "static friction coefficient")->capture_default_str();
   opt->add_option("--max-evals", oa->max_evals, "SLSQP evaluation limit")->capture_default_str();
   opt->add_option("--out", oa->out, "output gait file (.json)")->required();
+  opt->add_option("--postures", oa->postures,
+                  "posture file (TOML, gait/posture_spec.h); default models/gaits/table2_postures.toml");
+  opt->add_flag("--free-postures", oa->free_postures,
+                "free the boundary postures within the posture file's [free] bounds");
+  opt->add_option("--max-delta-zeta-sq", oa->max_delta_zeta_sq,
+                  "convergence-rate bound: delta_zeta_sq <= C, (0, 1)")
+      ->capture_default_str();
+  auto fa = std::make_shared<FrontArgs>();
+  auto* fr = gait->add_subcommand(
+      "front", "work against convergence rate: gaits with delta_zeta_sq <= C, each walked on MuJoCo");
+  fr->add_option("--out", fa->o.out_dir, "output directory (front.json, front.png, gaits/)")->required();
+  fr->add_option("--postures", fa->o.postures_file, "posture file (default models/gaits/table2_postures.toml)");
+  fr->add_option("--scenario", fa->o.scenario, "engine run template (default scenarios/dehghani_perturbed.toml)");
+  fr->add_option("--modes", fa->modes, "posture modes, comma-separated: table2, free")->capture_default_str();
+  fr->add_option("--points", fa->o.min_points, "feasible points per mode, [2, 100]")->capture_default_str();
+  fr->add_option("--c", fa->c_values, "explicit bounds C, comma-separated (instead of the search)");
+  fr->add_option("--jobs", fa->o.jobs, "threads, [1, 256]")->capture_default_str();
+  fr->add_flag("--no-plot", [fa](std::int64_t) { fa->o.plot = false; }, "skip front.png");
   auto aa = std::make_shared<AnalyzeArgs>();
   auto* an = gait->add_subcommand("analyze", "re-derive every gait quantity from a gait file");
   an->add_option("file", aa->file, "gait file (.json)")->required();
@@ -172,8 +247,9 @@ std::function<int()> setupGait(CLI::App& parent) {
       ->capture_default_str();
   an->add_option("--tol", aa->tol, "relative zeta0 tolerance for steps-to-converge")
       ->capture_default_str();
-  return [opt, an, oa, aa]() -> int {
+  return [opt, an, fr, oa, aa, fa]() -> int {
     if (opt->parsed()) return runOptimize(*oa);
+    if (fr->parsed()) return runFront(*fa);
     if (an->parsed()) return runAnalyze(*aa);
     return 2;
   };

@@ -14,6 +14,7 @@
 
 #include "command_registry.h"
 #include "common/data_paths.h"
+#include "harness/gait_front.h"
 #include "harness/output_files.h"
 #include "harness/runner.h"
 #include "harness/sweep.h"
@@ -58,7 +59,7 @@ nlohmann::json groundForceComparison(const nlohmann::json& run, const nlohmann::
 struct SuiteArgs {
   std::string out = "renders";
   std::string scenarios;  ///< default: <data root>/scenarios
-  bool no_render = false, quiet = false, no_sweeps = false;
+  bool no_render = false, quiet = false, no_sweeps = false, no_front = false;
   int jobs = 2;
 };
 
@@ -70,6 +71,7 @@ std::function<int()> setupSuite(CLI::App& app) {
   sub->add_flag("--no-render", args->no_render, "Skip frames and stick diagrams");
   sub->add_flag("--quiet", args->quiet, "Only the final table");
   sub->add_flag("--no-sweeps", args->no_sweeps, "Skip scenarios/suite_sweeps/*.toml");
+  sub->add_flag("--no-front", args->no_front, "Skip the gait front (DIR/gait_front/front.json)");
   sub->add_option("--jobs", args->jobs, "Worker threads for the sweeps")->check(CLI::Range(1, 256));
   return [args]() {
     if (args->scenarios.empty()) args->scenarios = fivelink::common::dataPath("scenarios").string();
@@ -166,6 +168,16 @@ std::function<int()> setupSuite(CLI::App& app) {
         row["wall_s"] = out.wall_s;
         table.push_back(row);
       }
+    }
+    if (!args->no_front) {  // seed 002's convergence claim: harness/gait_front.h
+      fivelink::harness::FrontOptions fo;
+      fo.out_dir = (fs::path(args->out) / "gait_front").string();
+      fo.jobs = args->jobs;
+      fo.quiet = args->quiet;
+      const fivelink::harness::FrontOutcome fr = fivelink::harness::runGaitFront(fo);
+      text += "\n" + fr.text;
+      timing += fmt::format("  {:<40} {:>8.1f} s\n", "gait front", fr.wall_s);
+      table.push_back({{"name", "gait_front"}, {"out_dir", fo.out_dir}, {"answer", fr.front["answer"]}, {"wall_s", fr.wall_s}});
     }
     timing += fmt::format("  {:<40} {:>8.1f} s\n", "total", seconds(t_scenarios));
     text += timing;

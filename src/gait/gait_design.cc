@@ -1,5 +1,9 @@
 #include "gait/gait_design.h"
 
+#include <filesystem>
+
+#include <fmt/format.h>
+
 #include "gait/gait_report.h"
 #include "gait/inverse_kinematics.h"
 #include "model/five_link_model.h"
@@ -19,23 +23,34 @@ GaitDesign designGait(const std::string& params_name, const OptimizeOptions& o) 
   GaitFile& g = d.file;
   g.params = params_name;
   g.stance = model::Leg::kLeft;
-  g.step_length = o.step_length;
+  g.step_length = o.postures.step_length;
   g.mu = o.mu;
   g.trajectory = d.solver.trajectory;
   g.sdot0 = a.sdot0;
   g.record["predicted"] = analysisJson(a, o.mu);
-  const GaitTargets t = GaitTargets::table2(o.step_length);
+  const GaitTargets& t = d.solver.targets;
   auto posture = [](double s, const PostureTarget& p) {
     return nlohmann::json{{"s", s},
                           {"hip", {p.hip.x(), p.hip.y()}},
                           {"swing_heel", {p.swing_heel.x(), p.swing_heel.y()}},
                           {"torso", p.torso}};
   };
-  g.record["targets"] = {{"source", "seed 002 Table 2 (rows s = 1/2, s = 1), docs/conventions.md"},
+  const std::string file = std::filesystem::path(o.postures.source).filename().string();
+  g.record["targets"] = {{"source", o.free_postures
+                                        ? fmt::format("free within the [free] bounds of {}", file)
+                                        : fmt::format("fixed by {} (seed 002 Table 2 rows s = 1/2, "
+                                                      "s = 1, docs/conventions.md)", file)},
                          {"mid", posture(0.5, t.mid)},
                          {"end", posture(1.0, t.end)}};
+  if (o.free_postures) {
+    nlohmann::json b;
+    for (int i = 0; i < kPostureCoords; ++i)
+      b[postureBoundKey(static_cast<PostureCoord>(i))] = {o.postures.bounds[i].lo,
+                                                         o.postures.bounds[i].hi};
+    g.record["targets"]["bounds"] = b;
+  }
   nlohmann::json x = nlohmann::json::array();
-  for (int i = 0; i < 11; ++i) x.push_back(d.solver.x(i));
+  for (int i = 0; i < d.solver.x.size(); ++i) x.push_back(d.solver.x(i));
   g.record["solver"] = {
       {"algorithm", "NLopt LD_SLSQP, forward-difference gradients"},
       {"objective", o.literal_work ? "eq. 32 literal: integral |q'^T tau_gen| ds"
@@ -46,9 +61,13 @@ GaitDesign designGait(const std::string& params_name, const OptimizeOptions& o) 
       {"objective_value", d.solver.objective},
       {"max_scaled_violation", d.solver.max_violation},
       {"decision_vector", x},
-      {"decision_vector_note", "(q'(1) [5], lambda, q'(1/2) [5]); q'(0) = lambda E Delta q'(1)"},
+      {"decision_vector_note", o.free_postures
+                                   ? "(q'(1) [5], lambda, q'(1/2) [5], postures [8]); q'(0) = lambda E Delta q'(1)"
+                                   : "(q'(1) [5], lambda, q'(1/2) [5]); q'(0) = lambda E Delta q'(1)"},
+      {"active_constraints", d.solver.active},
       {"options",
-       {{"mu_margin", o.mu_margin},
+       {{"free_postures", o.free_postures},
+        {"mu_margin", o.mu_margin},
         {"min_normal_force_frac", o.min_normal_force_frac},
         {"max_delta_zeta_sq", o.max_delta_zeta_sq},
         {"domain_factors", {o.domain_lo_factor, o.domain_hi_factor}},

@@ -24,19 +24,6 @@ double triangleAngle(double a, double b, double c, const char* what) {
 
 }  // namespace
 
-GaitTargets GaitTargets::table2(double step_length) {
-  if (!(step_length > 0.0 && step_length <= 0.6)) {
-    throw std::invalid_argument(
-        fmt::format("gait: step length {} m is outside (0, 0.6]", step_length));
-  }
-  GaitTargets t;
-  t.mid.hip = Vec2(0.0, 0.87);
-  t.mid.swing_heel = Vec2(0.0, 0.05);
-  t.end.hip = Vec2(0.17 * step_length / 0.35, 0.86);
-  t.end.swing_heel = Vec2(step_length, 0.0);
-  return t;
-}
-
 Vec5 solvePosture(const model::ChainModel& chain, const PostureTarget& target) {
   const auto& l = chain.params().l;
   Vec5 th;

@@ -20,12 +20,10 @@ struct PostureTarget {
   double torso = 0.0;
 };
 
-/// Seed 002 Table 2 (rows s = 1/2 and s = 1, docs/conventions.md "Table 2 rows"), generalised to a
-/// step length L: s = 1/2 hip (0, 0.87), heel (0, 0.05); s = 1 hip
-/// (0.17·L/0.35, 0.86), heel (L, 0). Torso upright. L in (0, 0.6] m.
+/// The postures at s = 1/2 (mid) and s = 1 (end). Their values (seed 002
+/// Table 2 by default) come from a posture file (gait/posture_spec.h).
 struct GaitTargets {
   PostureTarget mid, end;
-  static GaitTargets table2(double step_length);
 };
 
 /// Absolute angles θ (rad) placing the hip and swing heel at the target.

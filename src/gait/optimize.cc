@@ -15,22 +15,25 @@
 namespace fivelink::gait {
 namespace {
 
-using Vec11 = Eigen::Matrix<double, 11, 1>;
-constexpr int kN = 11;
+using VecX = Eigen::VectorXd;
+using Posture8 = Eigen::Matrix<double, kPostureCoords, 1>;
+constexpr int kVel = 11;  // velocity part of the decision vector
 
-/// Fixed data of one optimisation: knots and the impact matrix at q(1).
+/// Data of one optimisation: knots and the impact matrix at q(1) (fixed
+/// postures: once; free postures: per decision vector, postureKnots()).
 struct Problem {
   const model::FiveLinkModel* model;
   OptimizeOptions opt;
   Vec5 q0, qm, q1;
   model::Mat5 impact;  ///< E Δ(q(1)): θ̇⁺ = impact · θ̇⁻ (relabelled chain)
   double mg;
+  int n = kVel;        ///< decision-vector length
 };
 
-TimeScaleTrajectory makeTrajectory(const Problem& p, const Vec11& x) {
+TimeScaleTrajectory makeTrajectory(const Problem& p, const VecX& x) {
   const Vec5 dq1 = x.head<5>();
   const Vec5 dq0 = x(5) * (p.impact * dq1);
-  const Vec5 dqm = x.tail<5>();
+  const Vec5 dqm = x.segment<5>(6);
   return TimeScaleTrajectory::fromKnots(p.q0, p.qm, p.q1, dq0, dqm, dq1);
 }
 
@@ -53,7 +56,43 @@ struct Evaluation {
   int n_ineq = 0, n_eq = 0;
 };
 
-Evaluation evaluate(const Problem& p, const Vec11& x) {
+/// Knots and impact matrix of the postures `t` (IK, relabelling q(0) = E q(1) + d).
+void postureKnots(Problem& p, const GaitTargets& t) {
+  const model::ChainModel& chain = p.model->chain(model::Leg::kLeft);
+  p.q1 = solvePosture(chain, t.end);
+  p.qm = solvePosture(chain, t.mid);
+  p.q0 = model::relabelMatrix() * p.q1 + model::relabelOffset();
+  p.impact = impactMatrix(*p.model, p.q1);
+}
+
+/// Groups of the inequality constraints, for naming the active ones.
+enum class Group : unsigned char {
+  kDeltaZeta, kOrbit, kZetaMargin, kFriction, kNormalForce, kForward, kKnee, kTorso,
+  kClearance, kHeelPeak
+};
+const char* groupName(Group g) {
+  switch (g) {
+    case Group::kDeltaZeta: return "delta_zeta_sq <= max_delta_zeta_sq (22)";
+    case Group::kOrbit: return "periodic orbit phi2(1) < 0 (21)";
+    case Group::kZetaMargin: return "zeta^2 margin at domain_lo_factor*eta* (19)";
+    case Group::kFriction: return "friction |Ft| <= (mu - margin) Fn over the eta range (30)";
+    case Group::kNormalForce: return "normal force Fn >= min_normal_force_frac*mg (30)";
+    case Group::kForward: return "forward motion B_perp D q' >= min_forward (14)";
+    case Group::kKnee: return "knee flexion limits";
+    case Group::kTorso: return "torso |theta3| <= max_torso";
+    case Group::kClearance: return "swing-foot clearance";
+    case Group::kHeelPeak: return "swing heel highest at s = 1/2";
+  }
+  return "?";
+}
+
+Evaluation evaluate(const Problem& base, const VecX& x, std::vector<Group>* groups = nullptr) {
+  Problem free_p;
+  if (base.opt.free_postures) {
+    free_p = base;
+    postureKnots(free_p, base.opt.postures.targetsAt(x.tail<kPostureCoords>()));
+  }
+  const Problem& p = base.opt.free_postures ? free_p : base;
   const OptimizeOptions& o = p.opt;
   const TimeScaleTrajectory traj = makeTrajectory(p, x);
   AnalysisOptions ao;
@@ -68,12 +107,19 @@ Evaluation evaluate(const Problem& p, const Vec11& x) {
   const double eta = orbit ? a.eta_star : ao.eta;
   Evaluation e;
   auto& v = e.values;
+  Group g = Group::kDeltaZeta;
+  auto push = [&](double value) {
+    v.push_back(value);
+    if (groups) groups->push_back(g);
+  };
   v.push_back((o.literal_work ? a.work : a.actuator_work) / 100.0);
   // Stability (22) and the orbit's existence.
-  v.push_back(a.delta_zeta_sq - o.max_delta_zeta_sq);
-  v.push_back((a.phi2_1 + 1.0) / 10.0);
+  push(a.delta_zeta_sq - o.max_delta_zeta_sq);
+  g = Group::kOrbit;
+  push((a.phi2_1 + 1.0) / 10.0);
   // ζ² margin of (19)/(31) at the low end of the required η range.
-  v.push_back((a.phi2_max - o.domain_lo_factor * a.delta_zeta_sq * eta + 1.0) / 10.0);
+  g = Group::kZetaMargin;
+  push((a.phi2_max - o.domain_lo_factor * a.delta_zeta_sq * eta + 1.0) / 10.0);
   const double mud = o.mu - o.mu_margin;
   const int n = o.panels;
   const double y_mid = a.samples[n / 2].geo.swing_foot.y();
@@ -82,27 +128,34 @@ Evaluation evaluate(const Problem& p, const Vec11& x) {
     const double s = static_cast<double>(k) / n;
     for (double f : {o.domain_lo_factor, o.domain_hi_factor}) {
       const Vec2 F = smp.force_eta0 + f * eta * smp.force_eta1;
-      v.push_back((F.x() - mud * F.y()) / p.mg);
-      v.push_back((-F.x() - mud * F.y()) / p.mg);
-      v.push_back((o.min_normal_force_frac * p.mg - F.y()) / p.mg);
+      g = Group::kFriction;
+      push((F.x() - mud * F.y()) / p.mg);
+      push((-F.x() - mud * F.y()) / p.mg);
+      g = Group::kNormalForce;
+      push((o.min_normal_force_frac * p.mg - F.y()) / p.mg);
     }
-    v.push_back(o.min_forward - smp.geo.bdq);
+    g = Group::kForward;
+    push(o.min_forward - smp.geo.bdq);
     const Vec5& q = smp.geo.traj.q;
+    g = Group::kKnee;
     for (double flex : {q(0) - q(1), q(4) - q(3)}) {
-      v.push_back((o.min_knee - flex) / 0.1);
-      v.push_back((flex - (std::numbers::pi - o.min_knee)) / 0.1);
+      push((o.min_knee - flex) / 0.1);
+      push((flex - (std::numbers::pi - o.min_knee)) / 0.1);
     }
-    v.push_back((q(2) - o.max_torso) / 0.1);
-    v.push_back((-q(2) - o.max_torso) / 0.1);
+    g = Group::kTorso;
+    push((q(2) - o.max_torso) / 0.1);
+    push((-q(2) - o.max_torso) / 0.1);
     if (k > 0 && k < n) {
       const double y = smp.geo.swing_foot.y();
-      v.push_back((o.clearance * 4.0 * s * (1.0 - s) - y) / 0.01);
-      v.push_back((y - y_mid - 0.002) / 0.01);  // peak at s = 1/2
+      g = Group::kClearance;
+      push((o.clearance * 4.0 * s * (1.0 - s) - y) / 0.01);
+      g = Group::kHeelPeak;
+      push((y - y_mid - 0.002) / 0.01);  // peak at s = 1/2
     }
   }
   e.n_ineq = static_cast<int>(v.size()) - 1;
   // Peak of the swing heel at s = 1/2: vertical heel velocity zero there.
-  const Vec5 dqm = x.tail<5>();
+  const Vec5 dqm = x.segment<5>(6);
   v.push_back((p.model->chain(model::Leg::kLeft).swingFootJacobian(p.qm).row(1) * dqm)(0));
   e.n_eq = 1;
   return e;
@@ -115,7 +168,8 @@ class Evaluator {
   int calls = 0;
 
   const Evaluation& at(const double* x, bool need_grad) {
-    Vec11 v = Eigen::Map<const Vec11>(x);
+    const int n = p_.n;
+    VecX v = Eigen::Map<const VecX>(x, n);
     if (!(has_ && v == x_ && (!need_grad || has_grad_))) {
       if (!(has_ && v == x_)) {
         e_ = evaluate(p_, v);
@@ -126,24 +180,24 @@ class Evaluator {
       }
       if (need_grad) {
         const int m = static_cast<int>(e_.values.size());
-        grad_.assign(static_cast<size_t>(m) * kN, 0.0);
-        for (int j = 0; j < kN; ++j) {
-          Vec11 xp = v;
+        grad_.assign(static_cast<size_t>(m) * n, 0.0);
+        for (int j = 0; j < n; ++j) {
+          VecX xp = v;
           const double h = 1e-7 * std::max(1.0, std::abs(v(j)));
           xp(j) += h;
           const Evaluation ep = evaluate(p_, xp);
-          for (int i = 0; i < m; ++i) grad_[i * kN + j] = (ep.values[i] - e_.values[i]) / h;
+          for (int i = 0; i < m; ++i) grad_[i * n + j] = (ep.values[i] - e_.values[i]) / h;
         }
         has_grad_ = true;
       }
     }
     return e_;
   }
-  const double* grad(int i) const { return &grad_[static_cast<size_t>(i) * kN]; }
+  const double* grad(int i) const { return &grad_[static_cast<size_t>(i) * p_.n]; }
 
  private:
   const Problem& p_;
-  Vec11 x_;
+  VecX x_;
   bool has_ = false, has_grad_ = false;
   Evaluation e_;
   std::vector<double> grad_;
@@ -187,19 +241,21 @@ Problem makeProblem(const model::FiveLinkModel& model, const OptimizeOptions& op
   Problem p;
   p.model = &model;
   p.opt = options;
-  const GaitTargets t = GaitTargets::table2(options.step_length);
+  p.n = decisionSize(options.free_postures);
   const model::ChainModel& chain = model.chain(model::Leg::kLeft);
-  p.q1 = solvePosture(chain, t.end);
-  p.qm = solvePosture(chain, t.mid);
-  p.q0 = model::relabelMatrix() * p.q1 + model::relabelOffset();
-  p.impact = impactMatrix(model, p.q1);
+  if (options.free_postures) options.postures.checkReach(chain);
+  postureKnots(p, options.postures.targets);
   p.mg = chain.totalMass() * chain.params().gravity;
   return p;
 }
 
 }  // namespace
 
+int decisionSize(bool free_postures) { return free_postures ? kVel + kPostureCoords : kVel; }
+
 void OptimizeOptions::validate() const {
+  if (!postures.loaded())
+    throw std::invalid_argument("gait optimize: no postures (load a posture file, gait/posture_spec.h)");
   auto bad = [](const char* key, double v, const char* range) {
     throw std::invalid_argument(fmt::format("gait optimize: {} = {} is outside {}", key, v, range));
   };
@@ -218,14 +274,11 @@ void OptimizeOptions::validate() const {
 }
 
 TimeScaleTrajectory trajectoryFromDecision(const model::FiveLinkModel& model,
-                                           const GaitTargets& targets, const Vec11& x) {
+                                           const GaitTargets& targets, const VecX& x) {
+  if (x.size() < kVel) throw std::invalid_argument("gait: decision vector needs 11 entries");
   Problem p;
   p.model = &model;
-  const model::ChainModel& chain = model.chain(model::Leg::kLeft);
-  p.q1 = solvePosture(chain, targets.end);
-  p.qm = solvePosture(chain, targets.mid);
-  p.q0 = model::relabelMatrix() * p.q1 + model::relabelOffset();
-  p.impact = impactMatrix(model, p.q1);
+  postureKnots(p, targets);
   return makeTrajectory(p, x);
 }
 
@@ -233,19 +286,38 @@ OptimizeResult optimizeGait(const model::FiveLinkModel& model, const OptimizeOpt
   options.validate();
   const auto t0 = std::chrono::steady_clock::now();
   const Problem p = makeProblem(model, options);
+  const int n = p.n;
   Evaluator ev(p);
 
-  // Initial guess: straight-line slopes, unit impact scale.
-  Vec11 x0;
+  // Initial guess: straight-line slopes, unit impact scale, the file's postures.
+  VecX x0(n);
   const Vec5 chord = p.q1 - p.q0;
-  x0 << chord, 1.0, chord;
-  if (options.x0) x0 = *options.x0;
+  x0.head<kVel>() << chord, 1.0, chord;
+  if (options.free_postures) x0.tail<kPostureCoords>() = options.postures.coords();
+  if (options.x0) {
+    const VecX& w = *options.x0;
+    if (w.size() == n) {
+      x0 = w;
+    } else if (options.free_postures && w.size() == kVel) {
+      x0.head<kVel>() = w;
+    } else {
+      throw std::invalid_argument(fmt::format(
+          "gait optimize: warm start has {} entries, expected {}", w.size(), n));
+    }
+  }
 
-  const Evaluation e0 = evaluate(p, x0);
-  nlopt::opt solver(nlopt::LD_SLSQP, kN);
-  std::vector<double> lb(kN, -20.0), ub(kN, 20.0);
+  std::vector<double> lb(n, -20.0), ub(n, 20.0);
   lb[5] = 0.05;
   ub[5] = 20.0;
+  if (options.free_postures) {
+    for (int i = 0; i < kPostureCoords; ++i) {
+      lb[kVel + i] = options.postures.bounds[i].lo;
+      ub[kVel + i] = options.postures.bounds[i].hi;
+      x0(kVel + i) = std::clamp(x0(kVel + i), lb[kVel + i], ub[kVel + i]);
+    }
+  }
+  const Evaluation e0 = evaluate(p, x0);
+  nlopt::opt solver(nlopt::LD_SLSQP, n);
   solver.set_lower_bounds(lb);
   solver.set_upper_bounds(ub);
   Context c_obj{&ev, 0}, c_ineq{&ev, 1}, c_eq{&ev, 1 + e0.n_ineq};
@@ -256,7 +328,7 @@ OptimizeResult optimizeGait(const model::FiveLinkModel& model, const OptimizeOpt
   solver.set_ftol_rel(1e-10);
   solver.set_maxeval(options.max_evals);
 
-  std::vector<double> x(x0.data(), x0.data() + kN);
+  std::vector<double> x(x0.data(), x0.data() + n);
   double fval = 0.0;
   nlopt::result r;
   try {
@@ -268,13 +340,37 @@ OptimizeResult optimizeGait(const model::FiveLinkModel& model, const OptimizeOpt
   }
 
   OptimizeResult out;
-  out.x = Eigen::Map<const Vec11>(x.data());
-  out.trajectory = makeTrajectory(p, out.x);
-  const Evaluation ef = evaluate(p, out.x);
+  out.x = Eigen::Map<const VecX>(x.data(), n);
+  Problem at = p;
+  out.targets = options.postures.targets;
+  if (options.free_postures) {
+    out.targets = options.postures.targetsAt(out.x.tail<kPostureCoords>());
+    postureKnots(at, out.targets);
+  }
+  out.trajectory = makeTrajectory(at, out.x);
+  std::vector<Group> groups;
+  const Evaluation ef = evaluate(p, out.x, &groups);
   out.objective = ef.values[0] * 100.0;
   for (int i = 1; i <= ef.n_ineq; ++i) out.max_violation = std::max(out.max_violation, ef.values[i]);
   for (int i = 0; i < ef.n_eq; ++i)
     out.max_violation = std::max(out.max_violation, std::abs(ef.values[1 + ef.n_ineq + i]));
+  // Active constraints: within 1e-3 of the bound (values are scaled to O(1)).
+  std::vector<bool> seen(static_cast<int>(Group::kHeelPeak) + 1, false);
+  for (int i = 1; i <= ef.n_ineq; ++i) {
+    const Group g = groups[i - 1];
+    if (ef.values[i] > -1e-3 && !seen[static_cast<int>(g)]) {
+      seen[static_cast<int>(g)] = true;
+      out.active.push_back(groupName(g));
+    }
+  }
+  if (options.free_postures) {
+    for (int i = 0; i < kPostureCoords; ++i) {
+      const auto& b = options.postures.bounds[i];
+      const double v = out.x(kVel + i), tol = 1e-6 * std::max(1.0, b.hi - b.lo);
+      if (b.hi > b.lo && v <= b.lo + tol) out.active.push_back(fmt::format("{} at lo = {}", postureBoundKey(static_cast<PostureCoord>(i)), b.lo));
+      if (b.hi > b.lo && v >= b.hi - tol) out.active.push_back(fmt::format("{} at hi = {}", postureBoundKey(static_cast<PostureCoord>(i)), b.hi));
+    }
+  }
   out.status = r == nlopt::ROUNDOFF_LIMITED ? "ROUNDOFF_LIMITED" : resultName(r);
   out.iterations = ev.calls;
   AnalysisOptions ao;

@@ -1,7 +1,9 @@
 #pragma once
 /// Stable-gait optimisation, seed 002 §3.2: minimise the work J of eq. (32)
 /// over quintic time-scale trajectories (34) subject to
-///  - q(1/2), q(1) from Table 2 by inverse kinematics, torso upright;
+///  - q(1/2), q(1) by inverse kinematics from the posture file's hip and
+///    swing-heel positions and torso angles (Table 2 by default,
+///    gait/posture_spec.h), fixed or (free_postures) free within its bounds;
 ///  - q(0) = E q(1) + d (relabelling);
 ///  - q'(0) ṡ0 = E Δ q'(1) ṡ1 (impact velocity condition);
 ///  - forward motion (14), no slip / no lift-off (30) with margin,
@@ -17,13 +19,23 @@
 #include <optional>
 #include <string>
 
+#include <vector>
+
 #include "gait/gait_analysis.h"
 #include "gait/inverse_kinematics.h"
+#include "gait/posture_spec.h"
 
 namespace fivelink::gait {
 
+/// Decision-vector length: 11 with fixed postures, 19 with free ones.
+int decisionSize(bool free_postures);
+
 struct OptimizeOptions {
-  double step_length = 0.35;     ///< m, (0, 0.6]
+  /// Boundary postures and step length (loadPostureSpec(...).atStep(L));
+  /// required: validate() rejects an unloaded spec.
+  PostureSpec postures;
+  /// Free the 8 posture coordinates within postures.bounds (else fixed).
+  bool free_postures = false;
   double mu = 0.5;               ///< μ_s of eq. (30), (0, 10]
   double mu_margin = 0.05;       ///< design for |F_t| ≤ (μ − margin) F_n, [0, μ)
   double min_normal_force_frac = 0.2;  ///< F_n ≥ frac·m g on D-range [0, 1)
@@ -38,8 +50,10 @@ struct OptimizeOptions {
   /// Objective: true = J of eq. (32) literally, ∫|q'ᵀτ_gen| ds (net power);
   /// false = ∫Σ_j|ω'_j u_j| ds (absolute actuator work, no cancellation).
   bool literal_work = false;
-  /// Warm start (decision vector, see header); default: straight-line slopes.
-  std::optional<Eigen::Matrix<double, 11, 1>> x0;
+  /// Warm start (decision vector, see header; decisionSize entries, or 11
+  /// with free postures to start from postures' values); default:
+  /// straight-line slopes at the file's postures.
+  std::optional<Eigen::VectorXd> x0;
   int panels = 40;               ///< quadrature/sampling panels during optimisation (even)
   int max_evals = 3000;          ///< SLSQP iteration limit
   double xtol_rel = 1e-8;
@@ -48,7 +62,11 @@ struct OptimizeOptions {
 
 struct OptimizeResult {
   TimeScaleTrajectory trajectory;
-  Eigen::Matrix<double, 11, 1> x;  ///< final decision vector (see header)
+  Eigen::VectorXd x;               ///< final decision vector (see header)
+  GaitTargets targets;             ///< the postures of the result
+  /// Constraints within 1e-3 (scaled, ~0.1 % of their unit) of their bound
+  /// at the optimum, and free posture coordinates at a bound (by name).
+  std::vector<std::string> active;
   double sdot0 = 0.0;              ///< ṡ0 on the orbit (1/s)
   double objective = 0.0;          ///< J at the optimum, optimisation grid (J)
   double max_violation = 0.0;      ///< largest constraint violation at the optimum (scaled)
@@ -57,10 +75,10 @@ struct OptimizeResult {
   double seconds = 0.0;
 };
 
-/// Trajectory for decision vector x (see header) and the Table 2 targets.
+/// Trajectory for the first 11 entries of decision vector x (see header)
+/// through the given postures.
 TimeScaleTrajectory trajectoryFromDecision(const model::FiveLinkModel& model,
-                                           const GaitTargets& targets,
-                                           const Eigen::Matrix<double, 11, 1>& x);
+                                           const GaitTargets& targets, const Eigen::VectorXd& x);
 
 OptimizeResult optimizeGait(const model::FiveLinkModel& model, const OptimizeOptions& options);
 

@@ -5,17 +5,6 @@
 
 namespace fivelink::harness {
 
-int stepsToConverge(const std::vector<double>& z, double target, double tol) {
-  if (z.empty() || target == 0.0) return -1;
-  for (size_t k = 0; k < z.size(); ++k) {
-    bool stays = true;
-    for (size_t j = k; j < z.size(); ++j)
-      if (std::abs(z[j] - target) > tol * std::abs(target)) stays = false;
-    if (stays) return static_cast<int>(k);
-  }
-  return -1;
-}
-
 WalkingMetrics::WalkingMetrics(const model::FiveLinkModel& truth, const ContactMetrics& contact,
                                std::optional<double> zeta0_predicted, std::optional<double> stair_x,
                                int phase_signal, int max_steps)

@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "gait/steps_to_converge.h"
 #include "harness/contact_metrics.h"
 #include "harness/step_observer.h"
 #include "model/five_link_model.h"
@@ -47,9 +48,8 @@ struct WalkingResult {
   std::optional<int> steps_to_reconverge;
 };
 
-/// The first index after which every zeta0[k] stays within `tol` (relative)
-/// of `target`; -1 if it never settles.
-int stepsToConverge(const std::vector<double>& zeta0, double target, double tol);
+/// The counting rule shared with the Poincaré prediction (gait/steps_to_converge.h).
+using gait::stepsToConverge;
 
 class WalkingMetrics final : public StepObserver {
  public:

@@ -4,6 +4,8 @@
 
 #include "gait/gait_analysis.h"
 #include "gait/gait_file.h"
+#include "gait/optimize.h"
+#include "gait/posture_spec.h"
 #include "model/five_link_model.h"
 #include "model/params.h"
 
@@ -11,6 +13,23 @@ namespace fivelink::gait::testing {
 
 inline std::string committedGaitPath() {
   return std::string(FIVELINK_TEST_SOURCE_DIR) + "/models/gaits/dehghani_step035.json";
+}
+
+inline std::string table2PosturesPath() {
+  return std::string(FIVELINK_TEST_SOURCE_DIR) + "/models/gaits/table2_postures.toml";
+}
+
+/// Seed 002 Table 2 postures (models/gaits/table2_postures.toml), loaded once.
+inline const PostureSpec& table2() {
+  static const PostureSpec s = loadPostureSpec(table2PosturesPath());
+  return s;
+}
+
+/// The optimiser's defaults with the Table 2 postures (what `gait optimize` runs).
+inline OptimizeOptions table2Options() {
+  OptimizeOptions o;
+  o.postures = table2();
+  return o;
 }
 
 struct CommittedGait {

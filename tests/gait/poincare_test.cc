@@ -47,7 +47,7 @@ TEST(PoincareMap, ConstructedGaitWithDeltaZetaSqAboveOneIsUnstable) {
   const model::FiveLinkModel m(model::namedParams("dehghani"));
   Eigen::Matrix<double, 11, 1> x;
   x << -0.187, 1.892, -1.541, 0.322, 1.011, 1.0, 0.120, -0.827, 1.173, 0.744, -1.229;
-  const TimeScaleTrajectory t = trajectoryFromDecision(m, GaitTargets::table2(0.35), x);
+  const TimeScaleTrajectory t = trajectoryFromDecision(m, testing::table2().targets, x);
   const GaitAnalysis a = analyzeGait(m, t);
   EXPECT_GT(a.delta_zeta_sq, 1.0);
   EXPECT_FALSE(a.stable);
@@ -95,7 +95,7 @@ TEST(CommittedGait, RecordedPredictionsMatchReanalysis) {
 TEST(Optimizer, IsDeterministicForAShortRun) {
   // Two short identical runs (20 SLSQP evaluations) give bit-identical gaits.
   const model::FiveLinkModel m(model::namedParams("dehghani"));
-  OptimizeOptions o;
+  OptimizeOptions o = testing::table2Options();
   o.max_evals = 20;
   const OptimizeResult r1 = optimizeGait(m, o);
   const OptimizeResult r2 = optimizeGait(m, o);
@@ -108,7 +108,7 @@ TEST(Optimizer, FullRunReproducesTheCommittedGait) {
   // produces now (regenerate it with `fivelink gait optimize` if the model
   // changes). Same code, same machine: bit-identical; 1e-6 rad allows for
   // other compilers/flags changing round-off along the SLSQP path.
-  const GaitDesign d = designGait("dehghani", OptimizeOptions{});
+  const GaitDesign d = designGait("dehghani", testing::table2Options());
   const Coeffs diff = d.file.trajectory.coeffs() - committed().file.trajectory.coeffs();
   EXPECT_LT(diff.cwiseAbs().maxCoeff(), 1e-6);
   EXPECT_TRUE(gaitFailures(d.analysis, 0.5).empty());

@@ -6,6 +6,7 @@
 
 #include "gait/inverse_kinematics.h"
 #include "gait/trajectory.h"
+#include "gait_fixture.h"
 #include "model/five_link_model.h"
 #include "model/params.h"
 
@@ -35,7 +36,7 @@ TEST(Trajectory, FromKnotsReproducesKnotsAndDerivativesMatchFiniteDifferences) {
 TEST(InverseKinematics, Table2PosturesPlaceHipAndHeel) {
   const model::FiveLinkModel m(model::namedParams("dehghani"));
   const auto& chain = m.chain(model::Leg::kLeft);
-  const GaitTargets t = GaitTargets::table2(0.35);
+  const GaitTargets t = testing::table2().targets;
   for (const PostureTarget& target : {t.mid, t.end}) {
     const Vec5 th = solvePosture(chain, target);
     const auto k = chain.kinematics(th);
@@ -59,7 +60,7 @@ TEST(InverseKinematics, UnreachableTargetThrowsNamingTheDistance) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("out of reach"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(GaitTargets::table2(0.0), std::invalid_argument);
+  EXPECT_THROW(testing::table2().atStep(0.0), std::invalid_argument);
 }
 
 }  // namespace
