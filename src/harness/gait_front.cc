@@ -38,10 +38,12 @@ struct Attempt {
   gait::GaitDesign design;
 };
 
-/// Feasible: the solver met every constraint (scaled violation ≤ 1e-6), the
-/// fine analysis (200 panels) finds no failed condition and Δζ² ≤ C.
+/// Feasible: the solver met every design constraint to 1e-4 of its scale
+/// (1 µm of clearance, 0.015 N of force, 1e-5 rad: SLSQP stops on XTOL a few
+/// 1e-6 outside), the fine analysis (200 panels) finds no failed condition
+/// of `gait analyze`, and Δζ² ≤ C (to 1e-6).
 bool feasible(const gait::GaitDesign& d, double c, double mu) {
-  return d.solver.max_violation <= 1e-6 && gait::gaitFailures(d.analysis, mu).empty() &&
+  return d.solver.max_violation <= 1e-4 && gait::gaitFailures(d.analysis, mu).empty() &&
          d.analysis.delta_zeta_sq <= c + 1e-6;
 }
 
@@ -81,6 +83,8 @@ class ModeChain {
   /// midpoints in the largest gaps until min_points feasible points.
   void runSearch() {
     Attempt top = attempt(o_.c_unconstrained, nullptr);
+    // Not feasible from the cold start: once more, from where it stopped.
+    if (!top.feasible) top = attempt(o_.c_unconstrained, &top);
     if (!top.feasible) return;
     double c = top.design.analysis.delta_zeta_sq - o_.coarse_step;
     double c_fail = -1.0;

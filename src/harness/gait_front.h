@@ -31,7 +31,7 @@ struct FrontOptions {
   /// unconstrained start (e.g. 0.95), each later one warm-starts from the previous.
   std::vector<double> c_values;
   double c_unconstrained = 0.95;     ///< the optimiser's default bound
-  double coarse_step = 0.02;         ///< ΔC of the descent below the optimum
+  double coarse_step = 0.05;         ///< ΔC of the descent below the optimum
   double floor_resolution = 0.002;   ///< bisection of the floor stops below this gap
   double zeta_scale = 0.8;           ///< initial.zeta_scale of every run and prediction
   double tolerance = 0.02;           ///< the named tolerance of steps_predicted / steps_engine

@@ -43,9 +43,10 @@ TEST(GaitFront, TwoTable2PointsWalkedOnMuJoCo) {
     EXPECT_EQ(p["engine"]["status"], "completed") << p.dump();
     ASSERT_TRUE(p["steps_predicted"].is_number()) << p.dump();
     ASSERT_TRUE(p["steps_engine"].is_number()) << p.dump();
-    // Predicted from the map at 2 %: 10 (0.811) and 9 (0.79). The engine's
-    // fixed point sits ~1.7 % below ζ0* (docs/results/dehghani.md), so it
-    // starts a little closer to its own: within ±2 touchdowns.
+    // Predicted from the map at 2 %: 11 (0.811) and 10 (0.79); measured 10
+    // and 9. The engine's fixed point sits ~1.7 % below ζ0*
+    // (docs/results/dehghani.md), so it starts a little closer to its own:
+    // within ±2 touchdowns.
     EXPECT_NEAR(p["steps_engine"].get<int>(), p["steps_predicted"].get<int>(), 2) << p.dump();
     for (const char* tol : {"0.01", "0.02", "0.05"}) {
       EXPECT_TRUE(p["steps_predicted_by_tol"][tol].is_number()) << tol;
@@ -54,7 +55,7 @@ TEST(GaitFront, TwoTable2PointsWalkedOnMuJoCo) {
     // A looser tolerance never needs more touchdowns.
     EXPECT_LE(p["steps_engine_by_tol"]["0.05"].get<int>(), p["steps_engine_by_tol"]["0.01"].get<int>());
   }
-  EXPECT_EQ(pts[0]["steps_predicted"].get<int>(), 10);
+  EXPECT_EQ(pts[0]["steps_predicted"].get<int>(), 11);  // closed form: ln(0.0396/0.36)/ln(0.8107) = 10.5
   EXPECT_FALSE(f["answer"]["exists"].get<bool>());  // 9-10 touchdowns: not "about 4"
   EXPECT_EQ(f["modes"]["table2"]["feasible_points"].get<int>(), 2);
 }
