@@ -53,8 +53,90 @@ class ModeChain {
   ModeChain(const FrontOptions& o, const gait::PostureSpec& spec, bool free)
       : o_(o), spec_(spec), free_(free) {}
 
-  /// Optimise with bound c, warm-started from `from` (nullptr: cold).
+  /// Optimise with bound c, warm-started from `from` (nullptr: cold). SLSQP
+  /// started outside the new bound may stop at once (a failed line search):
+  /// an infeasible warm start is then retried from the cold start.
   Attempt attempt(double c, const Attempt* from) {
+    tried_.push_back(c);
+    Attempt a = solve(c, from);
+    if (!a.feasible && from) a = solve(c, nullptr);
+    (a.feasible ? feasible_ : failed_).push_back(a);
+    return a;
+  }
+
+  /// Explicit list: the first cold, each later one from the previous feasible.
+  void runList(const std::vector<double>& cs) {
+    for (double c : cs) attempt(c, feasible_.empty() ? nullptr : &lowest());
+  }
+
+  /// Descent from the optimum's Δζ² in coarse steps, bisection of the floor,
+  /// then midpoints of the largest Δζ² gaps until min_points distinct gaits.
+  void runSearch() {
+    Attempt top = attempt(o_.c_unconstrained, nullptr);
+    if (!top.feasible) return;
+    double c_fail = -1.0;
+    for (double c = top.design.analysis.delta_zeta_sq - o_.coarse_step; c > 0.02; c -= o_.coarse_step) {
+      if (!attempt(c, &lowest()).feasible) {
+        c_fail = c;
+        break;
+      }
+    }
+    while (c_fail > 0.0 && dz(lowest()) - c_fail > o_.floor_resolution) {
+      const double mid = 0.5 * (dz(lowest()) + c_fail);
+      if (!attempt(mid, &lowest()).feasible) c_fail = mid;
+    }
+    // Fill: the largest gap in Δζ² between neighbours, warm-started from the
+    // lower (more constrained) one, whose gait is feasible for the midpoint.
+    for (int guard = 0; distinct() < o_.min_points && guard < 3 * o_.min_points; ++guard) {
+      sortByDz();
+      int best = -1;
+      double gap = 1e-3;
+      for (size_t i = 0; i + 1 < feasible_.size(); ++i) {
+        const double g = dz(feasible_[i]) - dz(feasible_[i + 1]);
+        const double mid = 0.5 * (dz(feasible_[i]) + dz(feasible_[i + 1]));
+        const bool was_tried = std::any_of(tried_.begin(), tried_.end(),
+                                           [&](double t) { return std::abs(t - mid) < 1e-6; });
+        if (g > gap && !was_tried) {
+          gap = g;
+          best = static_cast<int>(i);
+        }
+      }
+      if (best < 0) break;
+      const double mid = 0.5 * (dz(feasible_[best]) + dz(feasible_[best + 1]));
+      const Attempt from = feasible_[best + 1];
+      attempt(mid, &from);
+    }
+    sortByDz();
+    // One point per distinct gait: a bound above the optimum's Δζ² (inactive)
+    // repeats it.
+    std::vector<Attempt> kept;
+    for (const Attempt& a : feasible_)
+      if (kept.empty() || dz(kept.back()) - dz(a) > 1e-4) kept.push_back(a);
+    feasible_ = kept;
+  }
+
+  std::vector<Attempt>& feasiblePoints() { return feasible_; }
+  const std::vector<Attempt>& failed() const { return failed_; }
+
+ private:
+  static double dz(const Attempt& a) { return a.design.analysis.delta_zeta_sq; }
+  const Attempt& lowest() const {
+    return *std::min_element(feasible_.begin(), feasible_.end(),
+                             [](const Attempt& a, const Attempt& b) { return dz(a) < dz(b); });
+  }
+  int distinct() const {
+    std::vector<double> v;
+    for (const Attempt& a : feasible_) v.push_back(dz(a));
+    std::sort(v.begin(), v.end());
+    int n = v.empty() ? 0 : 1;
+    for (size_t i = 1; i < v.size(); ++i) n += v[i] - v[i - 1] > 1e-4;
+    return n;
+  }
+  void sortByDz() {
+    std::stable_sort(feasible_.begin(), feasible_.end(),
+                     [](const Attempt& a, const Attempt& b) { return dz(a) > dz(b); });
+  }
+  Attempt solve(double c, const Attempt* from) const {
     gait::OptimizeOptions opt;
     opt.postures = spec_;
     opt.free_postures = free_;
@@ -66,81 +148,17 @@ class ModeChain {
     a.design = gait::designGait(o_.params, opt);
     a.feasible = feasible(a.design, c, opt.mu);
     if (!o_.quiet)
-      std::fprintf(stderr, "front: %s C = %.4f -> dz2 = %.4f, J = %.3f J, %s (%.1f s)\n",
-                   free_ ? "free" : "table2", c, a.design.analysis.delta_zeta_sq,
+      std::fprintf(stderr, "front: %s C = %.4f (%s) -> dz2 = %.4f, J = %.3f J, %s (%.1f s)\n",
+                   free_ ? "free" : "table2", c, from ? "warm" : "cold", a.design.analysis.delta_zeta_sq,
                    a.design.analysis.actuator_work, a.feasible ? "feasible" : "infeasible",
                    a.design.solver.seconds);
-    (a.feasible ? feasible_ : failed_).push_back(a);
     return a;
-  }
-
-  /// Explicit list: the first cold, each later one from the previous feasible.
-  void runList(const std::vector<double>& cs) {
-    for (double c : cs) attempt(c, feasible_.empty() ? nullptr : &lowest());
-  }
-
-  /// Descent from the optimum in coarse steps, bisection of the floor, then
-  /// midpoints in the largest gaps until min_points feasible points.
-  void runSearch() {
-    Attempt top = attempt(o_.c_unconstrained, nullptr);
-    // Not feasible from the cold start: once more, from where it stopped.
-    if (!top.feasible) top = attempt(o_.c_unconstrained, &top);
-    if (!top.feasible) return;
-    double c = top.design.analysis.delta_zeta_sq - o_.coarse_step;
-    double c_fail = -1.0;
-    while (c > 0.0) {
-      if (!attempt(c, &lowest()).feasible) {
-        c_fail = c;
-        break;
-      }
-      c -= o_.coarse_step;
-    }
-    if (c_fail > 0.0) {
-      while (lowest().c - c_fail > o_.floor_resolution) {
-        const double mid = 0.5 * (lowest().c + c_fail);
-        if (!attempt(mid, &lowest()).feasible) c_fail = mid;
-      }
-    }
-    // Fill: the largest gap in Δζ² between neighbours, warm-started from the
-    // lower (more constrained) one, whose gait is feasible for the midpoint.
-    for (int guard = 0; static_cast<int>(feasible_.size()) < o_.min_points && guard < 3 * o_.min_points;
-         ++guard) {
-      sortByC();
-      size_t best = 0;
-      double gap = 0.0;
-      for (size_t i = 0; i + 1 < feasible_.size(); ++i) {
-        const double g = feasible_[i].design.analysis.delta_zeta_sq -
-                         feasible_[i + 1].design.analysis.delta_zeta_sq;
-        if (g > gap) {
-          gap = g;
-          best = i;
-        }
-      }
-      if (gap <= 1e-4) break;
-      const double mid = 0.5 * (feasible_[best].design.analysis.delta_zeta_sq +
-                                feasible_[best + 1].design.analysis.delta_zeta_sq);
-      const Attempt from = feasible_[best + 1];
-      attempt(mid, &from);
-    }
-    sortByC();
-  }
-
-  std::vector<Attempt>& feasiblePoints() { return feasible_; }
-  const std::vector<Attempt>& failed() const { return failed_; }
-
- private:
-  const Attempt& lowest() const {
-    return *std::min_element(feasible_.begin(), feasible_.end(),
-                             [](const Attempt& a, const Attempt& b) { return a.c < b.c; });
-  }
-  void sortByC() {
-    std::stable_sort(feasible_.begin(), feasible_.end(),
-                     [](const Attempt& a, const Attempt& b) { return a.c > b.c; });
   }
   const FrontOptions& o_;
   const gait::PostureSpec& spec_;
   bool free_;
   std::vector<Attempt> feasible_, failed_;
+  std::vector<double> tried_;
 };
 
 std::string tolKey(double tol) { return fmt::format("{:g}", tol); }
@@ -345,7 +363,11 @@ FrontOutcome runGaitFront(const FrontOptions& options) {
     p["steps_within_2"] = agree;
     if (!agree) {
       const double off = e.value("zeta0_offset", std::nan(""));
-      p["note"] = fmt::format("{}; the engine's fixed point is {:+.1f} % from zeta0*", why, 100 * off);
+      p["note"] = fmt::format(
+          "{}; the engine's fixed point is {:+.1f} % from zeta0* (rigid-impact impulse ratio "
+          "|Lambda_t|/Lambda_n = {:.2f}: the closer to the plant's friction, the more the engine's "
+          "impact slides instead of sticking as the impact map assumes)",
+          why, 100 * off, p["impact_friction_ratio"].get<double>());
     }
   }
 
