@@ -361,7 +361,9 @@ FrontOutcome runGaitFront(const FrontOptions& options) {
       }
     }
     p["steps_within_2"] = agree;
-    if (!agree) {
+    if (!agree && e["status"] != "completed") {
+      p["note"] = fmt::format("{}: {}", why, e.value("fall_detail", e.value("error", std::string())));
+    } else if (!agree) {
       const double off = e.value("zeta0_offset", std::nan(""));
       p["note"] = fmt::format(
           "{}; the engine's fixed point is {:+.1f} % from zeta0* (rigid-impact impulse ratio "
