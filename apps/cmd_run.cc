@@ -1,10 +1,12 @@
 // `fivelink run SCENARIO.toml --out DIR [--render] [--quiet] [--json]`
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include <fmt/format.h>
 
 #include "command_registry.h"
+#include "harness/output_files.h"
 #include "harness/runner.h"
 
 namespace {
@@ -25,6 +27,11 @@ std::function<int()> setupRun(CLI::App& app) {
   sub->add_flag("--no-plots", args->no_plots, "Skip the matplotlib plots");
   return [args]() {
     const fivelink::harness::Scenario s = fivelink::harness::loadScenario(args->scenario);
+    fivelink::harness::prepareOutputFolder(args->out);  // a bad --out fails before the run
+    // summary.json says a run finished: an earlier run's must not outlive a
+    // run that fails to write its outputs (a full disk).
+    std::error_code ec;
+    std::filesystem::remove(std::filesystem::path(args->out) / "summary.json", ec);
     fivelink::harness::RunOptions opt;
     opt.out_dir = args->out;
     opt.render = args->render;

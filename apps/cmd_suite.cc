@@ -153,6 +153,7 @@ std::function<int()> setupSuite(CLI::App& app) {
         so.out_dir = (fs::path(args->out) / "sweeps" / spec.name).string();
         so.jobs = args->jobs;
         so.progress = !args->quiet;
+        so.replace = true;  // the main job rewrites its own folder, whatever sweep it held
         const fivelink::harness::SweepOutcome out = fivelink::harness::runSweep(spec, so);
         const nlohmann::json& sm = out.summary;
         auto count = [&](const char* k) { return sm["status_counts"].value(k, 0); };

@@ -1,6 +1,6 @@
-// `fivelink sweep SWEEP.toml --out DIR [--jobs N] [--shard K/N]`: run a sweep
-// (or one shard of it) in parallel; writes DIR/results.csv, summary.json and
-// sweep.json.
+// `fivelink sweep SWEEP.toml --out DIR [--jobs N] [--shard K/N] [--resume]`:
+// run a sweep (or one shard of it) in parallel, journalling every finished run;
+// writes DIR/results.csv, summary.json and sweep.json.
 #include <cstdio>
 #include <memory>
 
@@ -12,7 +12,7 @@ namespace {
 struct SweepArgs {
   std::string sweep_file, out_dir, shard = "1/1";
   int jobs = 0;
-  bool no_progress = false;
+  bool no_progress = false, resume = false;
 };
 
 std::function<int()> setupSweep(CLI::App& parent) {
@@ -31,6 +31,9 @@ std::function<int()> setupSweep(CLI::App& parent) {
                   "run only indices with index % N == K-1 (K is 1-based); join the "
                   "shard folders with `fivelink merge`");
   cmd->add_flag("--no-progress", args->no_progress, "no progress line on stderr");
+  cmd->add_flag("--resume", args->resume,
+                "continue the same sweep (and shard) in --out: rerun only the runs missing "
+                "from its journal");
   return [args]() {
     using namespace fivelink::harness;
     const ShardSpec shard = ShardSpec::parse(args->shard);
@@ -41,8 +44,13 @@ std::function<int()> setupSweep(CLI::App& parent) {
     options.jobs = args->jobs;
     options.shard = shard;
     options.progress = !args->no_progress;
+    options.resume = args->resume;
     const SweepOutcome out = runSweep(spec, options);
     const nlohmann::json& counts = out.summary["status_counts"];
+    if (out.resumed > 0)
+      std::printf("sweep %s shard %s: %lld runs taken from the journal, %lld run now\n", spec.name.c_str(),
+                  shard.str().c_str(), static_cast<long long>(out.resumed),
+                  static_cast<long long>(out.table.rows.size()) - static_cast<long long>(out.resumed));
     std::printf("sweep %s shard %s: %lld runs (of %lld): %lld completed, %lld fell, %lld diverged, %lld error; "
                 "survival %.3f, %.2f s wall on %d jobs -> %s\n",
                 spec.name.c_str(), shard.str().c_str(),

@@ -1,6 +1,8 @@
 // Merge shard folders of one sweep into the single-machine outputs.
 #include "harness/merge.h"
 
+#include "harness/sweep_folder.h"
+
 #include <algorithm>
 #include <filesystem>
 #include <map>
@@ -92,7 +94,9 @@ SweepOutcome mergeShards(const std::vector<std::string>& dirs) {
 
 SweepOutcome mergeShardsTo(const std::vector<std::string>& dirs, const std::string& out_dir) {
   SweepOutcome out = mergeShards(dirs);
-  writeSweepOutputs(out_dir, out.manifest, out.table, out.summary);
+  // Same folder rules as a sweep: locked, and never over another sweep.
+  SweepFolder folder(out_dir, out.manifest, SweepFolderMode{});
+  folder.complete(out.manifest, out.table, out.summary);
   return out;
 }
 

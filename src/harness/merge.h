@@ -16,7 +16,8 @@ namespace fivelink::harness {
 /// folders).
 SweepOutcome mergeShards(const std::vector<std::string>& dirs);
 
-/// mergeShards() then writeSweepOutputs(out_dir, ...).
+/// mergeShards() then the outputs into out_dir, which follows the folder
+/// rules of sweep_folder.h (locked; another sweep's folder is refused).
 SweepOutcome mergeShardsTo(const std::vector<std::string>& dirs, const std::string& out_dir);
 
 }  // namespace fivelink::harness

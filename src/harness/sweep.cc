@@ -7,6 +7,8 @@
 #include <exception>
 #include <mutex>
 #include <optional>
+#include <set>
+#include <stdexcept>
 #include <thread>
 
 #if defined(__GLIBC__)
@@ -14,6 +16,7 @@
 #endif
 
 #include "harness/progress.h"
+#include "harness/sweep_folder.h"
 
 namespace fivelink::harness {
 namespace {
@@ -31,7 +34,18 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options) {
   static std::once_flag tuned;
   std::call_once(tuned, tuneAllocatorForSweeps);
   validateSweepValues(spec);
-  const std::vector<int64_t> indices = shardIndices(spec, options.shard);
+  const SweepManifest manifest = SweepManifest::of(spec, options.shard);
+  std::optional<SweepFolder> folder;
+  if (!options.out_dir.empty())
+    folder.emplace(options.out_dir, manifest, SweepFolderMode{options.resume, options.replace});
+  std::vector<int64_t> indices;
+  {
+    std::set<int64_t> finished;
+    if (folder)
+      for (const ResultRow& row : folder->finished()) finished.insert(row.index);
+    for (int64_t index : shardIndices(spec, options.shard))
+      if (!finished.count(index)) indices.push_back(index);
+  }
   const RunFunction run_fn = options.run ? options.run : RunFunction(runScenario);
 
   int jobs = options.jobs > 0 ? options.jobs
@@ -50,6 +64,7 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options) {
   std::atomic<bool> abort{false};
   std::mutex error_mutex;
   std::optional<std::pair<int64_t, std::string>> sweep_error;  // lowest failing index
+  std::optional<std::string> journal_error;                     // the first one
   ProgressLine progress("sweep " + spec.name + " " + options.shard.str(),
                         static_cast<int64_t>(indices.size()), options.progress);
 
@@ -77,6 +92,16 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options) {
         abort = true;
         return;
       }
+      if (folder) {
+        try {
+          folder->append(*rows[slot]);
+        } catch (const std::exception& e) {
+          std::lock_guard<std::mutex> lock(error_mutex);
+          if (!journal_error) journal_error = e.what();
+          abort = true;
+          return;
+        }
+      }
       progress.tick();
     }
   };
@@ -92,18 +117,24 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options) {
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   progress.finish();
+  if (journal_error) throw std::runtime_error(*journal_error);
   if (sweep_error) throw SweepError(sweep_error->second);
 
   SweepOutcome out;
-  out.manifest = SweepManifest::of(spec, options.shard);
+  out.manifest = manifest;
   out.table.fixed = fixedColumns(spec.paramKeys());
-  out.table.rows.reserve(rows.size());
+  if (folder) {
+    out.table.rows = folder->finished();
+    out.resumed = static_cast<int64_t>(out.table.rows.size());
+  }
+  out.table.rows.reserve(out.table.rows.size() + rows.size());
   for (auto& r : rows) out.table.rows.push_back(std::move(*r));
+  std::sort(out.table.rows.begin(), out.table.rows.end(),
+            [](const ResultRow& a, const ResultRow& b) { return a.index < b.index; });
   out.summary = sweepSummary(out.manifest, out.table);
   out.wall_s = wall;
   out.jobs = jobs;
-  if (!options.out_dir.empty())
-    writeSweepOutputs(options.out_dir, out.manifest, out.table, out.summary);
+  if (folder) folder->complete(out.manifest, out.table, out.summary);
   return out;
 }
 

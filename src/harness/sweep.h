@@ -22,6 +22,8 @@ struct SweepOptions {
   ShardSpec shard;        ///< 1/1 = the whole sweep
   bool progress = true;   ///< progress line on stderr (only when it is a TTY)
   RunFunction run;        ///< empty = runScenario (tests may inject a fake)
+  bool resume = false;    ///< rerun only the indices missing from out_dir's journal
+  bool replace = false;   ///< out_dir may hold another sweep (the main job's own folder)
 };
 
 struct SweepOutcome {
@@ -30,6 +32,7 @@ struct SweepOutcome {
   nlohmann::json summary;  ///< sweepSummary(manifest, table)
   double wall_s = 0.0;     ///< wall time of the runs
   int jobs = 1;            ///< threads used
+  int64_t resumed = 0;     ///< rows taken from the journal (resume), not run again
 };
 
 /// Validate the swept values (SweepError before any run), then run every
@@ -37,9 +40,12 @@ struct SweepOutcome {
 /// render}. A run that falls, diverges or throws std::runtime_error is a row
 /// (fell / error); a ScenarioError (a bad swept value, e.g. a controller gain
 /// the factory rejects) stops the sweep and throws SweepError naming the
-/// sweep file, the run, its parameters and the value. Writes
-/// DIR/{results.csv, summary.json, sweep.json} when out_dir is set. Calls
-/// tuneAllocatorForSweeps() once per process.
+/// sweep file, the run, its parameters and the value. With out_dir set, the
+/// folder follows sweep_folder.h: locked, every finished run journalled at
+/// once, then DIR/{results.csv, summary.json, sweep.json}; a journal write
+/// that fails (a full disk) stops the sweep with std::runtime_error, keeping
+/// the runs journalled so far for --resume. Calls tuneAllocatorForSweeps()
+/// once per process.
 SweepOutcome runSweep(const SweepSpec& spec, const SweepOptions& options);
 
 /// Process-wide glibc malloc tuning for many short runs: every run makes an
