@@ -42,32 +42,29 @@ SweepFolder::SweepFolder(const std::string& dir, const SweepManifest& manifest,
   const std::string refuse_tail = "; choose another --out or remove the folder";
 
   std::optional<JournalContents> journal;
-  if (fs::exists(journal_path)) {
+  if (mode.replace) {
+    // The main job's own folder: whatever it holds goes, damaged or not.
+  } else if (fs::exists(journal_path)) {
     JournalContents j = readJournal(journal_path);
-    if (!sameSweep(j.manifest, manifest)) {
-      if (!mode.replace)
-        throw std::runtime_error(dir + ": holds the journal of another sweep, " +
-                                 describe(j.manifest) + ", not of " + describe(manifest) +
-                                 refuse_tail);
-    } else if (!mode.resume && !mode.replace) {
+    if (!sameSweep(j.manifest, manifest))
+      throw std::runtime_error(dir + ": holds the journal of another sweep, " +
+                               describe(j.manifest) + ", not of " + describe(manifest) +
+                               refuse_tail);
+    if (!mode.resume)
       throw std::runtime_error(dir + ": holds an unfinished run of this sweep (" +
                                std::to_string(j.rows.size()) + " of " +
                                std::to_string(manifest.runs) +
                                " runs journalled); add --resume to continue it" + refuse_tail);
-    } else if (mode.resume) {
-      journal = std::move(j);
-    }
+    journal = std::move(j);
   } else if (fs::exists(d / "sweep.json")) {
     const SweepManifest done = SweepManifest::read(dir);
-    if (sameSweep(done, manifest)) {
-      if (mode.resume) {
-        // Finished already: its rows are the results; nothing runs again.
-        finished_ = readCsv((d / "results.csv").string(), fixedColumns(manifest.params)).rows;
-      }
-    } else if (!mode.replace) {
+    if (!sameSweep(done, manifest))
       throw std::runtime_error(dir + ": holds the results of another sweep, " + describe(done) +
                                ", not of " + describe(manifest) + refuse_tail);
-    }
+    // Finished already: with --resume its rows are the results and nothing
+    // runs again; without, the sweep runs afresh.
+    if (mode.resume)
+      finished_ = readCsv((d / "results.csv").string(), fixedColumns(manifest.params)).rows;
   }
 
   removeOutputs(d);

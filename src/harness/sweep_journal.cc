@@ -3,6 +3,7 @@
 #include "harness/sweep_journal.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -168,7 +169,9 @@ SweepJournal::SweepJournal(const std::string& path, uint64_t valid_bytes)
     : path_(path), size_(valid_bytes) {
   fd_ = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
   if (fd_ < 0) throw std::runtime_error(path + ": cannot open the journal: " + std::strerror(errno));
-  if (::ftruncate(fd_, static_cast<off_t>(valid_bytes)) != 0) {
+  struct stat st{};
+  const bool longer = ::fstat(fd_, &st) == 0 && static_cast<uint64_t>(st.st_size) > valid_bytes;
+  if (longer && ::ftruncate(fd_, static_cast<off_t>(valid_bytes)) != 0) {
     const int err = errno;
     ::close(fd_);
     fd_ = -1;

@@ -2,7 +2,7 @@
 # step. Needs the harness library.
 if(TARGET fivelink_harness)
   fivelink_add_test(sweep_test
-    SOURCES sweep_spec_test.cc sweep_results_test.cc sweep_run_test.cc bench_test.cc
+    SOURCES sweep_spec_test.cc sweep_results_test.cc sweep_run_test.cc sweep_journal_test.cc bench_test.cc
     LIBS fivelink_harness)
   # Own executable: it replaces the global operator new/delete.
   fivelink_add_test(harness_alloc_test SOURCES alloc_test.cc LIBS fivelink_harness)
