@@ -45,7 +45,7 @@ if ((${#need[@]})); then
   ((made_policy)) && rm -f "$policy"
   say "installed in $((SECONDS - t0)) s"
 fi
-say "$(sinfo --version 2>/dev/null || echo 'slurm ?'), munge $(dpkg-query -W -f='${Version}' munge)"
+say "slurm-wlm $(dpkg-query -W -f='${Version}' slurm-wlm), munge $(dpkg-query -W -f='${Version}' munge)"
 
 # --- private daemons -----------------------------------------------------------
 WORK="$(mktemp -d /tmp/fivelink-slurm.XXXXXX)"
@@ -142,11 +142,23 @@ cat >sweep.sbatch <<EOF
 #SBATCH --time=00:30:00
 #SBATCH --output=logs/%x-%A_%a.out
 set -euo pipefail
-N=\${SLURM_ARRAY_TASK_COUNT}
+N=$SHARDS                              # the shard count, also when one task is resubmitted
 K=\${SLURM_ARRAY_TASK_ID}
 ./build/fivelink sweep $SWEEP_REL \\
   --out "out/mc/shard-\${K}" --shard "\${K}/\${N}" --jobs "\${SLURM_CPUS_PER_TASK}" --resume
 EOF
+# Waits until the jobs have left the queue; a merge whose dependency failed
+# would wait forever, so it fails at once.
+waitFor() {
+  local t0=$SECONDS
+  while [[ -n "$(squeue -h -j "$1,$2" 2>/dev/null)" ]]; do
+    if squeue -h -j "$2" -o '%r' 2>/dev/null | grep -q DependencyNeverSatisfied; then
+      say "job $1 failed, so merge job $2 can never run:"; tail -n 5 logs/* >&2; exit 1
+    fi
+    ((SECONDS - t0 < TIMEOUT_S)) || { say "jobs still queued after $TIMEOUT_S s"; squeue >&2; exit 1; }
+    sleep 1
+  done
+}
 t0=$SECONDS
 jid=$(sbatch --parsable sweep.sbatch)
 mid=$(sbatch --parsable --dependency=afterok:${jid} --output=logs/merge-%j.out --wrap \
@@ -156,10 +168,7 @@ say "submitted array job $jid ($SHARDS tasks) and merge job $mid (afterok:$jid)"
 # Meanwhile, the reference: the unsharded sweep on this machine.
 "$BUILD/fivelink" sweep "$SWEEP" --out "$WORK/work/out/whole" --jobs 1 --no-progress >/dev/null
 
-while [[ -n "$(squeue -h -j "$jid,$mid" 2>/dev/null)" ]]; do
-  ((SECONDS - t0 < TIMEOUT_S)) || { say "jobs still queued after $TIMEOUT_S s"; squeue >&2; exit 1; }
-  sleep 1
-done
+waitFor "$jid" "$mid"
 say "jobs left the queue after $((SECONDS - t0)) s"
 state=$(scontrol -o show job "$mid" 2>/dev/null | grep -o 'JobState=[A-Z]*' || true)
 [[ $state == JobState=COMPLETED ]] || { say "merge job $mid: ${state:-unknown state}"; cat logs/* >&2; exit 1; }
@@ -169,4 +178,14 @@ done
 cmp out/mc/merged/results.csv out/whole/results.csv
 cmp out/mc/merged/summary.json out/whole/summary.json
 rows=$(($(wc -l <out/mc/merged/results.csv) - 1))
-say "PASS: $SHARDS array tasks + dependent merge: merged results.csv ($rows runs) and summary.json are byte-identical to the unsharded run"
+say "$SHARDS array tasks + dependent merge: merged results.csv ($rows runs) and summary.json are byte-identical to the unsharded run"
+
+# A lost shard is rerun alone, as docs/cluster.md says (sbatch --array=K),
+# and the merge repeated.
+rm -rf out/mc/shard-2 out/mc/merged
+jid=$(sbatch --parsable --array=2 sweep.sbatch)
+mid=$(sbatch --parsable --dependency=afterok:${jid} --output=logs/merge-%j.out --wrap \
+  './build/fivelink merge out/mc/shard-* --out out/mc/merged')
+waitFor "$jid" "$mid"
+cmp out/mc/merged/results.csv out/whole/results.csv
+say "PASS: shard 2 rerun alone (sbatch --array=2) and merged again: byte-identical"
