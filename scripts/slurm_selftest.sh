@@ -11,7 +11,8 @@
 # with service start-up blocked during the install. Nothing is configured
 # system-wide: munged and the Slurm daemons run from a private folder
 # (key, socket, slurm.conf, state, logs) on localhost only, started by hand
-# (no systemd), on ports 16817/16818. Exits 77 (skipped) when not root.
+# (no systemd), on a random pair of ports above 20000 (two copies may run at
+# once). Exits 77 (skipped) when not root.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="$(cd "${1:-$ROOT/build}" && pwd)"
@@ -40,7 +41,10 @@ if ((${#need[@]})); then
   if [[ ! -e $policy ]]; then
     printf '#!/bin/sh\nexit 101\n' >"$policy" && chmod 755 "$policy" && made_policy=1
   fi
-  install() { DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${need[@]}" >&2; }
+  install() {
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
+      -o DPkg::Lock::Timeout=300 "${need[@]}" >&2
+  }
   install || { apt-get update -qq && install; } || { ((made_policy)) && rm -f "$policy"; exit 1; }
   ((made_policy)) && rm -f "$policy"
   say "installed in $((SECONDS - t0)) s"
@@ -82,14 +86,15 @@ munge --socket="$SOCKET" -n </dev/null | unmunge --socket="$SOCKET" >/dev/null
 say "munged up (pid ${pids[0]})"
 
 HOST="$(hostname -s)"
+PORT=$((20000 + RANDOM % 20000 * 2))
 CPUS="$(nproc)"
 MEM_MB=$(( $(awk '/MemTotal/ {print $2}' /proc/meminfo) / 1024 * 9 / 10 ))
 export SLURM_CONF="$WORK/slurm.conf"
 cat >"$SLURM_CONF" <<EOF
 ClusterName=fivelink-selftest
 SlurmctldHost=$HOST(127.0.0.1)
-SlurmctldPort=16817
-SlurmdPort=16818
+SlurmctldPort=$PORT
+SlurmdPort=$((PORT + 1))
 AuthType=auth/munge
 AuthInfo=socket=$SOCKET
 CredType=cred/munge
