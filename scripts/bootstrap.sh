@@ -10,6 +10,7 @@ PACKAGES=(
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev liblodepng-dev libnlopt-cxx-dev
   libbenchmark-dev python3 python3-matplotlib python3-numpy python3-dev pybind11-dev
   python3-pil chromium
+  parallel
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
