@@ -1,6 +1,7 @@
 // `fivelink bench [--json]`: per plant, median ns per bare mj_step and per
-// harness step and their ratio (target <= 1.5); sweep throughput with 1 and 2
-// jobs. Machine output (--json) on stdout.
+// harness step and their ratio (target <= 1.2), the per-run setup (target
+// <= 1 ms); sweep throughput with 1 and 2 jobs and their scaling (target >=
+// 0.9 x the CPUs used). Machine output (--json) on stdout.
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -30,7 +31,7 @@ std::function<int()> setupBench(CLI::App& parent) {
       ->check(CLI::Range(3, 10000));
   cmd->add_option("--steps", args->options.steps_per_batch, "steps per batch")
       ->check(CLI::Range(10, 100000));
-  cmd->add_option("--sweep-runs", args->options.sweep_runs, "runs per throughput sweep")
+  cmd->add_option("--sweep-runs", args->options.sweep_runs, "runs per throughput sweep (default 200)")
       ->check(CLI::Range(1, 100000));
   cmd->add_option("--sweep-duration", args->options.sweep_duration,
                   "simulated seconds per throughput run")

@@ -18,6 +18,7 @@
 #include "harness/runner.h"
 #include "harness/sweep.h"
 #include "harness/sweep_spec.h"
+#include "harness/timestep_frontier.h"
 #include "render/plot_script.h"
 
 namespace fs = std::filesystem;
@@ -107,6 +108,7 @@ std::function<int()> setupSuite(CLI::App& app) {
       compares.emplace_back(s.name, s.record.compare_with);
     }
     const auto t_scenarios = Clock::now();
+    double renders_s = 0.0, plots_s = 0.0;  // of the scenario runs
     for (const fivelink::harness::Scenario& s : suite) {
       if (!args->quiet) std::fprintf(stderr, "suite: running %s ...\n", s.name.c_str());
       fivelink::harness::RunOptions opt;
@@ -115,6 +117,8 @@ std::function<int()> setupSuite(CLI::App& app) {
       opt.quiet = args->quiet;
       const fivelink::harness::RunResult r = fivelink::harness::runScenario(s, opt);
       if (!r.error.empty()) ++errors;
+      renders_s += r.wall.renders;
+      plots_s += r.wall.plots;
       const std::string note = !r.error.empty() ? r.error : r.fall_detail;
       text += fmt::format("{:<34} {:>10} {:>9.3f} {:>6} {:>8.1f}  {}\n", s.name, toString(r.status),
                           r.duration_s, r.steps, r.wall.total(), note);
@@ -123,7 +127,10 @@ std::function<int()> setupSuite(CLI::App& app) {
       row_of[s.name] = table.size();
       table.push_back(row);
     }
-    timing += fmt::format("  {:<40} {:>8.1f} s\n", "scenarios (runs, plots, renders)", seconds(t_scenarios));
+    timing += fmt::format("  {:<40} {:>8.1f} s\n", "scenarios (runs, outputs, replays)",
+                          seconds(t_scenarios) - renders_s - plots_s);
+    timing += fmt::format("  {:<40} {:>8.1f} s\n", "renders (frames, stick diagrams)", renders_s);
+    timing += fmt::format("  {:<40} {:>8.1f} s\n", "plots", plots_s);
     // Ground forces of a run next to another's (seed 002 Fig. 12: compliant vs rigid).
     const auto t_compare = Clock::now();
     for (const auto& [name, other] : compares) {
@@ -166,6 +173,17 @@ std::function<int()> setupSuite(CLI::App& app) {
         row["wall_s"] = out.wall_s;
         table.push_back(row);
       }
+    }
+    if (!args->no_sweeps) {
+      // The engine-timestep speed-accuracy frontier (docs/results/performance.md).
+      if (!args->quiet) std::fprintf(stderr, "suite: timestep frontier ...\n");
+      const fivelink::harness::FrontierReport frontier = fivelink::harness::runTimestepFrontier(
+          fivelink::harness::defaultFrontierCases(), fivelink::harness::defaultFrontierTimesteps(), args->jobs,
+          /*max_steps=*/15);
+      fivelink::harness::writeJsonAtomic((fs::path(args->out) / "timestep_frontier.json").string(),
+                                         frontier.toJson());
+      text += frontier.text();
+      timing += fmt::format("  {:<40} {:>8.1f} s\n", "timestep frontier", frontier.wall_s);
     }
     timing += fmt::format("  {:<40} {:>8.1f} s\n", "total", seconds(t_scenarios));
     text += timing;

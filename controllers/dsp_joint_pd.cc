@@ -30,18 +30,32 @@ DspJointPdController::DspJointPdController(const model::DspModel& estimated,
   gains_.validate();
 }
 
+const DspJointPdController::Feedforward& DspJointPdController::feedforward(
+    const DspReferencePoint& r) const {
+  if (ff_.valid && ff_.p == r.p && ff_.dp == r.dp && ff_.ddp == r.ddp) return ff_;
+  ff_.p = r.p;
+  ff_.dp = r.dp;
+  ff_.ddp = r.ddp;
+  ff_.th_d = model_.inverseKinematicsClamped(r.p);
+  ff_.dth_d = model_.dthetaFromDp(ff_.th_d, r.dp);
+  ff_.tau_ff = Vec5::Zero();
+  if (gains_.feedforward) {
+    const model::DspTerms ref = model_.terms(ff_.th_d, ff_.dth_d);
+    ff_.tau_ff = Sinv_ * shareLoad(model_, ref, ff_.th_d, ff_.dth_d,
+                                   equivalentControl(ref, r.dp, r.ddp), r.ddp, gains_.load_sharing);
+  }
+  ff_.valid = true;
+  return ff_;
+}
+
 DspControlOutput DspJointPdController::compute(const DspMeasurement& m,
                                                const DspReferencePoint& r, double dt,
                                                DspControllerState& state) const {
   DspControlOutput out = trackingErrors(m, r);
-  const Vec5 th_d = model_.inverseKinematicsClamped(r.p);
-  const Vec5 dth_d = model_.dthetaFromDp(th_d, r.dp);
-  Vec5 tau = Vec5::Zero();
-  if (gains_.feedforward) {
-    const model::DspTerms ref = model_.terms(th_d, dth_d);
-    tau = Sinv_ * shareLoad(model_, ref, th_d, dth_d, equivalentControl(ref, r.dp, r.ddp), r.ddp,
-                            gains_.load_sharing);
-  }
+  const Feedforward& ff = feedforward(r);
+  const Vec5& th_d = ff.th_d;
+  const Vec5& dth_d = ff.dth_d;
+  Vec5 tau = ff.tau_ff;
   const Vec5 q_err = S_.transpose() * (th_d - m.theta);
   const Vec5 dq_err = S_.transpose() * (dth_d - m.dtheta);
   tau += gains_.kp.cwiseProduct(q_err) + gains_.kd.cwiseProduct(dq_err);

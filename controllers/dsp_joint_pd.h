@@ -32,9 +32,20 @@ class DspJointPdController final : public DspController {
                            DspControllerState& state) const override;
 
  private:
+  /// θ_d, θ̇_d and S⁻¹ T_ff of the last reference point: a held reference
+  /// (reference = "hold") repeats the same point every step, and the
+  /// feed-forward is a function of it alone, so it is computed once.
+  struct Feedforward {
+    bool valid = false;
+    Vec3 p, dp, ddp;
+    Vec5 th_d, dth_d, tau_ff;
+  };
+  const Feedforward& feedforward(const DspReferencePoint& r) const;
+
   model::DspModel model_;
   DspJointPdGains gains_;
   Mat5 S_, Sinv_;
+  mutable Feedforward ff_;
 };
 
 }  // namespace fivelink::controllers

@@ -94,6 +94,18 @@ std::array<FootContact, 2> HuntCrossleyGround::apply(Plant& plant, double dt) {
   return contacts_;
 }
 
+std::array<FootContact, 2> HuntCrossleyGround::applyWithinStep(Plant& plant, double dt) {
+  contacts_ = evaluate(plant, dt, true, points_, /*kinematics_current=*/true);
+  return contacts_;
+}
+
+std::array<FootContact, 2> HuntCrossleyGround::stepOnce(Plant& plant) {
+  plant.stepPositionVelocity();
+  applyWithinStep(plant, plant.timestep());
+  plant.stepAcceleration();
+  return contacts_;
+}
+
 std::array<FootContact, 2> HuntCrossleyGround::measure(Plant& plant) const {
   std::array<std::array<Point, 2>, 2> scratch = points_;
   // dt → 0: ρ̄ = ρ and (ρ(t+dt) − ρ)/dt → ρ̇ = ẋ − (α1/β)|ẋ|ρ, to O(dt).
@@ -101,7 +113,8 @@ std::array<FootContact, 2> HuntCrossleyGround::measure(Plant& plant) const {
 }
 
 std::array<FootContact, 2> HuntCrossleyGround::evaluate(
-    Plant& plant, double dt, bool commit, std::array<std::array<Point, 2>, 2>& points) const {
+    Plant& plant, double dt, bool commit, std::array<std::array<Point, 2>, 2>& points,
+    bool kinematics_current) const {
   if (plant.model() != bound_) {
     throw std::invalid_argument(fmt::format(
         "{}: HuntCrossleyGround::apply: plant is not the one this ground was bound to",
@@ -112,10 +125,13 @@ std::array<FootContact, 2> HuntCrossleyGround::evaluate(
   }
   const mjModel* m = plant.model();
   mjData* d = plant.mutableData();
-  // Current kinematics and velocities (mj_step leaves xpos one step stale).
-  mj_kinematics(m, d);
-  mj_comPos(m, d);
-  mj_comVel(m, d);
+  // Current kinematics and velocities (mj_step leaves xpos one step stale;
+  // mj_step1 has just computed them).
+  if (!kinematics_current) {
+    mj_kinematics(m, d);
+    mj_comPos(m, d);
+    mj_comVel(m, d);
+  }
 
   // Surfaces: the ground plane and the enabled step boxes (axis-aligned).
   const double z_ground = m->geom_pos[3 * plant.groundGeom() + 2];
@@ -190,10 +206,7 @@ std::array<FootContact, 2> HuntCrossleyGround::evaluate(
 }
 
 std::array<FootContact, 2> HuntCrossleyGround::step(Plant& plant, int n) {
-  for (int i = 0; i < n; ++i) {
-    apply(plant, plant.timestep());
-    plant.step();
-  }
+  for (int i = 0; i < n; ++i) stepOnce(plant);
   return contacts_;
 }
 

@@ -77,8 +77,17 @@ class HuntCrossleyGround {
   /// negative y (0 if none). Throws std::invalid_argument if `plant` is not
   /// the one bound at construction.
   std::array<FootContact, 2> apply(Plant& plant, double dt);
-  /// n times: apply(plant, plant.timestep()) then plant.step(). Returns the
-  /// contacts of the last apply.
+  /// apply() for a plant between Plant::stepPositionVelocity() and
+  /// Plant::stepAcceleration(): the first half of mj_step has just computed
+  /// the kinematics and velocities of the current qpos/qvel, so they are used
+  /// as they are (the same numbers apply() computes itself, once instead of
+  /// twice per step). Throws as apply().
+  std::array<FootContact, 2> applyWithinStep(Plant& plant, double dt);
+  /// One engine step with the ground: stepPositionVelocity(),
+  /// applyWithinStep(), stepAcceleration(). Bit for bit apply() + Plant::step().
+  std::array<FootContact, 2> stepOnce(Plant& plant);
+  /// n times stepOnce(plant) (apply(plant, plant.timestep()) then
+  /// plant.step()). Returns the contacts of the last apply.
   std::array<FootContact, 2> step(Plant& plant, int n = 1);
   /// The contacts apply() would return at the current state (with ρ frozen,
   /// as for an infinitesimal step), without writing xfrc_applied or changing
@@ -99,8 +108,10 @@ class HuntCrossleyGround {
  private:
   /// apply()/measure(): with `commit` the points, ρ, contacts_ and
   /// xfrc_applied are updated; without, `points` is a scratch copy.
+  /// `kinematics_current`: xpos, xipos and cvel already belong to qpos/qvel.
   std::array<FootContact, 2> evaluate(Plant& plant, double dt, bool commit,
-                                      std::array<std::array<Point, 2>, 2>& points) const;
+                                      std::array<std::array<Point, 2>, 2>& points,
+                                      bool kinematics_current = false) const;
 
   HuntCrossleyParams params_;
   ForcePoint where_;

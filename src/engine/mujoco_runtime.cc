@@ -2,7 +2,10 @@
 
 #include <atomic>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <mutex>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <mujoco/mujoco.h>
@@ -75,6 +78,46 @@ ModelPtr copyModel(const mjModel* m) {
   if (!out) throw std::runtime_error("mj_copyModel failed");
   return ModelPtr(out);
 }
+
+namespace {
+
+/// One compiled MJCF file, identified by its text (so an edited file is
+/// compiled again even within the same second).
+struct CachedModel {
+  std::string text;
+  ModelPtr model;
+};
+
+std::mutex g_cache_mutex;
+std::map<std::string, CachedModel>& modelCache() {
+  static auto* cache = new std::map<std::string, CachedModel>();  // lives until exit
+  return *cache;
+}
+std::atomic<long> g_compiled{0};
+
+}  // namespace
+
+ModelPtr loadModelCopy(const std::string& path) {
+  ensureMujocoRuntime();
+  std::ifstream in(path, std::ios::binary);
+  if (!in || !std::filesystem::is_regular_file(path)) {
+    throw std::runtime_error(fmt::format("cannot load MJCF '{}': file not found", path));
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string key = std::filesystem::absolute(path).lexically_normal().string();
+  std::lock_guard<std::mutex> lock(g_cache_mutex);
+  CachedModel& entry = modelCache()[key];
+  if (!entry.model || entry.text != text.str()) {
+    entry.model.reset();
+    entry.model = loadModel(path);
+    entry.text = text.str();
+    g_compiled.fetch_add(1);
+  }
+  return copyModel(entry.model.get());
+}
+
+long compiledModelCount() { return g_compiled.load(); }
 
 std::string plantPath(const std::string& params_name, const std::string& contact) {
   if (params_name != "dehghani" && params_name != "muwu2004") {

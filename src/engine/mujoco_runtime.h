@@ -51,6 +51,16 @@ ModelPtr loadModel(const std::string& path);
 /// Deep copy of a compiled model (mj_copyModel).
 ModelPtr copyModel(const mjModel_* m);
 
+/// A private copy of the compiled model of `path`. Each distinct file (path,
+/// size, modification time and contents) is compiled once per process
+/// (mj_loadXML, which MuJoCo 2.2 serialises behind a global lock) and kept
+/// read-only; every call returns its own mj_copyModel of it, so callers may
+/// edit the copy freely. A copy simulates bit for bit like a fresh load.
+/// Thread-safe. Errors as loadModel().
+ModelPtr loadModelCopy(const std::string& path);
+/// Number of MJCF compilations loadModelCopy() has done in this process.
+long compiledModelCount();
+
 /// <data root>/models/<params_name>_<contact>.xml (common/data_paths.h), with params_name in
 /// {dehghani, muwu2004} and contact in {rigid, soft}; throws
 /// std::invalid_argument naming the bad value and the allowed ones, and

@@ -35,7 +35,7 @@ int requireId(const mjModel* m, mjtObj type, const std::string& name, const std:
 
 Plant::Plant(const std::string& mjcf_path, std::string name)
     : name_(name.empty() ? mjcf_path : std::move(name)), path_(mjcf_path) {
-  m_ = loadModel(mjcf_path);
+  m_ = loadModelCopy(mjcf_path);  // compiled once per process, copied per plant
   d_ = DataPtr(mj_makeData(m_.get()));
   if (!d_) throw std::runtime_error(fmt::format("MJCF '{}': mj_makeData failed", path_));
   bind();
@@ -259,6 +259,9 @@ void Plant::setCtrl(int actuator_id, double value) { d_->ctrl[actuator_id] = val
 void Plant::step(int n) {
   for (int i = 0; i < n; ++i) mj_step(m_.get(), d_.get());
 }
+
+void Plant::stepPositionVelocity() { mj_step1(m_.get(), d_.get()); }
+void Plant::stepAcceleration() { mj_step2(m_.get(), d_.get()); }
 
 void Plant::forward() { mj_forward(m_.get(), d_.get()); }
 
@@ -494,6 +497,13 @@ void Plant::scaleLink(Link link, double mass_factor, double inertia_factor, doub
   DataPtr scratch(mj_makeData(m));
   mj_setConst(m, scratch.get());
   mj_forward(m, d_.get());
+}
+
+void Plant::setTimestep(double dt) {
+  if (!(std::isfinite(dt) && dt >= 1e-6 && dt <= 0.1)) {
+    throw std::invalid_argument(fmt::format("{}: timestep {} s outside [1e-6, 0.1]", name_, dt));
+  }
+  m_->opt.timestep = dt;
 }
 
 void Plant::setContactsEnabled(bool enabled) {

@@ -54,7 +54,8 @@ struct ContactSoftness {
 
 class Plant {
  public:
-  /// Load `mjcf_path` (MuJoCo's error text on failure) and bind the names of
+  /// Load `mjcf_path` (MuJoCo's error text on failure; compiled once per
+  /// process, each plant owns a copy: engine::loadModelCopy) and bind the names of
   /// the MJCF convention. Throws std::runtime_error naming the file and the
   /// missing joint/site/actuator. The state is reset to keyframe "stand" if
   /// present. `name` is informational (e.g. "dehghani/rigid").
@@ -118,6 +119,14 @@ class Plant {
 
   // ---- stepping -------------------------------------------------------------
   void step(int n = 1);     ///< mj_step n times
+  /// mj_step split in two (Euler only, as every models/*.xml): the first half
+  /// (mj_step1: position and velocity stages, so xpos, xipos, cvel belong to
+  /// the current qpos/qvel) and the second (mj_step2: actuation,
+  /// acceleration, constraints, integration). ctrl and xfrc_applied written
+  /// between the two act on this step; step1 + step2 is bit for bit one
+  /// mj_step, without recomputing kinematics for forces computed in between.
+  void stepPositionVelocity();
+  void stepAcceleration();
   void forward();           ///< mj_forward
   /// Warning counters since the last reset()/clearWarnings() (BADQACC etc.).
   WarningReport warnings() const { return readWarnings(d_.get()); }
@@ -172,6 +181,10 @@ class Plant {
   /// params.h: torso from hip, thigh from knee, shank from the foot tip).
   /// Factors must be finite and > 0. Calls mj_setConst.
   void scaleLink(Link link, double mass_factor, double inertia_factor, double com_factor);
+  /// Engine timestep opt.timestep (s): finite, in [1e-6, 0.1]; otherwise
+  /// std::invalid_argument. Contact parameters are not touched (the direct
+  /// solref (−k, −b) is in 1/s² and 1/s, independent of the timestep).
+  void setTimestep(double dt);
   /// Disable/enable all contacts (opt.disableflags mjDSBL_CONTACT).
   void setContactsEnabled(bool enabled);
 

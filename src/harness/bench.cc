@@ -30,10 +30,18 @@ double median(std::vector<double> v) {
 /// (when `bare` is given) per bare MuJoCo step (engine::timeBareSteps) on a
 /// copy of the session's plant.
 /// Batches in which the run ends are dropped.
+/// When `setup_ms` is given, also the thread-CPU ms of each batch's setup as
+/// a sweep run does it (the scenario parsed from its TOML table, then the
+/// Session built).
 void timeBatches(const Scenario& s, int batches, int steps, std::vector<double>& harness_ns,
-                 std::vector<double>* bare_ns, const ControllerSource& controller = {}) {
+                 std::vector<double>* bare_ns, const ControllerSource& controller = {},
+                 std::vector<double>* setup_ms = nullptr) {
   for (int b = 0; b < batches; ++b) {
+    const double s0 = engine::threadCpuNs();
+    // The parse is timed only: `s` has the bench's longer stop.duration.
+    if (setup_ms) (void)parseScenario(s.resolved, s.source);
     Session session(s, /*record_trace=*/true, /*record_snapshots=*/false, controller);
+    if (setup_ms) setup_ms->push_back(1e-6 * (engine::threadCpuNs() - s0));
     if (!session.step()) continue;  // ctrl now holds the controller's torques
     double bare_batch = 0.0;
     if (bare_ns) {
@@ -74,8 +82,9 @@ StepTiming benchSteps(const Scenario& scenario, int batches, int steps_per_batch
   out.scenario = s.name;
   out.controller = s.controller.type;
   out.steps_per_batch = steps_per_batch;
-  std::vector<double> bare_ns, harness_ns;
-  timeBatches(s, batches, steps_per_batch, harness_ns, &bare_ns);
+  std::vector<double> bare_ns, harness_ns, setup_ms;
+  timeBatches(s, batches, steps_per_batch, harness_ns, &bare_ns, {}, &setup_ms);
+  out.setup_ms = median(setup_ms);
   if (harness_ns.size() < 3)
     throw std::runtime_error(fmt::format(
         "bench: scenario '{}' ({}) ends within {} steps of its start in {} of {} batches; "
@@ -167,7 +176,8 @@ nlohmann::json BenchReport::toJson() const {
                            {"harness_step_ns", s.harness_step_ns},
                            {"ratio", s.ratio},
                            {"passive_step_ns", s.passive_step_ns},
-                           {"target_ratio", 1.5},
+                           {"target_ratio", kTargetRatio},
+                           {"setup_ms", s.setup_ms},
                            {"batches", s.batches},
                            {"steps_per_batch", s.steps_per_batch}});
   j["sweep_throughput"] = nlohmann::json::array();
@@ -179,23 +189,54 @@ nlohmann::json BenchReport::toJson() const {
                                      {"runs_per_s", t.runs_per_s},
                                      {"cpu_s", t.cpu_s},
                                      {"cpus_used", t.wall_s > 0 ? t.cpu_s / t.wall_s : 0.0}});
+  double setup_max = 0.0, ratio_max = 0.0;
+  for (const auto& s : steps) {
+    setup_max = std::max(setup_max, s.setup_ms);
+    ratio_max = std::max(ratio_max, s.ratio);
+  }
+  j["setup_ms"] = setup_max;  // the slowest plant row's per-run setup
+  j["target_setup_ms"] = kTargetSetupMs;
+  j["max_ratio"] = ratio_max;
+  if (const auto sc = scaling()) {
+    j["sweep_scaling"] = {{"jobs", sc->jobs},
+                          {"speedup", sc->speedup},
+                          {"cpus_used", sc->cpus_used},
+                          {"target_speedup", kTargetScalingPerCpu * sc->cpus_used},
+                          {"speedup_per_cpu", sc->cpus_used > 0 ? sc->speedup / sc->cpus_used : 0.0}};
+  }
   return j;
 }
 
+std::optional<BenchReport::Scaling> BenchReport::scaling() const {
+  const ThroughputTiming* one = nullptr;
+  const ThroughputTiming* most = nullptr;
+  for (const auto& t : sweeps) {
+    if (t.jobs == 1) one = &t;
+    if (!most || t.jobs > most->jobs) most = &t;
+  }
+  if (!one || !most || most->jobs < 2 || one->runs_per_s <= 0 || most->wall_s <= 0) return std::nullopt;
+  return Scaling{most->jobs, most->runs_per_s / one->runs_per_s, most->cpu_s / most->wall_s};
+}
+
 std::string BenchReport::text() const {
-  std::string out = fmt::format("{:<24} {:<12} {:>11} {:>16} {:>7} {:>18}\n", "plant",
+  std::string out = fmt::format("{:<24} {:<12} {:>11} {:>16} {:>7} {:>18} {:>9}\n", "plant",
                                 "controller", "mj_step ns", "harness step ns", "ratio",
-                                "passive step ns");
+                                "passive step ns", "setup ms");
   for (const auto& s : steps)
-    out += fmt::format("{:<24} {:<12} {:>11.0f} {:>16.0f} {:>7.3f} {:>18.0f}{}\n", s.plant,
+    out += fmt::format("{:<24} {:<12} {:>11.0f} {:>16.0f} {:>7.3f} {:>18.0f} {:>9.3f}{}{}\n", s.plant,
                        s.controller, s.mj_step_ns, s.harness_step_ns, s.ratio, s.passive_step_ns,
-                       s.ratio <= 1.5 ? "" : "  (target <= 1.5)");
+                       s.setup_ms, s.ratio <= kTargetRatio ? "" : fmt::format("  (target ratio <= {})", kTargetRatio),
+                       s.setup_ms <= kTargetSetupMs ? "" : fmt::format("  (target setup <= {} ms)", kTargetSetupMs));
   for (const auto& t : sweeps)
     out += fmt::format(
         "sweep throughput, {} job{}: {:.1f} runs/s ({} runs of {} s in {:.2f} s wall, {:.2f} s CPU = "
         "{:.2f} CPUs busy)\n",
         t.jobs, t.jobs == 1 ? "" : "s", t.runs_per_s, t.runs, t.duration_s, t.wall_s, t.cpu_s,
         t.wall_s > 0 ? t.cpu_s / t.wall_s : 0.0);
+  if (const auto sc = scaling())
+    out += fmt::format("sweep scaling, {} jobs over 1: {:.2f}x with {:.2f} CPUs used (target >= {:.2f}x = {} x CPUs)\n",
+                       sc->jobs, sc->speedup, sc->cpus_used, kTargetScalingPerCpu * sc->cpus_used,
+                       kTargetScalingPerCpu);
   return out;
 }
 

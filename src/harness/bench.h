@@ -5,6 +5,10 @@
 /// recording — exactly what runScenario does per step), their ratio, and the
 /// sweep throughput (runs/s) with 1 and 2 jobs on a short scenario.
 ///
+/// Targets (BenchReport): every C++ controller row <= 1.2 x bare mj_step,
+/// per-run setup <= 1 ms, and N-job sweep throughput over 1-job >= 0.9 x
+/// cpus_used of the N-job sweep.
+///
 /// Method: each batch builds a fresh Session from the scenario's initial
 /// state (feet on the ground), takes one harness step (so ctrl holds the
 /// controller's torques), copies the plant, then times `steps_per_batch`
@@ -13,6 +17,7 @@
 /// both alike. Times are the calling thread's CPU time
 /// (CLOCK_THREAD_CPUTIME_ID), so other processes on a shared machine do not
 /// inflate them; the result is the median over batches of ns per step.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +35,12 @@ struct StepTiming {
   double mj_step_ns = 0.0;       ///< median ns per bare mj_step
   double harness_step_ns = 0.0;  ///< median ns per Session::step()
   double ratio = 0.0;            ///< harness / bare
+  /// Median thread-CPU ms of one run's setup, as a sweep run does it: the
+  /// scenario parsed from its TOML table, then the Session built (a copy of
+  /// the compiled model with the scenario's edits, the controller, the
+  /// observers with their buffers reserved). The first batch compiles the
+  /// MJCF; the median is over all batches.
+  double setup_ms = 0.0;
   /// Median ns per Session::step() with controller.type = "passive" (zero
   /// torque): the harness's own share without the controller; 0 if the
   /// passive run falls within a batch in most batches.
@@ -57,7 +68,7 @@ struct BenchOptions {
   /// Sweep throughput: `sweep_runs` runs of `sweep_duration` s of
   /// `sweep_scenario` (default scenarios/baseline_muwu_stand.toml), per job count.
   std::string sweep_scenario;
-  int sweep_runs = 16;
+  int sweep_runs = 200;
   double sweep_duration = 0.25;
   std::vector<int> jobs{1, 2};
 };
@@ -65,6 +76,20 @@ struct BenchOptions {
 struct BenchReport {
   std::vector<StepTiming> steps;
   std::vector<ThroughputTiming> sweeps;
+  /// Target of every C++ controller row: harness step <= 1.2 x bare mj_step.
+  static constexpr double kTargetRatio = 1.2;
+  /// Target of the per-run setup (setup_ms of every row), ms.
+  static constexpr double kTargetSetupMs = 1.0;
+  /// Target of the sweep scaling: runs/s with N jobs over runs/s with 1 job
+  /// >= 0.9 x the CPUs the N-job sweep got (cpus_used = CPU time / wall time).
+  static constexpr double kTargetScalingPerCpu = 0.9;
+  /// Runs/s of the sweep with the most jobs over the 1-job sweep, and the
+  /// CPUs that sweep got (its process CPU time over its wall time).
+  struct Scaling {
+    int jobs = 0;
+    double speedup = 0.0, cpus_used = 0.0;
+  };
+  std::optional<Scaling> scaling() const;
   nlohmann::json toJson() const;
   std::string text() const;  ///< human-readable table
 };

@@ -18,6 +18,7 @@ engine::Link linkOf(int k) {
 
 engine::Plant buildPlant(const Scenario& s) {
   engine::Plant plant(s.plant.mjcf, s.name);
+  if (s.plant.timestep) plant.setTimestep(*s.plant.timestep);
   for (int k = 0; k < 5; ++k) {
     const model::LinkScale& f = s.plant.scale.link(k);
     if (f.mass != 1.0 || f.inertia != 1.0 || f.com != 1.0) plant.scaleLink(linkOf(k), f.mass, f.inertia, f.com);

@@ -44,6 +44,10 @@ struct PlantSpec {
   std::optional<double> contact_stiffness;  ///< direct solref K (1/s²), [1e2, 1e8]
   std::optional<double> contact_damping;    ///< direct solref B (1/s), [0, 1e5]
   std::optional<double> friction;           ///< sliding μ, [0.001, 5]; the LuGre β on hunt_crossley
+  /// Engine timestep opt.timestep (s), [1e-5, 5e-3]; unset = the MJCF's. The
+  /// direct solref (−k, −b) and the Hunt-Crossley constants are physical
+  /// (1/s², 1/s; N/m^n), so they hold across timesteps.
+  std::optional<double> timestep;
   /// Seed 002 eqs. (41)-(42) constants, Table 3 by default; [plant.hunt_crossley],
   /// only with contact = "hunt_crossley".
   engine::HuntCrossleyParams hunt_crossley;

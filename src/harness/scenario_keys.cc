@@ -238,6 +238,11 @@ std::vector<ScenarioKey> buildKeys() {
                      "solref −b; MuJoCo 2.2's friction rows use it too (a touching-down foot slides about "
                      "v_t·d/b)",
                      [](auto& s) -> auto& { return s.plant.contact_damping; }));
+  add(optionalNumber("plant.timestep", 1e-5, 5e-3, "s", "MJCF",
+                     "engine timestep (opt.timestep; the controller runs every step); the contact "
+                     "parameters stay as they are (physical units), so a large step can break "
+                     "the contact's stability limit (docs/results/performance.md)",
+                     [](auto& s) -> auto& { return s.plant.timestep; }));
   add(optionalNumber("plant.friction", 1e-3, 5.0, "(sliding mu; LuGre beta on hunt_crossley)", "MJCF (1)",
                      "sliding μ of every geom; on hunt_crossley also the LuGre β",
                      [](auto& s) -> auto& { return s.plant.friction; }));

@@ -167,9 +167,13 @@ bool Session::stepUnguarded() {
   for (StepObserver* o : evaluators_) o->onControl(c);
 
   plant_.setJointTorques(controller_->stance(), tau_);
-  if (hunt_crossley_) contacts_ = hunt_crossley_->apply(plant_, dt);
   const double t_before = plant_.time();
-  plant_.step();
+  if (hunt_crossley_) {
+    // The ground's forces from the kinematics the first half of mj_step computes.
+    contacts_ = hunt_crossley_->stepOnce(plant_);
+  } else {
+    plant_.step();
+  }
   ++engine_steps_;
   const engine::WarningReport w = plant_.warnings();
   if (w.any()) {

@@ -5,6 +5,6 @@ if(TARGET fivelink_harness)
   fivelink_add_test(harness_tests
     SOURCES scenario_errors_test.cc resolved_roundtrip_test.cc baseline_runs_test.cc
             run_outputs_test.cc walking_test.cc dsp_engine_test.cc divergence_test.cc
-            output_schema_test.cc
+            output_schema_test.cc timestep_frontier_test.cc
     LIBS fivelink_harness)
 endif()

@@ -32,6 +32,12 @@ TEST(Bench, ReportsStepTimingsAndThroughput) {
   const nlohmann::json j = r.toJson();
   EXPECT_TRUE(j["plants"][0].contains("ratio"));
   EXPECT_TRUE(j["sweep_throughput"][1].contains("runs_per_s"));
+  EXPECT_GT(r.steps[0].setup_ms, 0.0);  // measured, never compared with a speed
+  EXPECT_DOUBLE_EQ(j["setup_ms"].get<double>(), r.steps[0].setup_ms);
+  ASSERT_TRUE(j.contains("sweep_scaling"));
+  EXPECT_EQ(j["sweep_scaling"]["jobs"].get<int>(), 2);
+  EXPECT_DOUBLE_EQ(j["sweep_scaling"]["speedup"].get<double>(),
+                   r.sweeps[1].runs_per_s / r.sweeps[0].runs_per_s);
   EXPECT_THAT(r.text(), ::testing::HasSubstr("dehghani_rigid"));
 }
 
