@@ -62,6 +62,7 @@ PointRun runPoint(const FrontierCase& c, double dt, int max_steps) {
       if (soft.solref[0] < 0) {
         p.sqrt_k_dt = std::sqrt(-soft.solref[0]) * dt;
         p.b_dt = -soft.solref[1] * dt;
+        p.euler_index = (p.sqrt_k_dt * p.sqrt_k_dt + 2.0 * p.b_dt) / 4.0;
       }
     }
   };
@@ -157,6 +158,7 @@ nlohmann::json FrontierReport::toJson() const {
                            {"cpu_ms_per_sim_s", p.cpu_ms_per_sim_s},
                            {"sqrt_k_dt", p.sqrt_k_dt},
                            {"b_dt", p.b_dt},
+                           {"euler_index", p.euler_index},
                            {"zeta0_vs_analytic_max_rel", opt(p.zeta0_vs_analytic)},
                            {"zeta0_vs_finest_max_rel", opt(p.zeta0_vs_finest)},
                            {"max_tracking_error", opt(p.max_tracking_error)},
@@ -167,13 +169,13 @@ nlohmann::json FrontierReport::toJson() const {
 
 std::string FrontierReport::text() const {
   std::string out = fmt::format("\n{:<36} {:>6} {:>9} {:>6} {:>9} {:>6} {:>6} {:>10} {:>10} {:>10}  {}\n",
-                                "timestep frontier", "dt ms", "status", "steps", "CPU ms/s", "sqrtk", "b dt",
+                                "timestep frontier", "dt ms", "status", "steps", "CPU ms/s", "Euler", "b dt",
                                 "z0 vs ana", "z0 vs fine", "track err", "note");
   for (const auto& p : points) {
     const std::string track =
         p.max_tracking_error < 0 ? "-" : fmt::format("{:.2e}", p.max_tracking_error);
     out += fmt::format("{:<36} {:>6.2f} {:>9} {:>6} {:>9.0f} {:>6.3f} {:>6.3f} {:>10} {:>10} {:>10}  {}\n", p.label,
-                       p.dt_ms, p.status, p.steps, p.cpu_ms_per_sim_s, p.sqrt_k_dt, p.b_dt,
+                       p.dt_ms, p.status, p.steps, p.cpu_ms_per_sim_s, p.euler_index, p.b_dt,
                        formatRel(p.zeta0_vs_analytic), formatRel(p.zeta0_vs_finest), track,
                        p.note.substr(0, 60));
   }

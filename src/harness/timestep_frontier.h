@@ -10,8 +10,8 @@
 /// the run ended, the accuracy (walking cases: ζ0 per touchdown against the
 /// analytic hybrid replay and against the finest timestep's run; DSP cases:
 /// the largest task-space tracking error and the eq. (12b) force check), and
-/// the dimensionless numbers of the contact's explicit stability limit,
-/// √k·dt and b·dt of a direct solref.
+/// the dimensionless numbers of the contact's stability limit, √k·dt, b·dt
+/// and the semi-implicit Euler index (k·dt² + 2·b·dt)/4 of a direct solref.
 #include <string>
 #include <vector>
 
@@ -35,6 +35,10 @@ struct FrontierPoint {
   int steps = 0;                ///< touchdowns
   double cpu_ms_per_sim_s = 0.0;  ///< thread CPU of setup + loop per simulated second
   double sqrt_k_dt = 0.0, b_dt = 0.0;  ///< direct solref stability numbers (0 on Hunt-Crossley)
+  /// (k·dt² + 2·b·dt) / 4 of the direct solref: semi-implicit Euler on
+  /// r̈ = −d (k r + b ṙ) (impedance d) is stable iff d·index < 1 and d·b·dt < 2
+  /// (eigenvalues of the one-step map: det = 1 − d b dt, trace = 2 − d k dt² − d b dt).
+  double euler_index = 0.0;
   /// Walking: max over touchdowns of |ζ0 − ζ0_analytic| / |ζ0_analytic| (−1: none).
   double zeta0_vs_analytic = -1.0;
   /// Walking: max over common touchdowns of |ζ0 − ζ0(finest)| / |ζ0(finest)| (−1: none).
