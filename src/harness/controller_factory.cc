@@ -1,5 +1,11 @@
 #include "harness/controller_factory.h"
 
+#include <fstream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <sstream>
+
 #include <fmt/format.h>
 
 #include "gait/gait_file.h"
@@ -104,6 +110,33 @@ toml::table resolvedControllerOptions(const Scenario& s) {
   return t;
 }
 
+namespace {
+
+/// The gait file of `path`, read and validated once per process per file
+/// text (a sweep's runs share one): the JSON parse is most of a walking run's
+/// setup otherwise. An edited file is read again.
+std::shared_ptr<const gait::GaitFile> cachedGaitFile(const std::string& path) {
+  std::string text;
+  if (std::ifstream in(path, std::ios::binary); in) {
+    std::ostringstream all;
+    all << in.rdbuf();
+    text = all.str();
+  }
+  static std::mutex mutex;
+  static auto* cache = new std::map<std::string, std::pair<std::string, std::shared_ptr<const gait::GaitFile>>>();
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    const auto it = cache->find(path);
+    if (it != cache->end() && !text.empty() && it->second.first == text) return it->second.second;
+  }
+  auto gait = std::make_shared<const gait::GaitFile>(gait::loadGaitFile(path));  // throws on a bad file
+  std::lock_guard<std::mutex> lock(mutex);
+  (*cache)[path] = {text, gait};
+  return gait;
+}
+
+}  // namespace
+
 ControllerBuild buildController(const Scenario& s, const model::FloatingState& initial) {
   const controllers::ControllerType& type = typeOf(s);
   const controllers::Options options = resolveControllerOptions(s);
@@ -111,8 +144,8 @@ ControllerBuild buildController(const Scenario& s, const model::FloatingState& i
       model::applyMismatch(model::namedParams(s.controller.believed_params), s.controller.mismatch));
   const model::FiveLinkModel truth = truthModel(s);
   const model::FiveLinkModel robot_nominal(model::namedParams(s.plant.params));
-  std::optional<gait::GaitFile> gait;
-  if (!s.initial.gait.empty()) gait = gait::loadGaitFile(s.initial.gait);
+  std::shared_ptr<const gait::GaitFile> gait;
+  if (!s.initial.gait.empty()) gait = cachedGaitFile(s.initial.gait);
   const controllers::BuildInputs in{.believed = believed,
                                     .truth = truth,
                                     .robot = s.plant.params,
