@@ -88,14 +88,16 @@ TEST_F(ModelCacheTest, HuntCrossleySplitStepMatchesApplyThenStep) {
     s.dtheta(2) = 0.3;
     p->setState(s);
   }
+  int steps_in_contact = 0;
   for (int i = 0; i < 2000; ++i) {
     ga.apply(a, a.timestep());
     a.step();
     gb.stepOnce(b);
+    if (ga.penetration(Leg::kLeft) > 0.0) ++steps_in_contact;
+    ASSERT_EQ(ga.penetration(Leg::kLeft), gb.penetration(Leg::kLeft)) << "step " << i;
   }
   expectSameState(a, b);
-  EXPECT_GT(ga.penetration(Leg::kLeft), 0.0);  // the foot is on the ground
-  EXPECT_EQ(ga.penetration(Leg::kLeft), gb.penetration(Leg::kLeft));
+  EXPECT_GT(steps_in_contact, 100);  // the comparison went through contact
 }
 
 }  // namespace
