@@ -31,6 +31,10 @@ find_library(LODEPNG_LIBRARY lodepng REQUIRED)
 find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# FIVELINK_SANITIZE: the ASan + UBSan build (docs/testing.md).
+include(tests/sanitizers/sanitizers.cmake)
+# FIVELINK_FUZZ: the libFuzzer build with clang (fuzz/, docs/testing.md).
+include(fuzz/fuzzing.cmake)
 
 # Layers (README "Layout and layers"): model <- gait <- controllers; engine, render
 # <- harness <- apps. Only src/engine and src/render include MuJoCo.
@@ -54,6 +58,9 @@ install(DIRECTORY scripts/ DESTINATION ${FIVELINK_DATA_DEST}/scripts FILES_MATCH
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+if(BUILD_TESTING OR FIVELINK_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 if(FIVELINK_PYTHON)
   add_subdirectory(python)

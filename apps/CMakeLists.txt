@@ -2,6 +2,7 @@
 # subcommand (self-registering), built at build/fivelink.
 file(GLOB FIVELINK_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(fivelink ${FIVELINK_APP_SOURCES})
+fivelink_sanitizer_options(fivelink)
 target_include_directories(fivelink PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fivelink PRIVATE fivelink_model CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 foreach(lib fivelink_gait fivelink_engine fivelink_render fivelink_harness)

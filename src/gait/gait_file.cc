@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -50,13 +51,19 @@ GaitFile parseGait(const nlohmann::json& doc, const std::string& origin) {
   if (doc.contains("step_length")) g.step_length = number(doc, origin, "step_length", 0.0, 0.6);
   if (!doc.contains("coefficients")) fail(origin, "coefficients", "missing (5 arrays of 6 numbers)");
   const auto& c = doc.at("coefficients");
-  if (!c.is_array() || c.size() != 5)
+  if (!c.is_array())
     fail(origin, "coefficients", "must be an array of 5 arrays (one per joint) of 6 numbers");
+  if (c.size() != 5)
+    fail(origin, "coefficients",
+         fmt::format("has {} rows, must be an array of 5 arrays (one per joint) of 6 numbers", c.size()));
   Coeffs a;
   for (int i = 0; i < 5; ++i) {
     const auto& row = c.at(i);
-    if (!row.is_array() || row.size() != 6)
+    if (!row.is_array())
       fail(origin, fmt::format("coefficients[{}]", i), "must be an array of 6 numbers (a0..a5)");
+    if (row.size() != 6)
+      fail(origin, fmt::format("coefficients[{}]", i),
+           fmt::format("has {} numbers, must be an array of 6 numbers (a0..a5)", row.size()));
     for (int k = 0; k < 6; ++k) {
       if (!row.at(k).is_number())
         fail(origin, fmt::format("coefficients[{}][{}]", i, k), "must be a number");
@@ -67,22 +74,36 @@ GaitFile parseGait(const nlohmann::json& doc, const std::string& origin) {
     }
   }
   g.trajectory = TimeScaleTrajectory(a);
-  if (doc.contains("sdot0") && doc.at("sdot0").is_number()) g.sdot0 = doc.at("sdot0").get<double>();
+  // ṡ(0) > 0: the phase advances (seed 002 time scaling); it sets the initial velocity of a run.
+  if (doc.contains("sdot0")) g.sdot0 = number(doc, origin, "sdot0", 0.0, 1e3);
   for (const char* key : {"predicted", "margins", "solver", "notes", "targets"})
     if (doc.contains(key)) g.record[key] = doc.at(key);
   return g;
 }
 
-GaitFile loadGaitFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(fmt::format("gait file {}: cannot open", path));
+GaitFile parseGaitText(std::string_view text, const std::string& origin) {
   nlohmann::json doc;
   try {
-    doc = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw std::runtime_error(fmt::format("gait file {}: invalid JSON: {}", path, e.what()));
+    doc = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e999
+    // Python's json.dump writes NaN/Infinity for non-finite floats; JSON has no such numbers.
+    const bool non_finite = text.find("NaN") != std::string_view::npos ||
+                            text.find("Infinity") != std::string_view::npos;
+    throw std::runtime_error(fmt::format("gait file {}: invalid JSON: {}{}", origin, e.what(),
+                                         non_finite ? " (NaN and Infinity are not JSON numbers: every "
+                                                      "value must be a finite number)"
+                                                    : ""));
   }
-  return parseGait(doc, path);
+  return parseGait(doc, origin);
+}
+
+GaitFile loadGaitFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(fmt::format("gait file {}: cannot open", path));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw std::runtime_error(fmt::format("gait file {}: cannot read", path));
+  return parseGaitText(text.str(), path);
 }
 
 nlohmann::json gaitToJson(const GaitFile& g) {

@@ -15,6 +15,7 @@
 ///   "sdot0": ..., "predicted": {...}, "margins": {...}, "solver": {...}
 /// }
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -36,6 +37,8 @@ struct GaitFile {
 /// Reads and validates a gait file. Throws std::runtime_error naming the
 /// file and the offending key with the allowed range/type.
 GaitFile loadGaitFile(const std::string& path);
+/// Parses the text of a gait file (`origin` names it in error messages).
+GaitFile parseGaitText(std::string_view text, const std::string& origin);
 /// Parses an already-read document (`origin` names it in error messages).
 GaitFile parseGait(const nlohmann::json& doc, const std::string& origin);
 

@@ -206,7 +206,11 @@ SweepSpec parseSweepTable(const toml::table& table, const std::string& source) {
     throw SweepError(r.where("base") + " = \"" + base + "\": no such scenario file (tried " +
                      found.triedList() + ")");
   spec.base_path = found.path;
-  spec.base = readTomlFile(spec.base_path);
+  try {
+    spec.base = readTomlFile(spec.base_path);
+  } catch (const ScenarioError& e) {  // the message names the base file; say which sweep uses it
+    throw SweepError(r.where("base") + " = \"" + base + "\": " + e.what());
+  }
 
   if (r.has("set")) {
     const toml::table* set = r.rawTable("set");

@@ -3,12 +3,22 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include <fmt/format.h>
 
 namespace fivelink::harness {
 
 namespace {
+/// toml++ quotes the offending text in some descriptions; a control
+/// character there must not break the one-line error.
+std::string oneLine(std::string_view text) {
+  std::string out;
+  for (const char c : text) out += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? ' ' : c;
+  return out;
+}
+
 const toml::table& emptyTable() {
   static const toml::table empty;
   return empty;
@@ -188,18 +198,26 @@ void TomlReader::finish() const {
   }
 }
 
+toml::table parseTomlText(std::string_view text, const std::string& source) {
+  toml::table table;
+  try {
+    table = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw ScenarioError(fmt::format("{}:{}: TOML syntax error: {}", source, e.source().begin.line,
+                                    oneLine(e.description())));
+  }
+  if (table.empty()) throw ScenarioError(fmt::format("{}: no keys (empty file or only comments)", source));
+  return table;
+}
+
 toml::table readTomlFile(const std::string& path) {
   if (!std::filesystem::is_regular_file(path))
     throw ScenarioError(fmt::format("{}: file does not exist", path));
-  toml::table table;
-  try {
-    table = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    throw ScenarioError(fmt::format("{}:{}: TOML syntax error: {}", path, e.source().begin.line,
-                                    e.description()));
-  }
-  if (table.empty()) throw ScenarioError(fmt::format("{}: no keys (empty file or only comments)", path));
-  return table;
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) throw ScenarioError(fmt::format("{}: cannot read the file", path));
+  return parseTomlText(text.str(), path);
 }
 
 }  // namespace fivelink::harness

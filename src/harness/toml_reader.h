@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <toml++/toml.h>
@@ -75,5 +76,7 @@ class TomlReader {
 /// "FILE:LINE: TOML syntax error: ..." or "FILE: no keys (empty file or only
 /// comments)".
 toml::table readTomlFile(const std::string& path);
+/// The same for text already read; `source` names it in messages.
+toml::table parseTomlText(std::string_view text, const std::string& source);
 
 }  // namespace fivelink::harness
