@@ -86,7 +86,9 @@ toml::table resolvedControllerOptions(const Scenario& s) {
     return s.controller.options;  // not checked yet: buildController reports it
   }
   toml::table t;
-  for (const auto& [key, v] : o.values()) {
+  for (const auto& entry : o.values()) {
+    const std::string& key = entry.first;  // not a structured binding: clang 14 cannot capture one
+    const auto& v = entry.second;
     std::visit(
         [&](const auto& x) {
           using T = std::decay_t<decltype(x)>;
