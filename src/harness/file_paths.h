@@ -4,9 +4,15 @@
 /// names them, then relative to the data root (common/data_paths.h). An
 /// absolute path is used as written. Found paths are absolute and normalised.
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace fivelink::harness {
+
+/// A user's text as it may appear in a one-line error: control characters
+/// (a TOML "\n" in a string value, say) written as \n, \t, \r or \xHH.
+std::string printable(std::string_view text);
+
 
 struct FileLookup {
   std::string path;                ///< absolute path found ("" if none)

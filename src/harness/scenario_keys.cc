@@ -205,7 +205,7 @@ std::vector<ScenarioKey> buildKeys() {
     k.store = [](Scenario& s, const KeyRead& r) {
       s.name = r.given ? std::get<std::string>(r.value) : fs::path(r.source).stem().string();
       if (!isScenarioName(s.name))
-        throw ScenarioError(fmt::format("{} = \"{}\" must match [A-Za-z0-9_-]+", r.where, s.name));
+        throw ScenarioError(fmt::format("{} = \"{}\" must match [A-Za-z0-9_-]+", r.where, printable(s.name)));
     };
     add(k);
   }
@@ -368,7 +368,7 @@ std::vector<ScenarioKey> buildKeys() {
       s.record.compare_with_where = r.where;
       if (!s.record.compare_with.empty() && !isScenarioName(s.record.compare_with))
         throw ScenarioError(fmt::format("{} = \"{}\" must name a scenario ([A-Za-z0-9_-]+)", r.where,
-                                        s.record.compare_with));
+                                        printable(s.record.compare_with)));
     };
     k.resolved = [](const Scenario& s) -> KeyValue {
       if (s.record.compare_with.empty()) return {};
