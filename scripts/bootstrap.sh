@@ -11,6 +11,7 @@ PACKAGES=(
   libbenchmark-dev python3 python3-matplotlib python3-numpy python3-dev pybind11-dev
   python3-pil chromium
   parallel
+  clang libfuzzer-14-dev
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

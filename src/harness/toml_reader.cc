@@ -1,14 +1,25 @@
 #include "harness/toml_reader.h"
+#include "harness/file_paths.h"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include <fmt/format.h>
 
 namespace fivelink::harness {
 
 namespace {
+/// toml++ quotes the offending text in some descriptions; a control
+/// character there must not break the one-line error.
+std::string oneLine(std::string_view text) {
+  std::string out;
+  for (const char c : text) out += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? ' ' : c;
+  return out;
+}
+
 const toml::table& emptyTable() {
   static const toml::table empty;
   return empty;
@@ -30,8 +41,8 @@ int TomlReader::lineOf(const std::string& key) const {
 std::string TomlReader::where(const std::string& key) const {
   const int line = lineOf(key);
   // Keys set by a sweep (setKey) have no source line.
-  if (line == 0) return fmt::format("{}: key '{}'", source_, dotted(key));
-  return fmt::format("{}:{}: key '{}'", source_, line, dotted(key));
+  if (line == 0) return fmt::format("{}: key '{}'", source_, printable(dotted(key)));
+  return fmt::format("{}:{}: key '{}'", source_, line, printable(dotted(key)));
 }
 
 const toml::node* TomlReader::get(const std::string& key) {
@@ -126,7 +137,7 @@ std::string TomlReader::string(const std::string& key, const std::string& fallba
   }
   if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
     throw ScenarioError(
-        fmt::format("{} = \"{}\" is not one of: {}", where(key), v, fmt::join(allowed, ", ")));
+        fmt::format("{} = \"{}\" is not one of: {}", where(key), printable(v), fmt::join(allowed, ", ")));
   }
   return v;
 }
@@ -173,7 +184,7 @@ void TomlReader::only(const std::vector<std::string>& allowed) const {
     if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
     const int line = lineOf(key);
     const std::string at = line > 0 ? fmt::format("{}:{}", source_, line) : source_;
-    throw ScenarioError(fmt::format("{}: unknown key '{}' (allowed: {})", at, dotted(key), fmt::join(allowed, ", ")));
+    throw ScenarioError(fmt::format("{}: unknown key '{}' (allowed: {})", at, printable(dotted(key)), fmt::join(allowed, ", ")));
   }
 }
 
@@ -182,24 +193,32 @@ void TomlReader::finish() const {
     const std::string key(k.str());
     if (!read_.count(key)) {
       const int line = lineOf(key);
-      if (line == 0) throw ScenarioError(fmt::format("{}: unknown key '{}'", source_, dotted(key)));
-      throw ScenarioError(fmt::format("{}:{}: unknown key '{}'", source_, line, dotted(key)));
+      if (line == 0) throw ScenarioError(fmt::format("{}: unknown key '{}'", source_, printable(dotted(key))));
+      throw ScenarioError(fmt::format("{}:{}: unknown key '{}'", source_, line, printable(dotted(key))));
     }
   }
+}
+
+toml::table parseTomlText(std::string_view text, const std::string& source) {
+  toml::table table;
+  try {
+    table = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw ScenarioError(fmt::format("{}:{}: TOML syntax error: {}", source, e.source().begin.line,
+                                    oneLine(e.description())));
+  }
+  if (table.empty()) throw ScenarioError(fmt::format("{}: no keys (empty file or only comments)", source));
+  return table;
 }
 
 toml::table readTomlFile(const std::string& path) {
   if (!std::filesystem::is_regular_file(path))
     throw ScenarioError(fmt::format("{}: file does not exist", path));
-  toml::table table;
-  try {
-    table = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    throw ScenarioError(fmt::format("{}:{}: TOML syntax error: {}", path, e.source().begin.line,
-                                    e.description()));
-  }
-  if (table.empty()) throw ScenarioError(fmt::format("{}: no keys (empty file or only comments)", path));
-  return table;
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) throw ScenarioError(fmt::format("{}: cannot read the file", path));
+  return parseTomlText(text.str(), path);
 }
 
 }  // namespace fivelink::harness
