@@ -85,7 +85,13 @@ def lookup(doc, key):
             out = [go(e, i + 1) for e in o]
             return [v for v in out if v is not None]
         if isinstance(o, dict):
-            return go(o[p], i + 1) if p in o else None
+            if p in o:
+                return go(o[p], i + 1)
+            for j in range(i + 1, len(parts)):  # a key holding a dot, e.g. "0.02"
+                joined = ".".join(parts[i:j + 1])
+                if joined in o:
+                    return go(o[joined], j + 1)
+            return None
         if isinstance(o, list) and p.isdigit() and int(p) < len(o):
             return go(o[int(p)], i + 1)
         return None

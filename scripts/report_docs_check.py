@@ -10,7 +10,14 @@ an HTML comment right after it (invisible on a rendered page):
 OUT/sweeps/NAME/summary.json; `src sweeps/NAME[col=v;col=v] COLUMN` reads
 COLUMN of the one row of OUT/sweeps/NAME/results.csv whose columns have
 those values; `src path/in/the/repo.json KEY` reads a file of the
-repository (e.g. a gait file), checked on every run. A trailing `×F`
+repository (e.g. a gait file), checked on every run; a `.json` path that is
+not in the repository is read from the output folder, e.g.
+`src gait_front/front.json answer.work` reads OUT/gait_front/front.json,
+and `src gait_front/front.json[postures=free;index=5] work` reads the one
+element of its list `points` whose keys have those values (the front's
+`postures` and its order `index` along the bound, both stable from run to
+run). A key part may hold a dot where the JSON key does
+(`steps_engine_by_tol.0.02`). A trailing `×F`
 multiplies the key's value by F before the comparison. The number agrees when the key's value, rounded to
 as many decimals as the docs show, equals it. A marker whose run is not in
 the output folder is skipped (a small suite), and one whose key is absent
@@ -25,6 +32,19 @@ import re
 from report_claims import lookup
 
 ROW = re.compile(r"^(sweeps/[^\[]+)\[(.*)\]$")
+POINT = re.compile(r"^([^\[]+\.json)\[(.*)\]$")
+
+
+def _same(cell, v):
+    """A selector value against a cell or JSON value: as numbers when both are, else as text."""
+    try:
+        return abs(float(cell) - float(v)) <= 1e-9 * max(1.0, abs(float(v)))
+    except (TypeError, ValueError):
+        return str(cell) == v
+
+
+def _selector(text):
+    return dict(kv.split("=", 1) for kv in text.split(";") if "=" in kv)
 
 
 def _row_value(out_dir, source, key):
@@ -33,16 +53,10 @@ def _row_value(out_dir, source, key):
     path = os.path.join(out_dir, m.group(1), "results.csv")
     if not os.path.isfile(path):
         return None, False
-    want = dict(kv.split("=", 1) for kv in m.group(2).split(";") if "=" in kv)
+    want = _selector(m.group(2))
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
-
-    def same(cell, v):
-        try:
-            return abs(float(cell) - float(v)) <= 1e-9 * max(1.0, abs(float(v)))
-        except ValueError:
-            return cell == v
-    rows = [r for r in rows if all(c in r and same(r[c], v) for c, v in want.items())]
+    rows = [r for r in rows if all(c in r and _same(r[c], v) for c, v in want.items())]
     if len(rows) != 1:
         return None, True
     try:
@@ -55,13 +69,29 @@ def source_value(root, out_dir, source, key, cache):
     """(value, present): present is False when the run is not in out_dir."""
     if ROW.match(source):
         return _row_value(out_dir, source, key)
-    path = os.path.join(root, source) if source.endswith(".json") else os.path.join(out_dir, source, "summary.json")
+    point = POINT.match(source)
+    name = point.group(1) if point else source
+    if not name.endswith(".json"):
+        path, in_repo = os.path.join(out_dir, source, "summary.json"), False
+    elif os.path.isfile(os.path.join(root, name)):
+        path, in_repo = os.path.join(root, name), True
+    else:
+        path, in_repo = os.path.join(out_dir, name), False
     if not os.path.isfile(path):
-        return None, source.endswith(".json")
+        return None, in_repo
     if path not in cache:
         with open(path) as f:
             cache[path] = json.load(f)
-    return lookup(cache[path], key), True
+    doc = cache[path]
+    if point:
+        want = _selector(point.group(2))
+        pts = doc.get("points") if isinstance(doc, dict) else None
+        found = [p for p in pts or [] if isinstance(p, dict)
+                 and all(c in p and _same(p[c], v) for c, v in want.items())]
+        if len(found) != 1:
+            return None, True
+        doc = found[0]
+    return lookup(doc, key), True
 
 MARKER = re.compile(r"([−+-]?\d+(?:\.\d+)?)\s*<!--\s*src\s+(\S+)\s+(\S+)(?:\s+×\s*([0-9.eE+-]+))?\s*-->")
 
