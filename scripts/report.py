@@ -17,6 +17,8 @@ from what `fivelink suite` wrote there:
   summary.json): counts, the tables of docs/report_views.toml
   (scripts/report_views.py), the metric percentiles, the per-run table,
   and every PNG in the folder (a map);
+- the gait front (OUT_DIR/gait_front, scripts/report_front.py): front.png and
+  a table of its points with units;
 - every other folder or JSON file under OUT_DIR as a generic section
   (its JSON flattened to a table, its PNGs, links to the rest);
 - the papers' claims (docs/claims.toml, scripts/report_claims.py), each
@@ -45,6 +47,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 import report_claims  # noqa: E402
 import report_docs_check  # noqa: E402
+import report_front  # noqa: E402
 import report_views  # noqa: E402
 from report_format import esc, plain, sig, with_unit  # noqa: E402
 
@@ -484,7 +487,10 @@ def flatten(o, prefix="", out=None, limit=300):
 
 
 def extra_section(out_dir, path):
-    """Any other output: a folder's JSON files as tables, its PNGs, links to the rest."""
+    """Any other output: a folder's JSON files as tables, its PNGs, links to the rest
+    (the gait front: scripts/report_front.py)."""
+    if os.path.isdir(path) and report_front.is_front(path):
+        return report_front.front_section(out_dir, path, href, rel)
     name = rel(out_dir, path)
     files = [path] if os.path.isfile(path) else sorted(
         p for p in glob.glob(os.path.join(path, "**", "*"), recursive=True) if os.path.isfile(p))
@@ -533,7 +539,7 @@ def claims_section(out_dir, claims_path):
                 where += " where " + ", ".join(f"{k} = {v}" for k, v in c["where"].items())
             if c.get("scale", 1.0) != 1.0:
                 where += f", ×{sig(float(c['scale']))}"
-            run = c.get("run") or "sweeps/" + c["sweep"]
+            run = c.get("run") or c.get("file") or "sweeps/" + c["sweep"]
             link = (f'<a href="{href(out_dir, src)}">{esc(run)}</a>' if os.path.isfile(src) else esc(run))
             inputs = "".join(f"<br><small>{esc(k)} = {esc(sig(v))}</small>" for k, v in e["inputs"].items())
             raw = json.dumps(e["value"])  # full precision, for tests/report/check_report_claims.py

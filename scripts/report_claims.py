@@ -15,7 +15,8 @@ its verdict:
     rule = "x <= 7"                     # Python expression of x (and inputs)
     why = "..."                         # why this rule, shown beside it
 
-Instead of `run`, `sweep = "NAME"` reads OUT/sweeps/NAME/: with `key` its
+Instead of `run`, `file = "PATH.json"` reads OUT/PATH.json (a section's
+JSON, e.g. "gait_front/front.json") with `key`. Instead of `run`, `sweep = "NAME"` reads OUT/sweeps/NAME/: with `key` its
 summary.json, with `column` its results.csv, the rows chosen by `where`
 ({column = value}, values compared as text or numbers) and reduced by `agg`:
 max, min, mean, p50 (the completed rows' finite values, as the harness's
@@ -146,6 +147,8 @@ def source_path(out_dir, src):
     """(the file the value comes from, relative to out_dir, and the folder that must exist)."""
     if "run" in src:
         return os.path.join(src["run"], "summary.json"), src["run"]
+    if "file" in src:
+        return src["file"], os.path.dirname(src["file"]) or "."
     folder = os.path.join("sweeps", src["sweep"])
     return os.path.join(folder, "results.csv" if "column" in src else "summary.json"), folder
 
@@ -183,15 +186,18 @@ def measure(out_dir, src):
 
 # ----------------------------------------------------------------------------- file
 
-SOURCE_KEYS = ("run", "sweep", "key", "column", "where", "agg", "scale")
+SOURCE_KEYS = ("run", "sweep", "file", "key", "column", "where", "agg", "scale")
 CLAIM_KEYS = {"id", "paper", "claim", "paper_value", "unit", "rule", "why", "inputs"} | set(SOURCE_KEYS)
 
 
 def _check_source(where, src):
-    if ("run" in src) == ("sweep" in src):
-        raise ClaimsError(f"{where}: give exactly one of 'run' and 'sweep'")
-    if "run" in src and "key" not in src:
-        raise ClaimsError(f"{where}: 'run' needs 'key'")
+    if sum(k in src for k in ("run", "sweep", "file")) != 1:
+        raise ClaimsError(f"{where}: give exactly one of 'run', 'sweep' and 'file'")
+    if "file" in src and not (isinstance(src["file"], str) and src["file"].endswith(".json")):
+        raise ClaimsError(f"{where}.file: a .json path inside the output folder")
+    for k in ("run", "file"):
+        if k in src and "key" not in src:
+            raise ClaimsError(f"{where}: '{k}' needs 'key'")
     if "sweep" in src and ("key" in src) == ("column" in src or src.get("agg") in ("count", "survival")):
         raise ClaimsError(f"{where}: 'sweep' needs one of 'key' and 'column'/'agg'")
     if "agg" in src and src["agg"] not in AGGS:

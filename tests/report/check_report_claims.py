@@ -68,8 +68,8 @@ def dotted(doc, key):
 
 def source_value(out, c):
     """(value, folder present) read straight from the output files."""
-    if "run" in c:
-        path = os.path.join(out, c["run"], "summary.json")
+    if "run" in c or "file" in c:
+        path = os.path.join(out, c["run"], "summary.json") if "run" in c else os.path.join(out, c["file"])
         if not os.path.isfile(path):
             return None, False
         with open(path) as f:
