@@ -8,9 +8,10 @@ plant.friction = 0.5, 1.0). Runs `FIVELINK suite --scenarios WORK_DIR/scenarios
 --out WORK_DIR/out` (which writes WORK_DIR/out/index.html), then adds what
 later parts of the main job will write, so the page shows each kind: a
 walk.gif in one run folder, a map.png in the sweep folder, and an extra
-section WORK_DIR/out/gait_front/front.json; and writes the report again
+gait front WORK_DIR/out/gait_front/ (front.json of three points, front.png); and writes the report again
 with scripts/report.py. Exit status of the first failing step.
 """
+import json
 import os
 import shutil
 import subprocess
@@ -55,6 +56,34 @@ def shorten(doc):
     doc["record"] = {"trace_every": 8, "frame_fps": 4, "stick_dt": 0.15}
     return doc
 
+
+def front_point(postures, index, bound, dzeta_sq, work, torque, predicted, engine, note=""):
+    """One point of gait_front/front.json as src/harness/gait_front.h writes it (the keys the report reads)."""
+    tols = ("0.01", "0.02", "0.05")
+    p = {"postures": postures, "index": index, "max_delta_zeta_sq": bound, "delta_zeta_sq": dzeta_sq,
+         "work": work, "work_relative_to_min": work / 2.3009, "max_abs_torque": torque,
+         "steps_predicted": predicted[1], "steps_engine": engine[1],
+         "steps_predicted_by_tol": dict(zip(tols, predicted)), "steps_engine_by_tol": dict(zip(tols, engine)),
+         "gait_file": f"gaits/{postures}_{index:02d}.json"}
+    if note:
+        p["note"] = note
+    return p
+
+
+# A front of three gaits (values of a main job's front, shortened): the table,
+# the missing MuJoCo count of a fallen run and the answer all appear.
+FRONT = {
+    "description": "test front: gait design with delta_zeta_sq <= C, each gait walked on MuJoCo",
+    "tolerance": 0.02, "tolerances": [0.01, 0.02, 0.05], "zeta_scale": 0.8, "work_unit": "J per step",
+    "points": [front_point("table2", 0, 0.95, 0.8107, 3.57, 62.0, (14, 11, 7), (13, 10, 6)),
+               front_point("free", 5, 0.5484, 0.5484, 6.712, 357.9, (5, 4, 3), (5, 4, 3)),
+               front_point("free", 12, 0.2234, 0.2234, 60.22, 105.5, (2, 2, 1), (None, None, None),
+                           "1 %: no count (engine run fell)")],
+    "answer": {"claim": "converges within 4 touchdowns from 0.8 zeta0*", "exists": True, "tolerance": 0.02,
+               "point": {"postures": "free", "index": 5, "gait_file": "gaits/free_05.json"},
+               "delta_zeta_sq": 0.5484, "work": 6.712, "work_relative_to_min": 6.712 / 2.3009,
+               "steps_predicted": 4, "steps_engine": 4},
+}
 
 TINY_SWEEP = '''base = "../dehghani_nominal.toml"
 name = "dehghani_friction_sweep"
@@ -102,8 +131,28 @@ def main(argv):
                 os.path.join(out, "sweeps", "dehghani_friction_sweep", "map.png"))
     os.makedirs(os.path.join(out, "gait_front"), exist_ok=True)
     with open(os.path.join(out, "gait_front", "front.json"), "w") as f:
-        f.write('{"points": [{"step_length_m": 0.35, "zeta0": 10.9}], "note": "test section"}\n')
-    return subprocess.call(["/usr/bin/python3", os.path.join(root, "scripts", "report.py"), out])
+        json.dump(FRONT, f)
+    shutil.copy(os.path.join(out, "dehghani_nominal", "stick.png"), os.path.join(out, "gait_front", "front.png"))
+    rc = subprocess.call(["/usr/bin/python3", os.path.join(root, "scripts", "report.py"), out])
+    if rc != 0:
+        return rc
+    return check_front(os.path.join(out, "index.html"))
+
+
+def check_front(index):
+    """The front shows as its own section: front.png, one table row per point with units, the answer."""
+    with open(index, encoding="utf-8") as f:
+        page = f.read()
+    want = ['<img src="gait_front/front.png"', '<table class="front">', "work per step [J]",
+            "peak torque [N·m]", "steps predicted / MuJoCo, 2 %", "<td>free</td><td>5</td>",
+            "<td>4 / 4</td>", "<td>2 / —</td>", "Answer", 'data-claim="s002-fast-gait-work" data-source="gait_front/front.json"']
+    missing = [w for w in want if w not in page]
+    rows = page.count("<tr><td>table2</td>") + page.count("<tr><td>free</td>")
+    if missing or rows != len(FRONT["points"]):
+        print(f"make_small_suite.py: {index}: gait front section wrong: missing {missing}, "
+              f"{rows} rows for {len(FRONT['points'])} points")
+        return 1
+    return 0
 
 
 if __name__ == "__main__":

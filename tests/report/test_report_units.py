@@ -68,7 +68,7 @@ class Claims(unittest.TestCase):
             CLAIM.replace('rule = "x <= 6"', 'rule = "__import__(\'os\')"'): "rule",
             CLAIM.replace('rule = "x <= 6"', 'rule = "y <= 6"'): "unknown name 'y'",
             CLAIM.replace('paper = "p"', 'paper = "q"'): "paper = 'q'",
-            CLAIM.replace('run = "walk"', 'sweep = "s"\nrun = "walk"'): "exactly one of 'run' and 'sweep'",
+            CLAIM.replace('run = "walk"', 'sweep = "s"\nrun = "walk"'): "exactly one of 'run', 'sweep' and 'file'",
             CLAIM.replace('key = "metrics.steps"', 'kee = "metrics.steps"'): "unknown key(s) kee",
             CLAIM + 'agg = "median"\n': "agg = 'median'",
             CLAIM + CLAIM.split("[[claim]]")[1].join(["[[claim]]", ""]): "duplicate id",
@@ -111,6 +111,21 @@ class Claims(unittest.TestCase):
         self.assertAlmostEqual(e["inputs"]["ref"], 50.0)
         self.assertEqual(e["verdict"], "reproduced")
 
+    def test_section_json_file(self):
+        text = CLAIM.replace('run = "walk"\nkey = "metrics.steps"', 'file = "front/front.json"\nkey = "answer.work"') \
+                    .replace('rule = "x <= 6"', 'rule = "steps <= 4 and x >= 1"\ninputs.steps = '
+                             '{ file = "front/front.json", key = "answer.by_tol.0.02" }')
+        c = self.load(text)[1][0]
+        self.assertEqual(report_claims.evaluate(self.dir, c)["verdict"], "not applicable")
+        write(os.path.join(self.dir, "front", "front.json"),
+              json.dumps({"answer": {"work": 2.9, "by_tol": {"0.01": 5, "0.02": 4}}}))
+        e = report_claims.evaluate(self.dir, c)
+        self.assertEqual((e["value"], e["inputs"]["steps"], e["verdict"]), (2.9, 4, "reproduced"))
+        write(os.path.join(self.dir, "front", "front.json"), json.dumps({"answer": {"work": 2.9, "by_tol": {"0.02": 5}}}))
+        self.assertEqual(report_claims.evaluate(self.dir, c)["verdict"], "not reproduced")
+        with self.assertRaises(report_claims.ClaimsError):
+            self.load(text.replace('file = "front/front.json"', 'file = "front/front.csv"'))
+
     def test_repository_claims_file_loads(self):
         papers, claims = report_claims.load_claims(os.path.join(ROOT, "docs", "claims.toml"))
         self.assertEqual(set(papers), {"seed000", "seed002"})
@@ -147,6 +162,24 @@ class DocsNumbers(unittest.TestCase):
             self.assertEqual((checked, skipped), (4, 0))
             self.assertEqual([b["run"] for b in bad], ["sweeps/s[h=0.5]"])  # no such row
             write(os.path.join(root, "models", "g.json"), json.dumps({"predicted": {"dz": 0.85}}))
+            self.assertEqual(len(report_docs_check.check(root, out)[2]), 2)
+
+    def test_points_of_an_output_json(self):
+        with tempfile.TemporaryDirectory() as root:
+            write(os.path.join(root, "README.md"),
+                  "Δζ² = 0.548<!--src front/front.json[postures=free;index=5] dz--> and "
+                  "4<!--src front/front.json[postures=free;index=5] by_tol.0.02--> / "
+                  "2.92<!--src front/front.json answer.rel--> and 1<!--src front/front.json[index=5] dz-->\n")
+            out = os.path.join(root, "out")
+            self.assertEqual(report_docs_check.check(root, out)[:2], (0, 4))  # no front in this output
+            pts = [{"postures": "table2", "index": 5, "dz": 0.748, "by_tol": {"0.02": 8}},
+                   {"postures": "free", "index": 5, "dz": 0.5484, "by_tol": {"0.02": 4}}]
+            write(os.path.join(out, "front", "front.json"), json.dumps({"points": pts, "answer": {"rel": 2.917}}))
+            checked, skipped, bad = report_docs_check.check(root, out)
+            self.assertEqual((checked, skipped), (4, 0))
+            self.assertEqual([b["run"] for b in bad], ["front/front.json[index=5]"])  # two points match
+            pts[1]["by_tol"]["0.02"] = 5
+            write(os.path.join(out, "front", "front.json"), json.dumps({"points": pts, "answer": {"rel": 2.917}}))
             self.assertEqual(len(report_docs_check.check(root, out)[2]), 2)
 
 
