@@ -1,6 +1,6 @@
 """Numbers the docs keep, checked against one suite output folder.
 
-A number in README.md or docs/**/*.md is tied to the key it was read from by
+A number in README.md, docs/**/*.md or models/**/*.md is tied to the key it was read from by
 an HTML comment right after it (invisible on a rendered page):
 
     converges to 10.73<!--src dehghani_nominal metrics.zeta0_converged--> kg·m²/s
@@ -99,6 +99,7 @@ MARKER = re.compile(r"([−+-]?\d+(?:\.\d+)?)\s*<!--\s*src\s+(\S+)\s+(\S+)(?:\s+
 def doc_files(root):
     files = [os.path.join(root, "README.md")]
     files += sorted(glob.glob(os.path.join(root, "docs", "**", "*.md"), recursive=True))
+    files += sorted(glob.glob(os.path.join(root, "models", "**", "*.md"), recursive=True))
     return [f for f in files if os.path.isfile(f)]
 
 
