@@ -576,7 +576,7 @@ def docs_section(out_dir, docs_root):
     every = []
     checked, skipped, bad = report_docs_check.check(docs_root, out_dir, every)
     skip = f" ({skipped} tied to runs not in this output were skipped)" if skipped else ""
-    intro = ("<p>README.md and docs/ tie each number they keep to the key it was read from "
+    intro = ("<p>README.md, docs/ and models/ tie each number they keep to the key it was read from "
              "(<code>&lt;!--src RUN KEY--&gt;</code>, scripts/report_docs_check.py). ")
     if not bad:
         return (intro + f"All {checked} agree with this run{skip}.</p>"
