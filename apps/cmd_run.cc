@@ -27,17 +27,29 @@ std::function<int()> setupRun(CLI::App& app) {
   sub->add_flag("--no-plots", args->no_plots, "Skip the matplotlib plots");
   return [args]() {
     const fivelink::harness::Scenario s = fivelink::harness::loadScenario(args->scenario);
+    namespace fs = std::filesystem;
+    const bool out_existed = fs::exists(args->out);
     fivelink::harness::prepareOutputFolder(args->out);  // a bad --out fails before the run
     // summary.json says a run finished: an earlier run's must not outlive a
     // run that fails to write its outputs (a full disk).
     std::error_code ec;
-    std::filesystem::remove(std::filesystem::path(args->out) / "summary.json", ec);
+    fs::remove(fs::path(args->out) / "summary.json", ec);
     fivelink::harness::RunOptions opt;
     opt.out_dir = args->out;
     opt.render = args->render;
     opt.quiet = args->quiet;
     opt.plots = !args->no_plots;
-    const fivelink::harness::RunResult r = fivelink::harness::runScenario(s, opt);
+    // A run refused at set-up (a bad gait file, say) leaves no output folder
+    // behind: the one prepareOutputFolder made is removed while still empty.
+    const fivelink::harness::RunResult r = [&] {
+      try {
+        return fivelink::harness::runScenario(s, opt);
+      } catch (...) {
+        std::error_code rm_ec;
+        if (!out_existed && fs::is_empty(args->out, rm_ec)) fs::remove(args->out, rm_ec);
+        throw;
+      }
+    }();
     if (args->json) {
       std::cout << r.summary().dump(2) << "\n";
     } else if (!args->quiet) {
