@@ -10,4 +10,7 @@ if(TARGET fivelink)
                              FIVELINK_TEST_BUILD_DIR="${CMAKE_BINARY_DIR}"
                              FIVELINK_TEST_CMAKE="${CMAKE_COMMAND}")
   add_dependencies(keys_cli_test fivelink)
+  if(FIVELINK_SANITIZE)
+    target_compile_definitions(keys_cli_test PRIVATE FIVELINK_SANITIZED_BUILD=1)
+  endif()
 endif()

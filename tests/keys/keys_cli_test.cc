@@ -168,7 +168,12 @@ TEST(KeysCli, InstalledProgramRunsFromAnyFolderWithoutTheSourceTree) {
   EXPECT_EQ(s.code, 0) << s.err;
   EXPECT_TRUE(fs::exists(cwd / "out2" / "summary.json"));
 
-  // The binary does not carry the source folder.
+  // The binary does not carry the source folder. A sanitizer build does, by
+  // design: UBSan and ASan keep source file names for their reports, and the
+  // suppression file's path is compiled in (tests/sanitizers/).
+#ifdef FIVELINK_SANITIZED_BUILD
+  return;
+#endif
   const std::string strings = "strings '" + bin.string() + "' | grep -c -F '" + kSource.string() + "' > '" +
                               (cwd / "strings.txt").string() + "'";
   std::system(strings.c_str());

@@ -14,8 +14,14 @@ if(FIVELINK_SANITIZE)
     FIVELINK_LSAN_SUPPRESSIONS="${CMAKE_CURRENT_LIST_DIR}/lsan.supp")
   # /usr/bin/python3 is not instrumented: the Python tests preload the ASan
   # run-time into it so that the instrumented module can load.
+  # libstdc++ is preloaded with it: the interpreter does not link libstdc++,
+  # so without it ASan's __cxa_throw interceptor finds no real function and
+  # aborts on the module's first C++ exception.
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
-                  OUTPUT_VARIABLE FIVELINK_ASAN_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
+                  OUTPUT_VARIABLE fivelink_libasan OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so
+                  OUTPUT_VARIABLE fivelink_libstdcxx OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(FIVELINK_ASAN_RUNTIME "${fivelink_libasan}:${fivelink_libstdcxx}")
 endif()
 
 # Links the sanitizer options into an executable (no-op without FIVELINK_SANITIZE).
