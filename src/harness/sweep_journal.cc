@@ -187,7 +187,7 @@ void SweepJournal::append(const ResultRow& row) {
   const std::string line = journalLine(encodeJournalRow(row));
   std::lock_guard<std::mutex> lock(mutex_);
   const std::string what = path_ + ": cannot journal run " + std::to_string(row.index) + ": ";
-  if (failed_) throw std::runtime_error(what + "an earlier write failed");
+  if (failed_) throw std::runtime_error(what + "an earlier write failed: " + first_error_);
   size_t done = 0;
   while (done < line.size()) {
     const ssize_t n = ::pwrite(fd_, line.data() + done, line.size() - done,
@@ -196,8 +196,9 @@ void SweepJournal::append(const ResultRow& row) {
     if (n <= 0) {
       const int err = n < 0 ? errno : ENOSPC;
       failed_ = true;
+      first_error_ = std::strerror(err);  // later appends name the first cause
       [[maybe_unused]] const int cut = ::ftruncate(fd_, static_cast<off_t>(size_));
-      throw std::runtime_error(what + std::strerror(err));
+      throw std::runtime_error(what + first_error_);
     }
     done += static_cast<size_t>(n);
   }

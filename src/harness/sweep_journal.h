@@ -59,6 +59,7 @@ class SweepJournal {
   int fd_ = -1;
   uint64_t size_ = 0;
   bool failed_ = false;
+  std::string first_error_;  // strerror of the write that failed
   std::mutex mutex_;
 };
 
