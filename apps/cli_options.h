@@ -2,17 +2,52 @@
 /// CLI options shared by several subcommands.
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
 #include <string>
 
-#include "model/params.h"
+#include "model/robot_file.h"
 
 namespace fivelink::apps {
 
-/// `--model NAME` (required): one of the named parameter sets of src/model/params.h.
-inline CLI::Option* addModelOption(CLI::App* sub, std::string& model) {
-  return sub->add_option("--model", model, "parameter set")
-      ->required()
-      ->check(CLI::IsMember(model::namedParamsList()));
+/// A robot file given as a name under models/robots/ or a path that loads.
+inline CLI::Validator robotValidator() {
+  return CLI::Validator(
+      [](std::string& v) -> std::string {
+        try {
+          model::loadRobot(v);
+        } catch (const std::exception& e) {
+          return e.what();
+        }
+        return {};
+      },
+      "ROBOT", "robot");
+}
+
+/// `--robot NAME|FILE`: a robot file (model/robot_file.h). `old_name` (e.g.
+/// "--model") stays as a deprecated alias that prints one line. Without
+/// `fallback` the option is required.
+inline void addRobotOption(CLI::App* sub, std::string& robot, const std::string& old_name,
+                           bool required = true) {
+  CLI::Option* o = sub->add_option("--robot", robot, "robot: a name under models/robots/ or a .toml path")
+                       ->check(robotValidator());
+  if (!required) o->capture_default_str();
+  auto* seen_old = new bool(false);  // lives as long as the command tree
+  CLI::Option* alias = sub->add_option_function<std::string>(
+                              old_name,
+                              [&robot, seen_old, old_name](const std::string& v) {
+                                std::fprintf(stderr, "%s is deprecated, use --robot (same values)\n",
+                                             old_name.c_str());
+                                robot = v;
+                                *seen_old = true;
+                              },
+                              "deprecated name of --robot")
+                           ->check(robotValidator());
+  alias->excludes(o);
+  if (required) {
+    sub->parse_complete_callback([sub, o, seen_old]() {
+      if (o->count() == 0 && !*seen_old) throw CLI::RequiredError("--robot");
+    });
+  }
 }
 
 }  // namespace fivelink::apps

@@ -55,7 +55,7 @@ FIVELINK_REGISTER_COMMAND("check-dynamics", [](CLI::App& parent) {
       "check-dynamics",
       "Compare the analytic floating model with the MuJoCo plant (mass matrix, bias, "
       "accelerations) at random states; exit non-zero if any max relative error > 1e-8");
-  fivelink::apps::addModelOption(sub, opts->model);
+  fivelink::apps::addRobotOption(sub, opts->model, "--model");
   sub->add_option("--samples", opts->samples, "number of random states")
       ->check(CLI::Range(1, 1000000));
   sub->add_option("--seed", opts->seed, "random seed");

@@ -17,6 +17,7 @@
 #include "gait/gait_analysis.h"
 #include "gait/gait_file.h"
 #include "gait/gait_report.h"
+#include "cli_options.h"
 #include "gait/inverse_kinematics.h"
 #include "gait/gait_design.h"
 #include "gait/optimize.h"
@@ -65,6 +66,7 @@ std::string postureFile(const std::string& given) {
 
 struct AnalyzeArgs {
   std::string file;
+  std::string robot;  ///< overrides the gait file's "params" (a robot name or path)
   bool json = false;
   std::string plots;
   int panels = 200;
@@ -153,7 +155,8 @@ int runFront(FrontArgs& a) {
 }
 
 int runAnalyze(const AnalyzeArgs& args) {
-  const gait::GaitFile g = gait::loadGaitFile(args.file);
+  gait::GaitFile g = gait::loadGaitFile(args.file);
+  if (!args.robot.empty()) g.params = args.robot;
   const model::FiveLinkModel m(model::namedParams(g.params));
   gait::AnalysisOptions ao;
   ao.panels = args.panels;
@@ -214,7 +217,7 @@ std::function<int()> setupGait(CLI::App& parent) {
   gait->require_subcommand(1);
   auto oa = std::make_shared<OptimizeArgs>();
   auto* opt = gait->add_subcommand("optimize", "optimise a stable gait (seed 002 §3.2)");
-  opt->add_option("--params", oa->params, "parameter set")->capture_default_str();
+  fivelink::apps::addRobotOption(opt, oa->params, "--params", false);
   opt->add_option("--step", oa->step, "step length (m), (0, 0.6]; default: the posture file's");
   opt->add_option("--mu", oa->mu, "static friction coefficient")->capture_default_str();
   opt->add_option("--max-evals", oa->max_evals, "SLSQP evaluation limit")->capture_default_str();
@@ -241,6 +244,8 @@ std::function<int()> setupGait(CLI::App& parent) {
   auto* an = gait->add_subcommand("analyze", "re-derive every gait quantity from a gait file");
   an->add_option("file", aa->file, "gait file (.json)")->required();
   an->add_flag("--json", aa->json, "machine-readable output on stdout");
+  an->add_option("--robot", aa->robot, "analyse on this robot (name or .toml path); default: the gait file's")
+      ->check(fivelink::apps::robotValidator());
   an->add_option("--plots", aa->plots, "write CSVs and PNG plots to this directory");
   an->add_option("--panels", aa->panels, "quadrature panels, even, [4, 1e5]")->capture_default_str();
   an->add_option("--simulate", aa->simulate, "hybrid-sim steps to cross-check (0: off)")

@@ -110,7 +110,7 @@ FIVELINK_REGISTER_COMMAND("inspect", [](CLI::App& parent) {
       "inspect",
       "Print D, C(theta,dtheta)dtheta, G, energies, zeta, COM, swing foot and hip of the "
       "analytic chain (stance foot at the origin, absolute angles of docs/conventions.md)");
-  fivelink::apps::addModelOption(sub, opts->model);
+  fivelink::apps::addRobotOption(sub, opts->model, "--model");
   sub->add_option("--theta", opts->theta, "5 absolute angles, rad: a,b,c,d,e")->required();
   sub->add_option("--dtheta", opts->dtheta, "5 absolute rates, rad/s: a,b,c,d,e")->required();
   sub->add_flag("--json", opts->json, "print one JSON object");

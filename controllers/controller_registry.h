@@ -119,10 +119,10 @@ class Options {
 /// Everything a builder may use: the model side of the scenario only.
 struct BuildInputs {
   const model::FiveLinkModel& believed;  ///< the controller's (possibly wrong) model
-  /// The plant's model (plant.params with plant.scale), for evaluation facts
+  /// The plant's model (plant.robot with plant.scale), for evaluation facts
   /// only (e.g. ζ0* of the gait), never to control.
   const model::FiveLinkModel& truth;
-  /// The named robot of the plant (plant.params) and its unscaled model.
+  /// The robot file of the plant (plant.robot: name or path) and its unscaled model.
   std::string robot;
   const model::FiveLinkModel& robot_nominal;
   /// The robot has actuated ankles with flat feet (muwu2004); otherwise point

@@ -62,7 +62,8 @@ def main(argv):
     import tomllib
     with open(scenario, "rb") as f:
         table = tomllib.load(f)
-    params = table.get("controller", {}).get("believed_params") or table.get("plant", {}).get("params", "dehghani")
+    params = (table.get("controller", {}).get("believed_robot") or table.get("controller", {}).get("believed_params")
+              or table.get("plant", {}).get("robot") or table.get("plant", {}).get("params", "dehghani"))
     options = table.get("controller", {}).get("options", {})
     stance = table.get("initial", {}).get("stance", "left")
     ctl = PostureCT(params, 0 if stance == "left" else 1, options.get("kp", 400.0), options.get("kd", 40.0),

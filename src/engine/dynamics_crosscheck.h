@@ -89,8 +89,9 @@ struct CrossCheckReport {
 };
 
 /// The `fivelink check-dynamics` computation: `samples` random states and
-/// torques (stance leg alternating), plant models/<params_name>_rigid.xml
-/// (contact parameters are irrelevant with contacts off). `analytic_override`
+/// torques (stance leg alternating), the rigid plant generated from the robot
+/// file `params_name` (a name under models/robots/ or a path; contact
+/// parameters are irrelevant with contacts off). `analytic_override`
 /// replaces namedParams(params_name) on the analytic side.
 CrossCheckReport runDynamicsCrossCheck(const std::string& params_name, int samples,
                                        std::uint64_t seed,

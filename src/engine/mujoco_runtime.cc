@@ -11,6 +11,7 @@
 #include <mujoco/mujoco.h>
 
 #include "common/data_paths.h"
+#include "model/robot_file.h"
 
 namespace fivelink::engine {
 
@@ -119,16 +120,13 @@ ModelPtr loadModelCopy(const std::string& path) {
 
 long compiledModelCount() { return g_compiled.load(); }
 
-std::string plantPath(const std::string& params_name, const std::string& contact) {
-  if (params_name != "dehghani" && params_name != "muwu2004") {
-    throw std::invalid_argument(fmt::format(
-        "unknown plant parameter set '{}' (allowed: dehghani, muwu2004)", params_name));
-  }
+std::string plantPath(const std::string& robot, const std::string& contact) {
+  const std::string name = model::loadRobot(robot).params.name;  // checks the robot exists
   if (contact != "rigid" && contact != "soft") {
     throw std::invalid_argument(
         fmt::format("unknown contact model '{}' (allowed: rigid, soft)", contact));
   }
-  return common::dataPath(fmt::format("models/{}_{}.xml", params_name, contact)).string();
+  return common::dataPath(fmt::format("models/{}_{}.xml", name, contact)).string();
 }
 
 WarningReport readWarnings(const mjData* d) {

@@ -1,5 +1,8 @@
 #include "engine/plant.h"
 
+#include "engine/mjcf_generator.h"
+#include "engine/mjcf_text_model.h"
+
 #include <algorithm>
 
 #include <cmath>
@@ -26,7 +29,7 @@ int requireId(const mjModel* m, mjtObj type, const std::string& name, const std:
   const int id = mj_name2id(m, type, name.c_str());
   if (id < 0) {
     throw std::runtime_error(
-        fmt::format("MJCF '{}': missing {} '{}' (see models/*.xml conventions)", path, what, name));
+        fmt::format("MJCF '{}': missing {} '{}' (see docs/contact.md conventions)", path, what, name));
   }
   return id;
 }
@@ -34,16 +37,25 @@ int requireId(const mjModel* m, mjtObj type, const std::string& name, const std:
 }  // namespace
 
 Plant::Plant(const std::string& mjcf_path, std::string name)
-    : name_(name.empty() ? mjcf_path : std::move(name)), path_(mjcf_path) {
-  m_ = loadModelCopy(mjcf_path);  // compiled once per process, copied per plant
+    : Plant(loadModelCopy(mjcf_path), mjcf_path, std::move(name)) {}  // compiled once per process
+
+Plant::Plant(ModelPtr model, std::string path, std::string name)
+    : name_(name.empty() ? path : std::move(name)), path_(std::move(path)) {
+  m_ = std::move(model);
   d_ = DataPtr(mj_makeData(m_.get()));
   if (!d_) throw std::runtime_error(fmt::format("MJCF '{}': mj_makeData failed", path_));
   bind();
   reset();
 }
 
-Plant Plant::fromNamed(const std::string& params_name, const std::string& contact) {
-  return Plant(plantPath(params_name, contact), params_name + "/" + contact);
+Plant Plant::fromNamed(const std::string& robot, const std::string& contact) {
+  return fromRobot(model::loadRobot(robot), contact);
+}
+
+Plant Plant::fromRobot(const model::RobotDescription& robot, const std::string& contact, std::string name) {
+  const std::string label = robot.path + "#" + contact;
+  return Plant(compileModelCopyFromText(generateMjcf(robot, contact), label), label,
+               name.empty() ? robot.params.name + "/" + contact : std::move(name));
 }
 
 Plant::Plant(const Plant& o)

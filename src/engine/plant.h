@@ -3,7 +3,7 @@
 /// mjData (RAII), and every map between MuJoCo and the analytic model.
 ///
 /// Frames: MuJoCo world x forward, z up; analytic (x, y) = MuJoCo (x, z).
-/// MJCF conventions (models/*.xml header comment): root_x, root_z, root_pitch
+/// MJCF conventions (docs/contact.md "Conventions"): root_x, root_z, root_pitch
 /// on the torso (hip frame), then per leg <p>_hip, <p>_knee [, <p>_ankle], all
 /// hinges about +y (turning +z toward +x, the sense of θ), angle = child −
 /// parent, 0 = leg straight down. For stance leg s and swing leg w:
@@ -20,6 +20,7 @@
 
 #include "engine/mujoco_runtime.h"
 #include "model/params.h"
+#include "model/robot_file.h"
 #include "model/types.h"
 
 namespace fivelink::engine {
@@ -60,8 +61,13 @@ class Plant {
   /// missing joint/site/actuator. The state is reset to keyframe "stand" if
   /// present. `name` is informational (e.g. "dehghani/rigid").
   explicit Plant(const std::string& mjcf_path, std::string name = "");
-  /// Build from models/<params_name>_<contact>.xml (see plantPath()).
-  static Plant fromNamed(const std::string& params_name, const std::string& contact);
+  /// The plant generated from the robot file `robot` (a name under
+  /// models/robots/ or a path; engine/mjcf_generator.h), contact "rigid" or "soft".
+  static Plant fromNamed(const std::string& robot, const std::string& contact);
+  /// The plant generated from a loaded robot description; path() is
+  /// "<robot file>#<contact>".
+  static Plant fromRobot(const model::RobotDescription& robot, const std::string& contact,
+                         std::string name = "");
 
   Plant(const Plant& other);             ///< deep copy: mj_copyModel + mj_copyData
   Plant& operator=(const Plant&) = delete;
@@ -119,7 +125,7 @@ class Plant {
 
   // ---- stepping -------------------------------------------------------------
   void step(int n = 1);     ///< mj_step n times
-  /// mj_step split in two (Euler only, as every models/*.xml): the first half
+  /// mj_step split in two (Euler only, as every generated plant): the first half
   /// (mj_step1: position and velocity stages, so xpos, xipos, cvel belong to
   /// the current qpos/qvel) and the second (mj_step2: actuation,
   /// acceleration, constraints, integration). ctrl and xfrc_applied written
@@ -160,7 +166,7 @@ class Plant {
   int stepGeom(int k) const;
 
   // ---- runtime edits ----------------------------------------------------------
-  /// Number of step boxes in the MJCF (step0..stepN-1; 4 in models/*.xml).
+  /// Number of step boxes in the MJCF (step0..stepN-1; 4 in the generated plants).
   int numSteps() const { return num_steps_; }
   /// Enable step k as a box whose top face is at height `height` (m) from
   /// x_start to x_start + length (m), spanning y. Edits geom_pos/size/rbound/
@@ -202,6 +208,7 @@ class Plant {
   int bodyId(Link link) const { return link_body_[static_cast<int>(link)]; }
 
  private:
+  Plant(ModelPtr model, std::string path, std::string name);
   void bind();
   bool isFootGeom(int g, int* leg) const;
   bool isGroundGeom(int g) const;

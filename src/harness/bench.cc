@@ -14,6 +14,7 @@
 #include "engine/bare_step_timer.h"
 #include "harness/session.h"
 #include "harness/sweep.h"
+#include "model/robot_file.h"
 
 namespace fivelink::harness {
 namespace {
@@ -78,7 +79,7 @@ StepTiming benchSteps(const Scenario& scenario, int batches, int steps_per_batch
   s.stop.max_steps = 0;
 
   StepTiming out;
-  out.plant = s.plant.params + "_" + s.plant.contact;
+  out.plant = model::loadRobot(s.plant.robot).params.name + "_" + s.plant.contact;
   out.scenario = s.name;
   out.controller = s.controller.type;
   out.steps_per_batch = steps_per_batch;

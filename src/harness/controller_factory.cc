@@ -12,6 +12,7 @@
 #include "harness/plant_setup.h"
 #include "harness/toml_reader.h"
 #include "model/five_link_model.h"
+#include "model/robot_file.h"
 
 namespace fivelink::harness {
 namespace {
@@ -61,7 +62,7 @@ std::vector<std::string> controllerTypes() {
   return out;
 }
 
-bool robotHasActuatedAnkles(const std::string& robot) { return robot == "muwu2004"; }
+bool robotHasActuatedAnkles(const std::string& robot) { return model::loadRobot(robot).anklesActuated(); }
 
 controllers::Options resolveControllerOptions(const Scenario& s) {
   const controllers::ControllerType& type = typeOf(s);
@@ -143,16 +144,16 @@ ControllerBuild buildController(const Scenario& s, const model::FloatingState& i
   const controllers::ControllerType& type = typeOf(s);
   const controllers::Options options = resolveControllerOptions(s);
   const model::FiveLinkModel believed(
-      model::applyMismatch(model::namedParams(s.controller.believed_params), s.controller.mismatch));
+      model::applyMismatch(model::namedParams(s.controller.believed_robot), s.controller.mismatch));
   const model::FiveLinkModel truth = truthModel(s);
-  const model::FiveLinkModel robot_nominal(model::namedParams(s.plant.params));
+  const model::FiveLinkModel robot_nominal(model::namedParams(s.plant.robot));
   std::shared_ptr<const gait::GaitFile> gait;
   if (!s.initial.gait.empty()) gait = cachedGaitFile(s.initial.gait);
   const controllers::BuildInputs in{.believed = believed,
                                     .truth = truth,
-                                    .robot = s.plant.params,
+                                    .robot = s.plant.robot,
                                     .robot_nominal = robot_nominal,
-                                    .actuated_ankles = robotHasActuatedAnkles(s.plant.params),
+                                    .actuated_ankles = robotHasActuatedAnkles(s.plant.robot),
                                     .gait = gait ? &*gait : nullptr,
                                     .zeta_scale = s.initial.zeta_scale,
                                     .initial = initial,

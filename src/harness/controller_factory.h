@@ -1,7 +1,7 @@
 #pragma once
 /// Builds the controller a scenario names, from the controller registry
 /// (controllers/controller_registry.h): the believed model
-/// (controller.believed_params with controller.mismatch applied), the
+/// (controller.believed_robot with controller.mismatch applied), the
 /// [controller.options] checked against the type's declared keys, and the
 /// model-side facts of the plant. A controller may also choose the initial
 /// state (e.g. "start on gait G with ζ0 scaled by k").
@@ -22,7 +22,7 @@ using controllers::ControllerBuild;
 /// Every known controller type, in a fixed order (for error messages).
 std::vector<std::string> controllerTypes();
 
-/// Whether the named robot (plant.params) has actuated ankles with flat feet.
+/// Whether the robot file (plant.robot) actuates the ankles (flat feet).
 bool robotHasActuatedAnkles(const std::string& robot);
 
 /// The scenario's [controller.options] checked against the declared keys of

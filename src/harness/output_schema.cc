@@ -9,6 +9,9 @@ const std::vector<SummaryKey>& summaryKeys() {
       {"fall_category", "", "hip_low | torso_tilt | non_foot_contact; null unless status = fell"},
       {"fall_detail", "", "the stop rule that fired, with the time and the measured values"},
       {"error", "", "why a diverged or failed run stopped"},
+      {"plant_model_differences", "",
+       "only with plant.mjcf: where the MJCF's inertial data and geometry differ from plant.robot, "
+       "\"link quantity: robot -> mjcf\" (fivelink check-model); the harness evaluates with the MJCF's"},
       {"duration_s", "s", "simulated time"},
       {"steps", "", "touchdowns detected (walking); 0 otherwise"},
       {"engine_steps", "", "mj_step calls"},

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "engine/mjcf_robot_check.h"
+
 namespace fivelink::harness {
 namespace {
 
@@ -17,7 +19,10 @@ engine::Link linkOf(int k) {
 }  // namespace
 
 engine::Plant buildPlant(const Scenario& s) {
-  engine::Plant plant(s.plant.mjcf, s.name);
+  const std::string family = s.plant.contact == "hunt_crossley" ? "rigid" : s.plant.contact;
+  engine::Plant plant = s.plant.mjcf.empty()
+                            ? engine::Plant::fromRobot(model::loadRobot(s.plant.robot), family, s.name)
+                            : engine::Plant(s.plant.mjcf, s.name);
   if (s.plant.timestep) plant.setTimestep(*s.plant.timestep);
   for (int k = 0; k < 5; ++k) {
     const model::LinkScale& f = s.plant.scale.link(k);
@@ -49,8 +54,25 @@ double startGroundHeight(const Scenario& s) {
   return 0.0;
 }
 
+std::vector<std::string> plantModelDifferences(const Scenario& s) {
+  std::vector<std::string> out;
+  if (s.plant.mjcf.empty()) return out;
+  const model::RobotDescription robot = model::loadRobot(s.plant.robot);
+  // The MJCF as written: plant.scale edits are applied on top of both models alike.
+  const engine::ModelPtr m = engine::loadModelCopy(s.plant.mjcf);
+  for (const auto& d : engine::compareModelWithRobot(m.get(), s.plant.mjcf, robot))
+    out.push_back(fmt::format("{} {}: {} -> {}", d.link, d.quantity, d.robot, d.mjcf));
+  return out;
+}
+
 model::FiveLinkModel truthModel(const Scenario& s) {
-  return model::FiveLinkModel(model::applyMismatch(model::namedParams(s.plant.params), s.plant.scale));
+  if (s.plant.mjcf.empty())
+    return model::FiveLinkModel(model::applyMismatch(model::namedParams(s.plant.robot), s.plant.scale));
+  model::PhysicalParams p = engine::physicalParamsOfModel(engine::loadModelCopy(s.plant.mjcf).get(), s.plant.mjcf);
+  const model::PhysicalParams robot = model::namedParams(s.plant.robot);
+  p.name = robot.name + " (MJCF)";
+  p.torso.length = std::max(robot.torso.length, p.torso.com);  // the torso's far end carries no joint: not in the dynamics
+  return model::FiveLinkModel(model::applyMismatch(p, s.plant.scale));
 }
 
 model::FloatingState initialState(const Scenario& s, const engine::Plant& plant) {

@@ -16,7 +16,11 @@ engine::Plant buildPlant(const Scenario& scenario);
 /// of a down-step (plant.step.height < 0) that the robot starts on.
 double startGroundHeight(const Scenario& scenario);
 
-/// The plant's own analytic model: plant.params with plant.scale applied
+/// With a user MJCF: where it differs from plant.robot, "link quantity: robot -> mjcf".
+std::vector<std::string> plantModelDifferences(const Scenario& s);
+
+/// The plant's own analytic model: plant.robot with plant.scale applied (with
+/// a user MJCF: the MJCF's inertial data and lengths, engine/mjcf_robot_check.h)
 /// (what the engine simulates, not what the controller believes).
 model::FiveLinkModel truthModel(const Scenario& scenario);
 

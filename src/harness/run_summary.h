@@ -32,6 +32,10 @@ struct RunSummary {
   FallCategory fall_category = FallCategory::kNone;
   std::string fall_detail;  ///< the stop rule's text, with time and values
   std::string error;        ///< divergence or error text
+  /// With a user MJCF (plant.mjcf): where it differs from plant.robot, one
+  /// "link quantity: robot -> mjcf" per quantity (engine/mjcf_robot_check.h).
+  std::vector<std::string> plant_model_differences;
+  bool user_mjcf = false;
   double duration_s = 0.0;  ///< simulated time
   int steps = 0;            ///< touchdowns
   long engine_steps = 0;

@@ -37,9 +37,10 @@ struct StepSpec {
 };
 
 struct PlantSpec {
-  std::string params = "dehghani";  ///< muwu2004 | dehghani
+  /// Robot file: a name under models/robots/ or an absolute path (model/robot_file.h).
+  std::string robot = "dehghani";
   std::string contact = "rigid";    ///< rigid | soft | hunt_crossley
-  std::string mjcf;                 ///< resolved path of the MJCF file
+  std::string mjcf;                 ///< resolved path of a user MJCF file; "" = generated from `robot`
   StepSpec step;
   std::optional<double> contact_stiffness;  ///< direct solref K (1/s²), [1e2, 1e8]
   std::optional<double> contact_damping;    ///< direct solref B (1/s), [0, 1e5]
@@ -56,7 +57,7 @@ struct PlantSpec {
 
 struct ControllerSpec {
   std::string type = "passive";        ///< passive | posture_ct | (paper controllers)
-  std::string believed_params;         ///< defaults to plant.params
+  std::string believed_robot;          ///< robot file name or path; defaults to plant.robot
   model::Mismatch mismatch;            ///< model (belief) factors (1+E), [0.2, 5]
   toml::table options;                 ///< controller-specific keys, validated by the factory
   std::map<std::string, uint32_t> option_lines;  ///< source line of each option key
@@ -108,6 +109,9 @@ struct Scenario {
   StopSpec stop;
   RecordSpec record;
   toml::table resolved;    ///< every key with its resolved value (paths absolute)
+  /// Values given under a deprecated key name, by the key that replaces it:
+  /// {"FILE:LINE: key 'old'", value} (read by the replacing key).
+  std::map<std::string, std::pair<std::string, std::string>> alias_values;
 };
 
 /// Parse a scenario from a table (source = file name for messages).

@@ -6,6 +6,9 @@
 #pragma GCC diagnostic ignored "-Wmissing-field-initializers"
 
 #include <array>
+#include <cstdio>
+#include <mutex>
+#include <set>
 #include <cmath>
 #include <filesystem>
 #include <regex>
@@ -14,6 +17,7 @@
 
 #include "harness/controller_factory.h"
 #include "harness/file_paths.h"
+#include "model/robot_file.h"
 
 namespace fivelink::harness {
 namespace {
@@ -192,6 +196,69 @@ ScenarioKey path(std::string key, std::string default_doc, std::string meaning, 
   return k;
 }
 
+/// A deprecated name of a robot key: its value goes to `field`, with one
+/// deprecation line per key and process on stderr.
+ScenarioKey robotAlias(std::string key, std::string replacement) {
+  ScenarioKey k{.key = key, .type = KeyType::kString, .default_doc = "-",
+                .meaning = fmt::format("deprecated name of `{}`", replacement), .doc_key = "-"};
+  k.store = [key, replacement](Scenario& s, const KeyRead& r) {
+    const std::string* v = as<std::string>(r);
+    if (!v) return;
+    static std::mutex mutex;
+    static std::set<std::string> warned;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (warned.insert(key).second)
+        std::fprintf(stderr, "%s: deprecated, use '%s' (same values)\n", r.where.c_str(), replacement.c_str());
+    }
+    s.alias_values[replacement] = {r.where, *v};  // resolved by the key that follows
+  };
+  k.resolved = [](const Scenario&) -> KeyValue { return {}; };
+  return k;
+}
+
+/// A robot key: a name under models/robots/ or a path (file_paths.h rule),
+/// resolved to the name or the absolute path; the robot file must load.
+/// Without a value: the alias's value, else `fallback_field` (if given), else "dehghani".
+ScenarioKey robotKey(std::string key, std::string default_doc, std::string meaning,
+                     std::string& (*field)(Scenario&), std::string& (*fallback_field)(Scenario&)) {
+  ScenarioKey k{.key = std::move(key), .type = KeyType::kString, .default_doc = std::move(default_doc),
+                .meaning = std::move(meaning)};
+  const std::string name = k.key;
+  k.store = [field, fallback_field, name](Scenario& s, const KeyRead& r) {
+    std::string& out = field(s);
+    std::string where = r.where, written;
+    if (auto a = s.alias_values.find(name); a != s.alias_values.end()) {
+      where = a->second.first;
+      written = a->second.second;
+      if (r.given) throw ScenarioError(fmt::format("{}: give either this key or its deprecated alias at {}",
+                                                   r.where, where));
+    }
+    if (const std::string* v = as<std::string>(r)) written = *v;
+    if (written.empty()) {
+      out = fallback_field ? fallback_field(s) : std::string("dehghani");
+      return;
+    }
+    const bool is_path = written.find('/') != std::string::npos || written.size() > 5 &&
+                         written.compare(written.size() - 5, 5, ".toml") == 0;
+    if (is_path) {
+      const FileLookup f = findFile(written, r.source);
+      if (!f.found())
+        throw ScenarioError(fmt::format("{}: robot file '{}' does not exist (tried {})", where, printable(written),
+                                        f.triedList()));
+      written = f.path;
+    }
+    try {
+      model::loadRobot(written);
+    } catch (const std::exception& e) {
+      throw ScenarioError(fmt::format("{}: {}", where, e.what()));
+    }
+    out = written;
+  };
+  k.resolved = [field](const Scenario& s) -> KeyValue { return field(const_cast<Scenario&>(s)); };
+  return k;
+}
+
 std::vector<ScenarioKey> buildKeys() {
   std::vector<ScenarioKey> keys;
   auto add = [&](ScenarioKey k) { keys.push_back(std::move(k)); };
@@ -213,25 +280,18 @@ std::vector<ScenarioKey> buildKeys() {
   add(boolean("suite", false, "part of `fivelink suite`", [](auto& s) -> auto& { return s.suite; }));
 
   // ---- [plant]
-  add(text("plant.params", std::string("dehghani"), model::namedParamsList(), "parameter set and MJCF family",
-           [](auto& s) -> auto& { return s.plant.params; }));
+  add(robotAlias("plant.params", "plant.robot"));
+  add(robotKey("plant.robot", "\"dehghani\"", "the robot file (name under models/robots/ or a path): "
+               "the plant's MJCF is generated from it unless `mjcf` is given",
+               [](Scenario& s) -> std::string& { return s.plant.robot; }, nullptr));
   add(text("plant.contact", std::string("rigid"), {"rigid", "soft", "hunt_crossley"},
-           "`models/<params>_<contact>.xml`; hunt_crossley = rigid MJCF, the feet's MuJoCo contact off, "
-           "seed 002 eqs. (41)–(42) applied by the harness",
+           "contact family of the robot file (docs/contact.md); hunt_crossley = rigid MJCF, the feet's MuJoCo "
+           "contact off, seed 002 eqs. (41)–(42) applied by the harness",
            [](auto& s) -> auto& { return s.plant.contact; }));
-  {
-    ScenarioKey k = path("plant.mjcf", "(from the two above)", "own MJCF file", "MJCF file",
-                         [](Scenario& s) -> std::string& { return s.plant.mjcf; });
-    auto own = k.store;
-    k.store = [own](Scenario& s, const KeyRead& r) {
-      const std::string family = s.plant.contact == "hunt_crossley" ? "rigid" : s.plant.contact;
-      s.plant.mjcf = common::dataPath("models/" + s.plant.params + "_" + family + ".xml").string();
-      if (!r.given && !fs::is_regular_file(s.plant.mjcf))
-        throw ScenarioError(fmt::format("{}: default MJCF file '{}' does not exist", r.where, s.plant.mjcf));
-      own(s, r);
-    };
-    add(k);
-  }
+  add(path("plant.mjcf", "(generated from `robot`)",
+           "own MJCF file (the naming convention of src/engine/plant.h); the harness evaluates with its true "
+           "inertial data, `fivelink check-model` lists the differences",
+           "MJCF file", [](Scenario& s) -> std::string& { return s.plant.mjcf; }));
   add(optionalNumber("plant.contact_stiffness", 1e2, 1e8, "1/s^2 (solref -K)", "MJCF", "solref −k of every geom",
                      [](auto& s) -> auto& { return s.plant.contact_stiffness; }));
   add(optionalNumber("plant.contact_damping", 0.0, 1e5, "1/s (solref -B)", "MJCF",
@@ -294,16 +354,10 @@ std::vector<ScenarioKey> buildKeys() {
     };
     add(k);
   }
-  {
-    ScenarioKey k = text("controller.believed_params", {}, model::namedParamsList(),
-                         "the controller's parameter set", [](auto& s) -> auto& { return s.controller.believed_params; });
-    k.default_doc = "`plant.params`";
-    k.store = [](Scenario& s, const KeyRead& r) {
-      const std::string* v = as<std::string>(r);
-      s.controller.believed_params = v ? *v : s.plant.params;
-    };
-    add(k);
-  }
+  add(robotAlias("controller.believed_params", "controller.believed_robot"));
+  add(robotKey("controller.believed_robot", "`plant.robot`", "the controller's robot file (name or path)",
+               [](Scenario& s) -> std::string& { return s.controller.believed_robot; },
+               [](Scenario& s) -> std::string& { return s.plant.robot; }));
   addFactors(keys, "controller.mismatch", true, controllerMismatch, "factors of the controller's model");
   {
     ScenarioKey k{.key = "controller.options", .type = KeyType::kTable, .default_doc = "{}",

@@ -227,6 +227,8 @@ RunSummary Session::summary() const {
   r.controller = controller_->name();
   r.status = status_;
   r.error = error_;
+  r.user_mjcf = !scenario_.plant.mjcf.empty();
+  if (r.user_mjcf) r.plant_model_differences = plantModelDifferences(scenario_);
   r.stop = stop_.result();
   if (status_ == RunStatus::kFell) {
     r.fall_category = r.stop.category;

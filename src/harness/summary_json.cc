@@ -114,6 +114,7 @@ json summaryJson(const RunSummary& r) {
   j["fall_category"] = r.status == RunStatus::kFell ? json(toString(r.fall_category)) : json();
   if (!r.fall_detail.empty()) j["fall_detail"] = r.fall_detail;
   if (!r.error.empty()) j["error"] = r.error;
+  if (r.user_mjcf) j["plant_model_differences"] = r.plant_model_differences;
   j["duration_s"] = r.duration_s;
   j["steps"] = r.steps;
   j["engine_steps"] = r.engine_steps;

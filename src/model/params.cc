@@ -1,5 +1,7 @@
 #include "model/params.h"
 
+#include "model/robot_file.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -45,31 +47,9 @@ double PhysicalParams::totalMass() const {
          leg[1].shank.mass;
 }
 
-PhysicalParams namedParams(const std::string& name) {
-  PhysicalParams p;
-  p.name = name;
-  if (name == "muwu2004") {
-    // Seed 000 Table 1. Table 1 gives d_i from the chain-proximal joint of the
-    // stance leg, i.e. from the ankle for the shank and the knee for the thigh
-    // (docs/conventions.md "Centre-of-mass distances"); the torso COM is 0.282 m above the hip.
-    p.torso = {14.79, 0.486, 3.30e-2, 0.282};
-    const LegParams leg{{5.28, 0.302, 3.30e-2, 0.236}, {2.23, 0.332, 3.30e-2, 0.189}};
-    p.leg = {leg, leg};
-  } else if (name == "dehghani") {
-    // Seed 002 Table 1: uniform rods, I = m l^2 / 12 reproduces every inertia,
-    // so each COM is at mid-link (docs/conventions.md "Table 1: uniform rods"). Total 15 kg.
-    p.torso = {9.0, 0.75, 0.422, 0.375};
-    const LegParams leg{{2.0, 0.40, 0.027, 0.20}, {1.0, 0.50, 0.020, 0.25}};
-    p.leg = {leg, leg};
-  } else {
-    throw std::invalid_argument(
-        fmt::format("unknown parameter set '{}' (allowed: muwu2004, dehghani)", name));
-  }
-  p.validate();
-  return p;
-}
+PhysicalParams namedParams(const std::string& name) { return loadRobot(name).params; }
 
-std::vector<std::string> namedParamsList() { return {"muwu2004", "dehghani"}; }
+std::vector<std::string> namedParamsList() { return robotNames(); }
 
 PhysicalParams applyMismatch(const PhysicalParams& params, const Mismatch& mm) {
   PhysicalParams out = params;

@@ -41,10 +41,11 @@ struct PhysicalParams {
   double totalMass() const;
 };
 
-/// Named parameter sets: "muwu2004" (seed 000 Table 1, COMs per docs/conventions.md)
-/// and "dehghani" (seed 002 Table 1, uniform rods). Throws on unknown name.
+/// The parameters of a robot file: `name` under models/robots/ (e.g. "dehghani",
+/// "muwu2004") or a path to a .toml file (model/robot_file.h). Throws
+/// std::invalid_argument on an unknown name or a bad file.
 PhysicalParams namedParams(const std::string& name);
-std::vector<std::string> namedParamsList();
+std::vector<std::string> namedParamsList();  ///< robotNames()
 
 /// Multiplicative factors (1 + E_i) per physical link and parameter, the
 /// estimated-model form φ̂ = (1 + E)φ of seed 000 §III.

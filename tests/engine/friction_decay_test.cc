@@ -1,4 +1,4 @@
-// MuJoCo 2.2 fact behind the soft plants' contact damping (models/dehghani_soft.xml):
+// MuJoCo 2.2 fact behind the soft plants' contact damping (the dehghani soft plant (models/robots/dehghani.toml)):
 // a friction row has no separate solref, its reference acceleration is
 // aref = -B v_t with the normal row's B = b / d, so a foot sliding inside the
 // friction cone loses its tangential velocity like exp(-B t) and slides about
@@ -23,7 +23,7 @@ constexpr double kDt = 0.0005;       // s, the soft plants' timestep
 constexpr double kImpedance = 0.9;  // solimp d of the soft plants
 
 std::string pointFootMjcf(double b) {
-  // Same option/contact settings as models/dehghani_soft.xml, only the body differs.
+  // Same option/contact settings as the dehghani soft plant (models/robots/dehghani.toml), only the body differs.
   return "<mujoco><option timestep=\"0.0005\" gravity=\"0 0 -9.81\" integrator=\"Euler\" "
          "solver=\"Newton\" iterations=\"50\" tolerance=\"1e-10\" cone=\"elliptic\" impratio=\"100\"/>"
          "<default><geom condim=\"3\" friction=\"1 0.005 0.0001\" solref=\"-1456 -" +
@@ -75,7 +75,7 @@ TEST_P(FrictionDecayTest, SlidesVOverBBeforeSticking) {
   EXPECT_NEAR(slide, expected, 0.01 * expected);
 }
 
-// 38: the old soft-plant value (damping ratio 0.5); 200: models/dehghani_soft.xml.
+// 38: the old soft-plant value (damping ratio 0.5); 200: the dehghani soft plant (models/robots/dehghani.toml).
 INSTANTIATE_TEST_SUITE_P(Dampings, FrictionDecayTest, ::testing::Values(38.0, 200.0));
 
 }  // namespace

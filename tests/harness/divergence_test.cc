@@ -17,7 +17,7 @@ namespace {
 TEST(Divergence, ReportsTheStepTimeNotTheResetTime) {
   // The rigid plant with a 1e14 motor gear: the posture controller's first
   // torques give a non-finite acceleration within two 0.25 ms steps.
-  std::ifstream in(sourcePath("models/dehghani_rigid.xml"));
+  std::ifstream in(sourcePath("tests/fixtures/mjcf/dehghani_rigid.xml"));
   std::stringstream xml;
   xml << in.rdbuf();
   std::string text = xml.str();

@@ -76,7 +76,7 @@ TEST(DspOnEngine, SlidingModeBeatsEquivalentControlUnderMismatch) {
 namespace fivelink::harness::test {
 namespace {
 
-// The soft plant (models/muwu2004_soft.xml, b = 800, dt 0.25 ms) tracks too:
+// The soft plant (muwu2004 soft plant, b = 800, dt 0.25 ms) tracks too:
 // observed 0.009/0.027 mm nominal and 0.018/0.36 mm mismatch, slip <= 0.22 mm.
 TEST(DspOnEngine, SoftPlantWithinTheRigidBounds) {
   expectWithin(runDsp("scenarios/muwu_dsp_nominal_soft.toml"), 1.0);

@@ -31,7 +31,7 @@ TEST(TimestepFrontier, ComparesWithTheFinestRun) {
     EXPECT_GT(p.max_tracking_error, 0.0);
   }
   EXPECT_EQ(r.points[0].tracking_vs_finest, 0.0);  // the reference itself
-  // √k·dt of the rigid solref (k = 2e5 1/s², models/muwu2004_rigid.xml) at 0.5 ms.
+  // √k·dt of the rigid solref (k = 2e5 1/s², models/robots/muwu2004.toml) at 0.5 ms.
   EXPECT_NEAR(r.points[1].sqrt_k_dt, std::sqrt(2e5) * 5e-4, 1e-12);
   EXPECT_NEAR(r.points[1].b_dt, 900 * 5e-4, 1e-12);
   EXPECT_TRUE(r.toJson()["points"].is_array());

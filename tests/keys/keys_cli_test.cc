@@ -146,14 +146,14 @@ TEST(KeysCli, InstalledProgramRunsFromAnyFolderWithoutTheSourceTree) {
   const fs::path bin = prefix / "bin" / "fivelink";
   const fs::path share = prefix / "share" / "fivelink";
   ASSERT_TRUE(fs::exists(bin));
-  for (const char* rel : {"models/dehghani_rigid.xml", "models/gaits/dehghani_step035.json",
+  for (const char* rel : {"models/robots/dehghani.toml", "models/gaits/dehghani_step035.json",
                           "scenarios/baseline_muwu_stand.toml", "scenarios/suite_sweeps", "scenarios/sweeps",
                           "bench/scenarios/dehghani_stand.toml", "scripts/plots.py"})
     EXPECT_TRUE(fs::exists(share / rel)) << rel;
 
   // A scenario in a folder of its own, naming the gait relative to the data root.
   const fs::path cwd = scratch("install_cwd");
-  std::ofstream(cwd / "short.toml") << "[plant]\nparams = \"dehghani\"\n[controller]\ntype = \"law40\"\n"
+  std::ofstream(cwd / "short.toml") << "[plant]\nrobot = \"dehghani\"\n[controller]\ntype = \"law40\"\n"
                                        "[initial]\ngait = \"models/gaits/dehghani_step035.json\"\n"
                                        "[stop]\nduration = 0.1\n";
   const Result r = run(bin.string(), "run short.toml --out out --quiet --no-plots", cwd);

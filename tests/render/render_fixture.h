@@ -1,6 +1,6 @@
 #pragma once
 /// Shared setup of the render tests: model loading (the plant
-/// models/dehghani_rigid.xml when present, plus our own small test biped with
+/// tests/fixtures/mjcf/dehghani_rigid.xml when present, plus our own small test biped with
 /// known colours), kinematic posing, and MuJoCo warnings turned into failures.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
@@ -51,7 +51,7 @@ inline const std::filesystem::path& testOutRoot() {
 /// Model files the tests run on: the test biped always, the plant if present.
 inline std::vector<std::string> renderTestModels() {
   std::vector<std::string> out{(sourceDir() / "tests/render/test_biped.xml").string()};
-  const auto plant = sourceDir() / "models/dehghani_rigid.xml";
+  const auto plant = sourceDir() / "tests/fixtures/mjcf/dehghani_rigid.xml";
   if (std::filesystem::exists(plant)) out.push_back(plant.string());
   return out;
 }
