@@ -1,5 +1,6 @@
 // `fivelink inspect`: the pinned-chain quantities of the analytic model at one
-// state, stance foot at the origin, absolute angles of docs/conventions.md, g = 9.81.
+// state, stance foot at the origin, absolute angles of docs/conventions.md, g = 9.81;
+// with --impact also the rigid impact map of src/model/impact.h at that state.
 #include <cstdio>
 #include <sstream>
 
@@ -9,6 +10,8 @@
 #include "cli_options.h"
 #include "command_registry.h"
 #include "model/chain_model.h"
+#include "model/five_link_model.h"
+#include "model/impact.h"
 #include "model/params.h"
 
 namespace {
@@ -18,6 +21,7 @@ using fivelink::model::Vec5;
 struct Options {
   std::string model, theta, dtheta;
   bool json = false;
+  bool impact = false;
 };
 
 Vec5 parseVec5(const std::string& text, const char* flag) {
@@ -53,6 +57,34 @@ nlohmann::json vec(const Eigen::Ref<const Eigen::VectorXd>& v) {
   return j;
 }
 
+/// The rigid impact of the swing foot at (theta, dtheta) with the left foot
+/// pinned at the origin (seed 002 §2.2, H1-H3), then the relabelling (eqs. 4-6):
+/// the post-impact absolute angles and rates in the new chain (base = the old
+/// swing foot), the impulse on that foot and the angular momentum about it
+/// before and after (clockwise +, as zeta; conserved by a plastic impact at that point).
+nlohmann::ordered_json impactJson(const fivelink::model::PhysicalParams& p, const Vec5& th, const Vec5& dth) {
+  using namespace fivelink::model;
+  const FiveLinkModel robot(p);
+  FloatingState pre;
+  pre.stance = Leg::kLeft;
+  pre.theta = th;
+  pre.dtheta = dth;
+  const ImpactResult r = rigidImpact(pre, robot);
+  const ChainModel& before = robot.chain(Leg::kLeft);
+  const Vec2 foot = before.swingFoot(th), v_com = before.comJacobian(th) * dth;
+  // About the swing foot P with the base at the origin at rest: zeta - ((0 - P) x m v_com)_z.
+  const double h_before = before.zeta(th, dth) + p.totalMass() * (foot.x() * v_com.y() - foot.y() * v_com.x());
+  const double h_after = robot.chain(r.post.stance).zeta(r.post.theta, r.post.dtheta);
+  nlohmann::ordered_json j;
+  j["stance_after"] = r.post.stance == Leg::kLeft ? "left" : "right";
+  j["theta"] = vec(r.post.theta);
+  j["dtheta"] = vec(r.post.dtheta);
+  j["base"] = vec(r.post.p_W_base);
+  j["impulse"] = vec(r.impulse);
+  j["angular_momentum_about_impact_foot"] = {{"before", h_before}, {"after", h_after}};
+  return j;
+}
+
 int run(const Options& o) {
   using namespace fivelink::model;
   PhysicalParams p = namedParams(o.model);
@@ -67,6 +99,7 @@ int run(const Options& o) {
   const double pe = chain.potentialEnergy(th);
   const double zeta = chain.zeta(th, dth);
   const Vec2 com = chain.com(th), foot = chain.swingFoot(th), hip = chain.hip(th);
+  const Vec2 com_velocity = chain.comJacobian(th) * dth;
   if (o.json) {
     nlohmann::ordered_json j;
     nlohmann::json rows = nlohmann::json::array();
@@ -83,6 +116,8 @@ int run(const Options& o) {
     j["com"] = vec(com);
     j["swing_foot"] = vec(foot);
     j["hip"] = vec(hip);
+    j["com_velocity"] = vec(com_velocity);
+    if (o.impact) j["impact"] = impactJson(p, th, dth);
     std::puts(j.dump().c_str());
     return 0;
   }
@@ -101,6 +136,7 @@ int run(const Options& o) {
   fmt::print("com (m)              = [{:.9f}, {:.9f}]\n", com.x(), com.y());
   fmt::print("swing_foot (m)       = [{:.9f}, {:.9f}]\n", foot.x(), foot.y());
   fmt::print("hip (m)              = [{:.9f}, {:.9f}]\n", hip.x(), hip.y());
+  if (o.impact) fmt::print("impact: {}\n", impactJson(p, th, dth).dump());
   return 0;
 }
 
@@ -114,6 +150,9 @@ FIVELINK_REGISTER_COMMAND("inspect", [](CLI::App& parent) {
   sub->add_option("--theta", opts->theta, "5 absolute angles, rad: a,b,c,d,e")->required();
   sub->add_option("--dtheta", opts->dtheta, "5 absolute rates, rad/s: a,b,c,d,e")->required();
   sub->add_flag("--json", opts->json, "print one JSON object");
+  sub->add_flag("--impact", opts->impact,
+                "add the rigid impact map at the state (post-impact angles and rates after relabelling, "
+                "impulse, angular momentum about the impacting foot)");
   return [opts]() { return run(*opts); };
 });
 

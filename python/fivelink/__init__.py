@@ -5,7 +5,7 @@
     D = robot.mass_matrix(theta)
     r = fivelink.run("scenarios/baseline_muwu_stand.toml")
     r.status, r.summary["metrics"], r.trace["t"]
-    r = fivelink.run({"plant": {"params": "dehghani"}, ...}, controller=MyController())
+    r = fivelink.run({"plant": {"robot": "dehghani"}, ...}, controller=MyController())
 
 Model (Robot(name, stance="left")): mass_matrix D(θ), coriolis C(θ,θ̇)θ̇,
 coriolis_matrix, gravity G(θ), bias = C(θ,θ̇)θ̇ + G(θ) (so D θ̈ + bias =

@@ -11,7 +11,6 @@
 #include <mujoco/mujoco.h>
 
 #include "common/data_paths.h"
-#include "model/robot_file.h"
 
 namespace fivelink::engine {
 
@@ -119,15 +118,6 @@ ModelPtr loadModelCopy(const std::string& path) {
 }
 
 long compiledModelCount() { return g_compiled.load(); }
-
-std::string plantPath(const std::string& robot, const std::string& contact) {
-  const std::string name = model::loadRobot(robot).params.name;  // checks the robot exists
-  if (contact != "rigid" && contact != "soft") {
-    throw std::invalid_argument(
-        fmt::format("unknown contact model '{}' (allowed: rigid, soft)", contact));
-  }
-  return common::dataPath(fmt::format("models/{}_{}.xml", name, contact)).string();
-}
 
 WarningReport readWarnings(const mjData* d) {
   WarningReport r;

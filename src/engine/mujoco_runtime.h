@@ -61,12 +61,6 @@ ModelPtr loadModelCopy(const std::string& path);
 /// Number of MJCF compilations loadModelCopy() has done in this process.
 long compiledModelCount();
 
-/// <data root>/models/<params_name>_<contact>.xml (common/data_paths.h), with params_name in
-/// {dehghani, muwu2004} and contact in {rigid, soft}; throws
-/// std::invalid_argument naming the bad value and the allowed ones, and
-/// common::DataRootError when no data root is found.
-std::string plantPath(const std::string& params_name, const std::string& contact);
-
 /// Divergence / numerical warnings counted in mjData::warning (MuJoCo sets
 /// them in mj_checkPos/Vel/Acc, which also reset the data on bad values).
 struct WarningReport {

@@ -281,8 +281,8 @@ std::vector<ScenarioKey> buildKeys() {
 
   // ---- [plant]
   add(robotAlias("plant.params", "plant.robot"));
-  add(robotKey("plant.robot", "\"dehghani\"", "the robot file (name under models/robots/ or a path): "
-               "the plant's MJCF is generated from it unless `mjcf` is given",
+  add(robotKey("plant.robot", "dehghani", "the robot file (name under models/robots/, or a path; docs/robots.md): "
+               "the plant's MJCF is generated from it unless `mjcf` is given; `params` is its deprecated name",
                [](Scenario& s) -> std::string& { return s.plant.robot; }, nullptr));
   add(text("plant.contact", std::string("rigid"), {"rigid", "soft", "hunt_crossley"},
            "contact family of the robot file (docs/contact.md); hunt_crossley = rigid MJCF, the feet's MuJoCo "
@@ -355,7 +355,8 @@ std::vector<ScenarioKey> buildKeys() {
     add(k);
   }
   add(robotAlias("controller.believed_params", "controller.believed_robot"));
-  add(robotKey("controller.believed_robot", "`plant.robot`", "the controller's robot file (name or path)",
+  add(robotKey("controller.believed_robot", "`plant.robot`",
+               "the controller's robot file (name or path); `believed_params` is its deprecated name",
                [](Scenario& s) -> std::string& { return s.controller.believed_robot; },
                [](Scenario& s) -> std::string& { return s.plant.robot; }));
   addFactors(keys, "controller.mismatch", true, controllerMismatch, "factors of the controller's model");

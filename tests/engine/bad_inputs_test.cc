@@ -54,9 +54,9 @@ TEST_F(BadInputTest, MjcfWithoutTheConventionNamesTheMissingJoint) {
 }
 
 TEST_F(BadInputTest, UnknownPlantNamesListAllowedValues) {
-  const std::string a = messageOf([] { engine::plantPath("atlas", "rigid"); });
+  const std::string a = messageOf([] { Plant::fromNamed("atlas", "rigid"); });
   EXPECT_NE(a.find("dehghani, muwu2004"), std::string::npos) << a;
-  const std::string b = messageOf([] { engine::plantPath("dehghani", "squishy"); });
+  const std::string b = messageOf([] { Plant::fromNamed("dehghani", "squishy"); });
   EXPECT_NE(b.find("rigid, soft"), std::string::npos) << b;
   EXPECT_THROW(engine::runDynamicsCrossCheck("dehghani", 0, 1), std::invalid_argument);
 }

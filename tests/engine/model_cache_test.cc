@@ -20,6 +20,11 @@ using model::Leg;
 
 class ModelCacheTest : public EngineTest {};
 
+/// A hand-written MJCF plant file (tests/fixtures/mjcf).
+std::string fixtureMjcf(const std::string& stem) {
+  return std::string(FIVELINK_TEST_SOURCE_DIR) + "/tests/fixtures/mjcf/" + stem + ".xml";
+}
+
 /// qpos and qvel of `a` and `b` equal to the last bit.
 void expectSameState(const Plant& a, const Plant& b) {
   const mjModel* m = a.model();
@@ -28,7 +33,7 @@ void expectSameState(const Plant& a, const Plant& b) {
 }
 
 TEST_F(ModelCacheTest, CompilesOncePerFileAndCopiesPerPlant) {
-  const std::string path = engine::plantPath("dehghani", "soft");
+  const std::string path = fixtureMjcf("dehghani_soft");
   Plant first(path);
   const long compiled = engine::compiledModelCount();
   Plant second(path);
@@ -41,7 +46,7 @@ TEST_F(ModelCacheTest, CompilesOncePerFileAndCopiesPerPlant) {
 }
 
 TEST_F(ModelCacheTest, CopySimulatesLikeAFreshLoad) {
-  const std::string path = engine::plantPath("muwu2004", "rigid");
+  const std::string path = fixtureMjcf("muwu2004_rigid");
   Plant cached(path);
   cached.setState(onOneLeg(Leg::kLeft, cached.footRadius()));
   const engine::ModelPtr fresh = engine::loadModel(path);  // mj_loadXML, no cache
@@ -58,7 +63,7 @@ TEST_F(ModelCacheTest, CopySimulatesLikeAFreshLoad) {
 
 TEST_F(ModelCacheTest, EditedFileIsCompiledAgain) {
   const std::filesystem::path tmp = std::filesystem::temp_directory_path() / "fivelink_model_cache_test.xml";
-  std::ifstream in(engine::plantPath("dehghani", "rigid"));
+  std::ifstream in(fixtureMjcf("dehghani_rigid"));
   std::stringstream text;
   text << in.rdbuf();
   std::string xml = text.str();

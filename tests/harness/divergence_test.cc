@@ -27,7 +27,7 @@ TEST(Divergence, ReportsTheStepTimeNotTheResetTime) {
   const fs::path mjcf = scratchDir("divergence") / "huge_gear.xml";
   std::ofstream(mjcf) << text;
   const Scenario s = loadScenario(writeScenarioFile(
-      "divergence.toml", "name = \"div\"\n[plant]\nparams = \"dehghani\"\nmjcf = \"" + mjcf.string() +
+      "divergence.toml", "name = \"div\"\n[plant]\nrobot = \"dehghani\"\nmjcf = \"" + mjcf.string() +
                              "\"\n[controller]\ntype = \"posture_ct\"\n[stop]\nduration = 0.5\n"));
   const RunResult r = runQuiet(s);
   EXPECT_EQ(r.status, RunStatus::kDiverged);

@@ -49,7 +49,7 @@ TEST(ScenarioErrors, UnknownNestedKeyNamesTheDottedKey) {
   const auto [path, msg] = loadError("unknown_nested.toml",
                                      "name = \"t\"\n"          // 1
                                      "[plant]\n"               // 2
-                                     "params = \"dehghani\"\n" // 3
+                                     "robot = \"dehghani\"\n"  // 3
                                      "stepp = 0.02\n");        // 4
   EXPECT_THAT(msg, AllOf(HasSubstr(path + ":"), HasSubstr("unknown key 'plant.stepp'")));
 
@@ -175,7 +175,7 @@ TEST(ScenarioErrors, PathErrorsListEveryPlaceTried) {
 const char* kMuwuDspHead =
     "name = \"t\"\n"             // 1
     "[plant]\n"                  // 2
-    "params = \"muwu2004\"\n"    // 3
+    "robot = \"muwu2004\"\n"     // 3
     "[controller]\n";            // 4
 
 TEST(ScenarioErrors, UnknownControllerTypeListsTheTypes) {
@@ -241,7 +241,7 @@ struct LineCase {
 TEST(ScenarioErrorLines, ParserErrorsNameTheLineOfTheValue) {
   const std::vector<LineCase> cases{
       {"l_unknown_top.toml", "name = \"t\"\ndurationn = 3.0\n", 2},
-      {"l_unknown_nested.toml", "name = \"t\"\n[plant]\nparams = \"dehghani\"\nstepp = 0.02\n", 4},
+      {"l_unknown_nested.toml", "name = \"t\"\n[plant]\nrobot = \"dehghani\"\nstepp = 0.02\n", 4},
       {"l_wrong_type.toml", "name = \"t\"\n[stop]\nduration = \"long\"\n", 3},
       {"l_range.toml", "[plant]\n[plant.step]\nenabled = true\nheight = 0.5\n", 4},
       {"l_enum.toml", "name = \"t\"\n[plant]\ncontact = \"ice\"\n", 3},
@@ -299,7 +299,8 @@ TEST(SetKey, OverridesAScenarioFileBeforeParsing) {
   EXPECT_EQ(s.stop.duration, 0.3);
   EXPECT_EQ(s.stop.min_hip_height, ref.stop.min_hip_height);  // sibling kept (0.3 m in the file)
   EXPECT_EQ(s.plant.contact, "soft");
-  EXPECT_THAT(s.plant.mjcf, HasSubstr("muwu2004_soft.xml"));  // default MJCF follows the contact
+  EXPECT_EQ(s.plant.mjcf, "");  // the plant is generated from plant.robot for the contact family
+  EXPECT_EQ(s.plant.robot, "muwu2004");
   EXPECT_EQ(s.controller.options["kind"].value_exact<std::string>(), "equivalent");
   EXPECT_EQ(s.controller.options["reference"].value_exact<std::string>(), "hold");  // kept
   EXPECT_EQ(s.plant.scale.torso.mass, 1.1);

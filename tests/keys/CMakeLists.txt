@@ -5,7 +5,7 @@ if(TARGET fivelink_harness)
   fivelink_add_test(keys_table_test SOURCES keys_docs_test.cc keys_table_test.cc LIBS fivelink_harness)
 endif()
 if(TARGET fivelink)
-  fivelink_add_test(keys_cli_test SOURCES keys_cli_test.cc LIBS nlohmann_json::nlohmann_json)
+  fivelink_add_test(keys_cli_test SOURCES keys_cli_test.cc LIBS nlohmann_json::nlohmann_json fmt::fmt)
   target_compile_definitions(keys_cli_test PRIVATE FIVELINK_BINARY="$<TARGET_FILE:fivelink>"
                              FIVELINK_TEST_BUILD_DIR="${CMAKE_BINARY_DIR}"
                              FIVELINK_TEST_CMAKE="${CMAKE_COMMAND}")

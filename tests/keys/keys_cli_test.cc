@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 namespace {
@@ -103,7 +104,7 @@ TEST(KeysCli, PathErrorNamesEveryPlaceTried) {
 
   // The same relative path is found through the data root from any folder.
   const fs::path ok = dir / "data_root_gait.toml";
-  std::ofstream(ok) << "[plant]\nparams = \"dehghani\"\n[controller]\ntype = \"law40\"\n"
+  std::ofstream(ok) << "[plant]\nrobot = \"dehghani\"\n[controller]\ntype = \"law40\"\n"
                        "[initial]\ngait = \"models/gaits/dehghani_step035.json\"\n[stop]\nduration = 0.05\n";
   const Result good = fivelink("run '" + ok.string() + "' --out out_ok --quiet --no-plots", dir);
   EXPECT_EQ(good.code, 0) << good.err;
@@ -181,3 +182,116 @@ TEST(KeysCli, InstalledProgramRunsFromAnyFolderWithoutTheSourceTree) {
 }
 
 }  // namespace
+
+namespace robot_files {
+
+/// dehghani with every length and COM 1.3x, masses 1.3x, inertias 1.3^3 x
+/// (m l^2), written as a new robot file: no rebuild needed to use it.
+std::string scaledDehghani() {
+  const double s = 1.3;
+  auto link = [s](const char* name, double m, double l, double I, double c, const char* from, double r) {
+    return fmt::format("[{}]\nmass = {}\nlength = {}\ninertia = {}\ncom = {}\ncom_from = \"{}\"\ncapsule_radius = {}\n",
+                       name, m * s, l * s, I * s * s * s, c * s, from, r);
+  };
+  return "format = 1\nname = \"dehghani_x13\"\n" + link("torso", 9.0, 0.75, 0.422, 0.375, "hip", 0.035) +
+         link("thigh", 2.0, 0.40, 0.027, 0.20, "knee", 0.025) + link("shank", 1.0, 0.50, 0.020, 0.25, "ankle", 0.015) +
+         fmt::format("capsule_end = {}\n", 0.48 * s) +
+         "[foot]\ntype = \"point\"\nradius = 0.005\n"
+         "[actuators]\njoints = [\"hip\", \"knee\"]\n"
+         "[contact]\nfriction = [1.0, 0.005, 0.0001]\n"
+         "[contact.rigid]\nsolref = [-200000.0, -900.0]\nsolimp = [0.9, 0.95, 0.001, 0.5, 2.0]\ntimestep = 0.00025\n"
+         "[contact.soft]\nsolref = [-1456.0, -200.0]\nsolimp = [0.9, 0.9, 0.001, 0.5, 2.0]\ntimestep = 0.0005\n";
+}
+
+}  // namespace robot_files
+
+TEST(KeysCli, ANewRobotFileRunsWithoutARebuild) {
+  const fs::path cwd = scratch("new_robot");
+  std::ofstream(cwd / "dehghani_x13.toml") << robot_files::scaledDehghani();
+  // The analytic model against the plant generated from the file.
+  const Result check = fivelink("check-dynamics --robot dehghani_x13.toml", cwd);
+  EXPECT_EQ(check.code, 0) << check.err;
+  // A standing scenario on it (the bench posture hold, its plant and belief swapped).
+  std::string stand = slurp(kSource / "bench/scenarios/dehghani_stand.toml");
+  const std::string from = "robot = \"dehghani\"";
+  ASSERT_NE(stand.find(from), std::string::npos);
+  stand.replace(stand.find(from), from.size(), "robot = \"dehghani_x13.toml\"");
+  std::ofstream(cwd / "stand.toml") << stand;
+  const Result r = fivelink("run stand.toml --out out --quiet --no-plots", cwd);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(slurp(cwd / "out" / "summary.json"));
+  EXPECT_EQ(j.at("status"), "completed") << j.dump();
+  EXPECT_FALSE(j.contains("plant_model_differences"));  // a generated plant: nothing to compare
+  // The deprecated name still works and says so once.
+  const Result old = fivelink("check-dynamics --model dehghani_x13.toml --samples 5", cwd);
+  EXPECT_EQ(old.code, 0) << old.err;
+  EXPECT_THAT(old.err, HasSubstr("--model is deprecated, use --robot"));
+}
+
+TEST(KeysCli, CheckModelReportsAPlantedThighMassChange) {
+  const fs::path cwd = scratch("check_model");
+  std::string xml = slurp(kSource / "tests/fixtures/mjcf/dehghani_rigid.xml");
+  const std::string from = "<joint name=\"r_hip\"/>\n        <inertial pos=\"0 0 -0.2\" mass=\"2.0\"";
+  ASSERT_NE(xml.find(from), std::string::npos);
+  xml.replace(xml.find(from), from.size(), "<joint name=\"r_hip\"/>\n        <inertial pos=\"0 0 -0.2\" mass=\"2.1\"");
+  std::ofstream(cwd / "heavy.xml") << xml;
+  const std::string cmd = "cd '" + cwd.string() + "' && '" + FIVELINK_BINARY +
+                          "' check-model dehghani heavy.xml --json > out.json 2> err.txt";
+  const int status = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 3) << slurp(cwd / "err.txt");  // 3: differences found
+  const nlohmann::json j = nlohmann::json::parse(slurp(cwd / "out.json"));
+  ASSERT_EQ(j.at("differences").size(), 1u) << j.dump();
+  EXPECT_EQ(j["differences"][0]["link"], "r_thigh");
+  EXPECT_EQ(j["differences"][0]["quantity"], "mass");
+  EXPECT_NEAR(j["differences"][0]["relative"].get<double>(), 0.05, 1e-12);  // 2.1 vs 2.0, decimal rounding only
+
+  // A run on that MJCF: the summary lists the difference, the run evaluates with 2.1 kg.
+  std::ofstream(cwd / "stand.toml") << "[plant]\nrobot = \"dehghani\"\nmjcf = \"heavy.xml\"\n"
+                                       "[controller]\ntype = \"passive\"\n[stop]\nduration = 0.05\n";
+  const Result r = fivelink("run stand.toml --out out --quiet --no-plots", cwd);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json s = nlohmann::json::parse(slurp(cwd / "out" / "summary.json"));
+  ASSERT_TRUE(s.contains("plant_model_differences")) << s.dump();
+  EXPECT_EQ(s["plant_model_differences"].size(), 1u);
+  EXPECT_THAT(s["plant_model_differences"][0].get<std::string>(), HasSubstr("r_thigh mass: 2 -> 2.1"));
+}
+
+/// stdout of `fivelink ARGS` run in `cwd`, parsed as JSON.
+nlohmann::json jsonOf(const std::string& args, const fs::path& cwd) {
+  const std::string cmd = "cd '" + cwd.string() + "' && '" + FIVELINK_BINARY + "' " + args + " > out.json 2> err.txt";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << slurp(cwd / "err.txt");
+  return nlohmann::json::parse(slurp(cwd / "out.json"));
+}
+
+std::string csv(const nlohmann::json& a) {
+  std::string out;
+  for (const auto& v : a) out += (out.empty() ? "" : ",") + fmt::format("{:.17g}", v.get<double>());
+  return out;
+}
+
+TEST(KeysCli, InspectImpactConservesAngularMomentumAboutTheImpactingFoot) {
+  const fs::path cwd = scratch("inspect_impact");
+  // A pre-impact state of the dehghani chain (left foot pinned at the origin).
+  const nlohmann::json pre = jsonOf(
+      "inspect --robot dehghani --theta 0.25,0.3,-0.1,2.8,2.9 --dtheta -1.2,-0.8,0.3,1.5,0.9 --impact --json", cwd);
+  ASSERT_TRUE(pre.contains("impact")) << pre.dump();
+  const nlohmann::json& imp = pre["impact"];
+  EXPECT_EQ(imp["stance_after"], "right");
+  EXPECT_EQ(imp["impulse"].size(), 2u);
+  // Angular momentum about the swing foot P before the impact, from the plain
+  // inspect quantities (clockwise +, as zeta): zeta + m (P x v_com)_z, m = 15 kg.
+  const double px = pre["swing_foot"][0], py = pre["swing_foot"][1];
+  const double vx = pre["com_velocity"][0], vy = pre["com_velocity"][1];
+  const double before = pre["zeta"].get<double>() + 15.0 * (px * vy - py * vx);
+  // After: zeta of the relabelled state about the new stance foot (legs are
+  // identical, so the left-stance chain of inspect is the right-stance one).
+  const nlohmann::json post =
+      jsonOf("inspect --robot dehghani --theta " + csv(imp["theta"]) + " --dtheta " + csv(imp["dtheta"]) + " --json", cwd);
+  const double after = post["zeta"];
+  // A plastic impact at P has no impulse moment about P: exact up to the
+  // KKT solve's rounding (|zeta| ~ 1..10 kg m^2/s, 1e-9 relative is far above it).
+  EXPECT_NEAR(after, before, 1e-9 * std::max(1.0, std::abs(before)));
+  EXPECT_NEAR(imp["angular_momentum_about_impact_foot"]["before"].get<double>(), before, 1e-9 * std::max(1.0, std::abs(before)));
+  EXPECT_NEAR(imp["angular_momentum_about_impact_foot"]["after"].get<double>(), after, 1e-9 * std::max(1.0, std::abs(after)));
+  EXPECT_GT(std::abs(before), 0.1);  // a non-trivial state
+}

@@ -19,7 +19,7 @@ using ::testing::HasSubstr;
 constexpr const char* kHead =
     "name = \"t\"\n"             // 1
     "[plant]\n"                  // 2
-    "params = \"dehghani\"\n"    // 3
+    "robot = \"dehghani\"\n"     // 3
     "[controller]\n";            // 4
 
 TEST(ControllerRegistry, EveryTypeRegistersItself) {

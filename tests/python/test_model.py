@@ -13,7 +13,7 @@ DTHETA = [0.7, -1.1, 0.4, 1.9, -0.6]
 
 
 def inspect(model):
-    out = subprocess.run([fivelink.program(), "inspect", "--model", model, "--json",
+    out = subprocess.run([fivelink.program(), "inspect", "--robot", model, "--json",
                           "--theta", ",".join(map(repr, THETA)), "--dtheta", ",".join(map(repr, DTHETA))],
                          check=True, capture_output=True, text=True).stdout
     return json.loads(out)

@@ -24,7 +24,7 @@ class TwinTest(unittest.TestCase):
         d["initial"]["dtheta"] = [0.3, -0.2, 0.4, 0.1, -0.3]  # a transient to track, not a rest state
         opts = d["controller"]["options"]
         cpp = fivelink.run(d)
-        py = fivelink.run(d, controller=PostureCT(d["plant"]["params"], 0, opts["kp"], opts["kd"]))
+        py = fivelink.run(d, controller=PostureCT(d["plant"]["robot"], 0, opts["kp"], opts["kd"]))
         self.assertEqual(cpp.status, "completed")
         self.assertEqual(py.status, cpp.status)
         self.assertEqual(list(py.trace), list(cpp.trace))
