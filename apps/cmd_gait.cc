@@ -38,6 +38,9 @@ struct OptimizeArgs {
   std::string postures;  ///< posture file; default models/gaits/table2_postures.toml
   bool free_postures = false;
   double max_delta_zeta_sq = 0.95;
+  /// Constraint margins (gait::OptimizeOptions; defaults are the dehghani design's).
+  double mu_margin = 0.05, min_normal_force_frac = 0.2, min_forward = 0.5, clearance = 0.01,
+         max_torso = 0.3;
 };
 
 struct FrontArgs {
@@ -118,6 +121,11 @@ int runOptimize(const OptimizeArgs& args) {
   o.max_delta_zeta_sq = args.max_delta_zeta_sq;
   o.mu = args.mu;
   o.max_evals = args.max_evals;
+  o.mu_margin = args.mu_margin;
+  o.min_normal_force_frac = args.min_normal_force_frac;
+  o.min_forward = args.min_forward;
+  o.clearance = args.clearance;
+  o.max_torso = args.max_torso;
   std::fprintf(stderr, "gait optimize: %s, step %.3f m, mu %.2f, dz2 <= %.4f, %s postures ...\n",
                args.params.c_str(), o.postures.step_length, args.mu, args.max_delta_zeta_sq,
                args.free_postures ? "free" : "fixed");
@@ -225,6 +233,20 @@ std::function<int()> setupGait(CLI::App& parent) {
                 "free the boundary postures within the posture file's [free] bounds");
   opt->add_option("--max-delta-zeta-sq", oa->max_delta_zeta_sq,
                   "convergence-rate bound: delta_zeta_sq <= C, (0, 1)")
+      ->capture_default_str();
+  opt->add_option("--mu-margin", oa->mu_margin,
+                  "friction margin: design for |Ft| <= (mu - margin) Fn, [0, mu)")
+      ->capture_default_str();
+  opt->add_option("--min-normal-force", oa->min_normal_force_frac,
+                  "Fn >= this * m g over the domain range, [0, 1)")
+      ->capture_default_str();
+  opt->add_option("--min-forward", oa->min_forward,
+                  "forward-motion margin B_perp D q' >= this (kg m^2), eq. (14), [0, 100]")
+      ->capture_default_str();
+  opt->add_option("--clearance", oa->clearance,
+                  "swing-foot height >= this * 4 s (1 - s) (m), [0, 0.5]")
+      ->capture_default_str();
+  opt->add_option("--max-torso", oa->max_torso, "|torso angle| <= this along the step (rad), (0, 1.5]")
       ->capture_default_str();
   auto fa = std::make_shared<FrontArgs>();
   auto* fr = gait->add_subcommand(

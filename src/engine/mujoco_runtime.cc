@@ -120,9 +120,9 @@ ModelPtr loadModelCopy(const std::string& path) {
 long compiledModelCount() { return g_compiled.load(); }
 
 std::string plantPath(const std::string& params_name, const std::string& contact) {
-  if (params_name != "dehghani" && params_name != "muwu2004") {
+  if (params_name != "dehghani" && params_name != "muwu2004" && params_name != "rabbit") {
     throw std::invalid_argument(fmt::format(
-        "unknown plant parameter set '{}' (allowed: dehghani, muwu2004)", params_name));
+        "unknown plant parameter set '{}' (allowed: dehghani, muwu2004, rabbit)", params_name));
   }
   if (contact != "rigid" && contact != "soft") {
     throw std::invalid_argument(

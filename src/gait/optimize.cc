@@ -269,6 +269,10 @@ void OptimizeOptions::validate() const {
     bad("domain_lo_factor", domain_lo_factor, "(0, 1]");
   if (!(domain_hi_factor >= 1.0 && domain_hi_factor <= 100.0))
     bad("domain_hi_factor", domain_hi_factor, "[1, 100]");
+  if (!(min_forward >= 0.0 && min_forward <= 100.0)) bad("min_forward", min_forward, "[0, 100]");
+  if (!(min_knee >= 0.0 && min_knee < 1.5)) bad("min_knee", min_knee, "[0, 1.5)");
+  if (!(clearance >= 0.0 && clearance <= 0.5)) bad("clearance", clearance, "[0, 0.5]");
+  if (!(max_torso > 0.0 && max_torso <= 1.5)) bad("max_torso", max_torso, "(0, 1.5]");
   if (!(panels >= 8 && panels <= 2000 && panels % 2 == 0)) bad("panels", panels, "[8, 2000], even");
   if (!(max_evals >= 1 && max_evals <= 1000000)) bad("max_evals", max_evals, "[1, 1e6]");
 }

@@ -61,15 +61,25 @@ PhysicalParams namedParams(const std::string& name) {
     p.torso = {9.0, 0.75, 0.422, 0.375};
     const LegParams leg{{2.0, 0.40, 0.027, 0.20}, {1.0, 0.50, 0.020, 0.25}};
     p.leg = {leg, leg};
+  } else if (name == "rabbit") {
+    // RABBIT, Chevallereau et al., IEEE Control Systems Magazine 23(6), 2003, Table 1
+    // (the values models/robots/rabbit.toml carries; docs/results/rabbit.md "Parameters").
+    // The table gives the COMs as 0.24 m above the hip (torso), 0.11 m below the hip
+    // (femur) and 0.24 m below the knee (tibia); converted to this struct's ends:
+    // thigh from the knee 0.40 - 0.11 = 0.29 m, shank from the foot 0.40 - 0.24 = 0.16 m.
+    // Total 32 kg. The inertias exceed a uniform rod's (m l^2 / 12) 3.4x / 5.2x / 4.7x.
+    p.torso = {12.0, 0.625, 1.33, 0.24};
+    const LegParams leg{{6.8, 0.40, 0.47, 0.29}, {3.2, 0.40, 0.20, 0.16}};
+    p.leg = {leg, leg};
   } else {
     throw std::invalid_argument(
-        fmt::format("unknown parameter set '{}' (allowed: muwu2004, dehghani)", name));
+        fmt::format("unknown parameter set '{}' (allowed: muwu2004, dehghani, rabbit)", name));
   }
   p.validate();
   return p;
 }
 
-std::vector<std::string> namedParamsList() { return {"muwu2004", "dehghani"}; }
+std::vector<std::string> namedParamsList() { return {"muwu2004", "dehghani", "rabbit"}; }
 
 PhysicalParams applyMismatch(const PhysicalParams& params, const Mismatch& mm) {
   PhysicalParams out = params;
