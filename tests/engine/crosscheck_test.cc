@@ -81,7 +81,7 @@ TEST_P(CrossCheckTest, ScaledPlantMatchesMismatchedModel) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, CrossCheckTest, ::testing::Values("dehghani", "muwu2004"));
+INSTANTIATE_TEST_SUITE_P(Models, CrossCheckTest, ::testing::Values("dehghani", "muwu2004", "rabbit"));
 
 }  // namespace
 }  // namespace fivelink::testing

@@ -127,7 +127,7 @@ TEST_P(StateMapTest, CtrlMatchesJointTorqueMapColumns) {
   expectNoWarnings(plant);
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, StateMapTest, ::testing::Values("dehghani", "muwu2004"));
+INSTANTIATE_TEST_SUITE_P(Models, StateMapTest, ::testing::Values("dehghani", "muwu2004", "rabbit"));
 
 }  // namespace
 }  // namespace fivelink::testing

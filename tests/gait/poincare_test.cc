@@ -115,5 +115,24 @@ TEST(Optimizer, FullRunReproducesTheCommittedGait) {
   EXPECT_LT(d.solver.seconds, 60.0);
 }
 
+TEST(Optimizer, RabbitRunReproducesTheCommittedRabbitGait) {
+  // models/gaits/rabbit_step031.json is `gait optimize --params rabbit
+  // --postures models/gaits/rabbit_postures.toml --mu 0.6` (models/gaits/README.md):
+  // the same design on another robot and posture file. Tolerance as above.
+  OptimizeOptions o;
+  o.postures = loadPostureSpec(std::string(FIVELINK_TEST_SOURCE_DIR) + "/models/gaits/rabbit_postures.toml");
+  o.mu = 0.6;
+  const GaitDesign d = designGait("rabbit", o);
+  const GaitFile g = loadGaitFile(std::string(FIVELINK_TEST_SOURCE_DIR) + "/models/gaits/rabbit_step031.json");
+  EXPECT_EQ(g.params, "rabbit");
+  const Coeffs diff = d.file.trajectory.coeffs() - g.trajectory.coeffs();
+  EXPECT_LT(diff.cwiseAbs().maxCoeff(), 1e-6);
+  // The acceptance of `gait analyze`: stable, eta* inside the domain, needed
+  // mu (single support and the impact impulse) <= 0.6, clearance > 0.
+  EXPECT_TRUE(gaitFailures(d.analysis, 0.6).empty());
+  EXPECT_LT(d.analysis.delta_zeta_sq, 1.0);
+  EXPECT_GT(d.analysis.min_interior_clearance, 0.0);
+}
+
 }  // namespace
 }  // namespace fivelink::gait

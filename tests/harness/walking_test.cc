@@ -195,3 +195,35 @@ TEST(Walking, StairAndPerturbedStartReconverge) {
 
 }  // namespace
 }  // namespace fivelink::harness::test
+
+namespace fivelink::harness::test {
+namespace {
+
+// RABBIT (Chevallereau et al. 2003) walks seed 002's design on MuJoCo: the
+// three suite scenarios as shipped, 15 steps each without the analytic replay.
+class RabbitWalk : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(RabbitWalk, WalksFifteenStepsNearTheFixedPoint) {
+  const Scenario s = loadWithOverrides(sourcePath(std::string("scenarios/") + GetParam() + ".toml"),
+                                       "stop.max_steps = 15\ncontroller.options.analytic_steps = 0\n");
+  const RunResult r = runQuiet(s);
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fall_detail << r.error;
+  EXPECT_EQ(r.steps, 15);
+  // Observed after 15 steps: rigid -1.3 %, stair -1.3 %, soft +2.7 % from the
+  // rigid-impact zeta0* = 16.78; a decaying walk or a wrong zeta measurement
+  // would leave the +-8 % band.
+  const double offset = r.metrics["zeta0_offset"].get<double>();
+  std::printf("%s: zeta0_offset %.4f\n", GetParam(), offset);
+  EXPECT_LT(std::abs(offset), 0.08);
+  // The gait's 0.31 m step (observed 0.313 m rigid): 0.27-0.35 m.
+  for (const auto& st : r.metrics["per_step"]) {
+    EXPECT_GT(st["length"].get<double>(), 0.27);
+    EXPECT_LT(st["length"].get<double>(), 0.35);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Rabbit, RabbitWalk,
+                         ::testing::Values("rabbit_nominal", "rabbit_stair20", "rabbit_soft"));
+
+}  // namespace
+}  // namespace fivelink::harness::test

@@ -25,6 +25,24 @@ TEST(Params, NamedSetsMatchSeedTables) {
   EXPECT_NEAR(dh.leg[0].shank.inertia, 1.0 * 0.25 / 12, 1e-3);
 }
 
+TEST(Params, RabbitMatchesChevallereauTable) {
+  // Chevallereau et al. 2003 Table 1: 12 + 2 (6.8 + 3.2) = 32 kg; the table's
+  // COMs (femur 0.11 m below the hip, tibia 0.24 m below the knee) measured
+  // from this struct's ends (thigh from the knee, shank from the foot).
+  const PhysicalParams r = namedParams("rabbit");
+  EXPECT_NEAR(r.totalMass(), 32.0, 1e-12);
+  EXPECT_DOUBLE_EQ(r.torso.com, 0.24);
+  EXPECT_NEAR(r.leg[0].thigh.com, 0.40 - 0.11, 1e-15);
+  EXPECT_NEAR(r.leg[1].shank.com, 0.40 - 0.24, 1e-15);
+  // Chain form, left stance: d2 from the knee, swing thigh d4 from the hip,
+  // swing shank d5 from the knee (docs/conventions.md).
+  const ChainParams c = ChainParams::fromPhysical(r, Leg::kLeft);
+  EXPECT_NEAR(c.d[1], 0.29, 1e-15);
+  EXPECT_NEAR(c.d[3], 0.11, 1e-15);
+  EXPECT_NEAR(c.d[4], 0.24, 1e-15);
+  EXPECT_DOUBLE_EQ(c.I[2], 1.33);
+}
+
 TEST(Params, ChainComDistancesWalkSwingLegTopDown) {
   // docs/conventions.md "Centre-of-mass distances": swing leg walked top-down,
   // d4 = 0.302 − 0.236, d5 = 0.332 − 0.189.
