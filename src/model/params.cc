@@ -79,6 +79,7 @@ PhysicalParams namedParams(const std::string& name) {
   return p;
 }
 
+// "rabbit": Chevallereau et al. 2003 Table 1 (docs/results/rabbit.md).
 std::vector<std::string> namedParamsList() { return {"muwu2004", "dehghani", "rabbit"}; }
 
 PhysicalParams applyMismatch(const PhysicalParams& params, const Mismatch& mm) {

@@ -42,8 +42,7 @@ struct PhysicalParams {
 };
 
 /// Named parameter sets: "muwu2004" (seed 000 Table 1, COMs per docs/conventions.md)
-/// "dehghani" (seed 002 Table 1, uniform rods) and "rabbit" (Chevallereau et al.
-/// 2003, Table 1). Throws on unknown name.
+/// and "dehghani" (seed 002 Table 1, uniform rods). Throws on unknown name.
 PhysicalParams namedParams(const std::string& name);
 std::vector<std::string> namedParamsList();
 
