@@ -21,11 +21,11 @@ def inspect(model):
 
 class ModelTest(unittest.TestCase):
     def test_import(self):
-        self.assertEqual(sorted(fivelink.robot_names()), ["dehghani", "muwu2004"])
+        self.assertEqual(sorted(fivelink.robot_names()), ["dehghani", "muwu2004", "rabbit"])
         self.assertTrue(os.path.isdir(os.environ["FIVELINK_DATA_DIR"]))
 
     def test_against_inspect(self):
-        for name in ("dehghani", "muwu2004"):
+        for name in ("dehghani", "muwu2004", "rabbit"):
             with self.subTest(model=name):
                 ref = inspect(name)
                 r = fivelink.Robot(name)

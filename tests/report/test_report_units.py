@@ -128,9 +128,10 @@ class Claims(unittest.TestCase):
 
     def test_repository_claims_file_loads(self):
         papers, claims = report_claims.load_claims(os.path.join(ROOT, "docs", "claims.toml"))
-        self.assertEqual(set(papers), {"seed000", "seed002"})
+        self.assertEqual(set(papers), {"seed000", "seed002", "rabbit2003"})
         self.assertGreaterEqual(sum(c["paper"] == "seed000" for c in claims), 5)
         self.assertGreaterEqual(sum(c["paper"] == "seed002" for c in claims), 5)
+        self.assertGreaterEqual(sum(c["paper"] == "rabbit2003" for c in claims), 5)
 
 
 class DocsNumbers(unittest.TestCase):
