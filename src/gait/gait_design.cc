@@ -36,10 +36,14 @@ GaitDesign designGait(const std::string& params_name, const OptimizeOptions& o) 
                           {"torso", p.torso}};
   };
   const std::string file = std::filesystem::path(o.postures.source).filename().string();
+  // Only the Table 2 file holds seed 002's rows; another posture file is named as itself.
+  const std::string fixed_by =
+      file == "table2_postures.toml"
+          ? fmt::format("fixed by {} (seed 002 Table 2 rows s = 1/2, s = 1, docs/conventions.md)", file)
+          : fmt::format("fixed by {} (its rows s = 1/2 and s = 1)", file);
   g.record["targets"] = {{"source", o.free_postures
                                         ? fmt::format("free within the [free] bounds of {}", file)
-                                        : fmt::format("fixed by {} (seed 002 Table 2 rows s = 1/2, "
-                                                      "s = 1, docs/conventions.md)", file)},
+                                        : fixed_by},
                          {"mid", posture(0.5, t.mid)},
                          {"end", posture(1.0, t.end)}};
   if (o.free_postures) {
