@@ -114,6 +114,16 @@ int runOptimize(const OptimizeArgs& args) {
         "gait optimize: --max-delta-zeta-sq = {} is outside (0, 1)", args.max_delta_zeta_sq));
   if (!(args.step == 0.0 || (args.step > 0.0 && args.step <= 0.6)))
     throw std::invalid_argument(fmt::format("gait optimize: --step = {} m is outside (0, 0.6]", args.step));
+  auto range = [](const char* option, double v, bool ok, const char* allowed) {
+    if (!ok) throw std::invalid_argument(fmt::format("gait optimize: {} = {} is outside {}", option, v, allowed));
+  };
+  range("--mu", args.mu, args.mu > 0.0 && args.mu <= 10.0, "(0, 10]");
+  range("--mu-margin", args.mu_margin, args.mu_margin >= 0.0 && args.mu_margin < args.mu, "[0, mu)");
+  range("--min-normal-force", args.min_normal_force_frac,
+        args.min_normal_force_frac >= 0.0 && args.min_normal_force_frac < 1.0, "[0, 1)");
+  range("--min-forward", args.min_forward, args.min_forward >= 0.0 && args.min_forward <= 100.0, "[0, 100]");
+  range("--clearance", args.clearance, args.clearance >= 0.0 && args.clearance <= 0.5, "[0, 0.5] m");
+  range("--max-torso", args.max_torso, args.max_torso > 0.0 && args.max_torso <= 1.5, "(0, 1.5] rad");
   gait::OptimizeOptions o;
   const gait::PostureSpec spec = gait::loadPostureSpec(postureFile(args.postures));
   o.postures = spec.atStep(args.step > 0.0 ? args.step : spec.step_length);

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -61,6 +62,22 @@ TEST(GaitCli, BadConvergenceBoundIsAOneLineError) {
     EXPECT_EQ(r.code, 1) << r.err;
     EXPECT_EQ(r.err, "fivelink: error: gait optimize: --max-delta-zeta-sq = " + std::string(bad) +
                          " is outside (0, 1)\n");
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(GaitCli, BadConstraintMarginIsAOneLineError) {
+  const std::string out = (scratch() / "m.json").string();
+  const std::pair<const char*, const char*> cases[] = {
+      {"--clearance 0.7", "--clearance = 0.7 is outside [0, 0.5] m"},
+      {"--mu 0.6 --mu-margin 0.6", "--mu-margin = 0.6 is outside [0, mu)"},
+      {"--max-torso 0", "--max-torso = 0 is outside (0, 1.5] rad"},
+      {"--min-normal-force 1", "--min-normal-force = 1 is outside [0, 1)"},
+      {"--min-forward -1", "--min-forward = -1 is outside [0, 100]"}};
+  for (const auto& [opt, msg] : cases) {
+    const Result r = fivelink("gait optimize " + std::string(opt) + " --out '" + out + "'");
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_EQ(r.err, "fivelink: error: gait optimize: " + std::string(msg) + "\n");
   }
   EXPECT_FALSE(fs::exists(out));
 }
