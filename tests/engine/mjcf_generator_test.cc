@@ -123,10 +123,11 @@ TEST_P(GeneratedPlant, CompilesToTheHandWrittenModel) {
 
 INSTANTIATE_TEST_SUITE_P(RobotFiles, GeneratedPlant,
                          ::testing::Values(std::make_pair("dehghani", "rigid"), std::make_pair("dehghani", "soft"),
-                                           std::make_pair("muwu2004", "rigid"), std::make_pair("muwu2004", "soft")));
+                                           std::make_pair("muwu2004", "rigid"), std::make_pair("muwu2004", "soft"),
+                                           std::make_pair("rabbit", "rigid"), std::make_pair("rabbit", "soft")));
 
 TEST(CheckModel, GeneratedPlantMatchesItsRobotFile) {
-  for (const char* robot : {"dehghani", "muwu2004"}) {
+  for (const char* robot : {"dehghani", "muwu2004", "rabbit"}) {
     const model::RobotDescription r = model::loadRobot(robot);
     const ModelPtr m = compileModelFromText(generateMjcf(r, "rigid"), robot);
     EXPECT_THAT(compareModelWithRobot(m.get(), robot, r), ::testing::IsEmpty()) << robot;

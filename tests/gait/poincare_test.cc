@@ -116,7 +116,7 @@ TEST(Optimizer, FullRunReproducesTheCommittedGait) {
 }
 
 TEST(Optimizer, RabbitRunReproducesTheCommittedRabbitGait) {
-  // models/gaits/rabbit_step031.json is `gait optimize --params rabbit
+  // models/gaits/rabbit_step031.json is `gait optimize --robot rabbit
   // --postures models/gaits/rabbit_postures.toml --mu 0.6` (models/gaits/README.md):
   // the same design on another robot and posture file. Tolerance as above.
   OptimizeOptions o;
