@@ -1,10 +1,11 @@
 # Scenario harness and the closed-loop checks of both papers on the engine:
 # bad scenario input, resolved-scenario round trip, baselines, run outputs and
-# renders, a 6-step law (40) walk vs the analytic replay, DSP on the engine.
+# renders, a 6-step law (40) walk vs the analytic replay, DSP on the engine,
+# the robot keys (plant.robot, controller.believed_robot and their old names).
 if(TARGET fivelink_harness)
   fivelink_add_test(harness_tests
     SOURCES scenario_errors_test.cc resolved_roundtrip_test.cc baseline_runs_test.cc
             run_outputs_test.cc walking_test.cc dsp_engine_test.cc divergence_test.cc
-            output_schema_test.cc gait_front_test.cc timestep_frontier_test.cc
+            output_schema_test.cc gait_front_test.cc timestep_frontier_test.cc robot_keys_test.cc
     LIBS fivelink_harness)
 endif()
