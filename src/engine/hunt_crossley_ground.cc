@@ -68,6 +68,9 @@ HuntCrossleyGround::HuntCrossleyGround(Plant& plant, const HuntCrossleyParams& p
       m->geom_conaffinity[g[k]] = 0;
     }
     foot_body_[leg] = points_[leg][0].body;
+    if (points_[leg][1].body >= 0 && points_[leg][1].body != foot_body_[leg])
+      throw std::runtime_error(fmt::format("{}: hunt_crossley: the contact spheres of a foot must share one body",
+                                           plant.name()));
   }
   plant.forward();  // refresh the contact list without the feet
 }
@@ -82,6 +85,7 @@ void HuntCrossleyGround::reset() {
     }
   }
   contacts_ = {};
+  applied_ = {};
 }
 
 double HuntCrossleyGround::penetration(model::Leg leg) const {
@@ -133,15 +137,11 @@ std::array<FootContact, 2> HuntCrossleyGround::evaluate(
     mj_comVel(m, d);
   }
 
-  // Surfaces: the ground plane and the enabled step boxes (axis-aligned).
-  const double z_ground = m->geom_pos[3 * plant.groundGeom() + 2];
-  if (commit) {
-    for (int leg = 0; leg < 2; ++leg) {
-      for (const Point& pt : points[leg]) {
-        if (pt.body >= 0) mju_zero(d->xfrc_applied + 6 * pt.body, 6);
-      }
-    }
-  }
+  // Surfaces: the ground plane (possibly tilted) and the enabled step boxes (axis-aligned).
+  const Vec2 ground_n = plant.groundNormal(), ground_p = plant.groundPoint();
+  // This step's wrench per foot body, added to xfrc_applied in place of the
+  // previous step's (other forces there, e.g. a push, are kept).
+  std::array<std::array<mjtNum, 6>, 2> wrench{};
   std::array<FootContact, 2> out{};
   for (int leg = 0; leg < 2; ++leg) {
     FootContact& fc = out[leg];
@@ -151,7 +151,7 @@ std::array<FootContact, 2> HuntCrossleyGround::evaluate(
       const double r = radius_[leg][k];
       const mjtNum* c3 = d->geom_xpos + 3 * pt.geom;
       const Vec2 c(c3[0], c3[2]);
-      Surface best{c.y() - z_ground, Vec2(0.0, 1.0)};
+      Surface best{(c - ground_p).dot(ground_n), ground_n};
       for (int s = 0; s < plant.numSteps(); ++s) {
         const int g = plant.stepGeom(s);
         if (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0) continue;
@@ -188,18 +188,27 @@ std::array<FootContact, 2> HuntCrossleyGround::evaluate(
                                pt.point_W.y() - xi[2]};
       mjtNum tq[3];
       mju_cross(tq, lever, f3);
-      if (commit) {
-        mjtNum* x = d->xfrc_applied + 6 * pt.body;
-        for (int i = 0; i < 3; ++i) {
-          x[i] += f3[i];
-          x[3 + i] += tq[i];
-        }
+      for (int i = 0; i < 3; ++i) {
+        wrench[leg][i] += f3[i];
+        wrench[leg][3 + i] += tq[i];
       }
       fc.force_W += f;
       fc.contact_normal += pt.force.normal;
       fc.contact_tangential += std::abs(pt.force.tangential);
       fc.min_distance = fc.num_contacts == 0 ? pt.gap : std::min(fc.min_distance, pt.gap);
       ++fc.num_contacts;
+    }
+  }
+  if (commit) {
+    for (int leg = 0; leg < 2; ++leg) {
+      const int body = foot_body_[leg];
+      if (body < 0) continue;
+      mjtNum* x = d->xfrc_applied + 6 * body;
+      for (int i = 0; i < 6; ++i) {
+        x[i] -= applied_[leg][i];
+        x[i] += wrench[leg][i];
+      }
+      applied_[leg] = wrench[leg];
     }
   }
   return out;

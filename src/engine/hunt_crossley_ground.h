@@ -35,8 +35,10 @@
 /// at 3 mm, ω dt = 0.035 for the whole robot, ~0.14 for a 1 kg swing leg
 /// (semi-implicit Euler needs < 2).
 ///
-/// Ownership: this class OVERWRITES xfrc_applied of the foot bodies (dehghani
-/// shanks, muwu2004 feet) on each apply(); other bodies are untouched.
+/// Ownership: each apply() replaces in xfrc_applied of the foot bodies
+/// (dehghani shanks, muwu2004 feet) the wrench it added the step before by
+/// the new one; what others add there (Plant::setExternalForce, a push on a
+/// shank) stays. The ground plane may be tilted (Plant::setGroundPlane).
 /// Thread safety: state is per instance and per mjData; no global callbacks.
 /// Hot path allocates nothing.
 #include <array>
@@ -120,6 +122,7 @@ class HuntCrossleyGround {
   std::array<std::array<double, 2>, 2> radius_{};
   std::array<int, 2> foot_body_{-1, -1};
   std::array<FootContact, 2> contacts_{};
+  mutable std::array<std::array<double, 6>, 2> applied_{};  ///< wrench added to xfrc_applied, per leg
 };
 
 }  // namespace fivelink::engine

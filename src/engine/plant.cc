@@ -42,6 +42,16 @@ Plant::Plant(const std::string& mjcf_path, std::string name)
   reset();
 }
 
+Plant::Plant(ModelPtr model, std::string name, std::string label)
+    : name_(name.empty() ? label : std::move(name)), path_(std::move(label)) {
+  m_ = std::move(model);
+  if (!m_) throw std::runtime_error(fmt::format("MJCF '{}': no compiled model", path_));
+  d_ = DataPtr(mj_makeData(m_.get()));
+  if (!d_) throw std::runtime_error(fmt::format("MJCF '{}': mj_makeData failed", path_));
+  bind();
+  reset();
+}
+
 Plant Plant::fromNamed(const std::string& params_name, const std::string& contact) {
   return Plant(plantPath(params_name, contact), params_name + "/" + contact);
 }
@@ -53,7 +63,7 @@ Plant::Plant(const Plant& o)
       ankle_dof_(o.ankle_dof_), hip_act_(o.hip_act_), knee_act_(o.knee_act_),
       ankle_act_(o.ankle_act_), foot_site_(o.foot_site_), l_thigh_(o.l_thigh_),
       l_shank_(o.l_shank_), link_body_(o.link_body_), foot_geoms_(o.foot_geoms_),
-      ground_geom_(o.ground_geom_), step_geoms_(o.step_geoms_), num_steps_(o.num_steps_),
+      ground_geom_(o.ground_geom_), step_geoms_(o.step_geoms_), external_(o.external_), num_steps_(o.num_steps_),
       foot_radius_(o.foot_radius_), ankle_kp_(o.ankle_kp_), ankle_kd_(o.ankle_kd_) {
   m_ = copyModel(o.m_.get());
   d_ = DataPtr(mj_makeData(m_.get()));
@@ -126,14 +136,15 @@ void Plant::bind() {
   link_body_[0] = requireId(m, mjOBJ_BODY, "torso", path_, "body");
   ground_geom_ = requireId(m, mjOBJ_GEOM, "ground", path_, "geom");
   num_steps_ = 0;
-  for (int k = 0; k < static_cast<int>(step_geoms_.size()); ++k) {
+  step_geoms_.clear();
+  for (int k = 0; k < kMaxSteps; ++k) {
     const int g = mj_name2id(m, mjOBJ_GEOM, fmt::format("step{}", k).c_str());
     if (g < 0) break;
     if (m->geom_type[g] != mjGEOM_BOX || m->geom_bodyid[g] != 0) {
       throw std::runtime_error(
           fmt::format("MJCF '{}': geom 'step{}' must be a box on the world body", path_, k));
     }
-    step_geoms_[k] = g;
+    step_geoms_.push_back(g);
     ++num_steps_;
   }
   key_stand_ = mj_name2id(m, mjOBJ_KEY, "stand");
@@ -148,8 +159,28 @@ void Plant::reset() {
     mj_resetData(m_.get(), d_.get());
   }
   mju_zero(d_->ctrl, m_->nu);
+  external_ = {};
   mj_forward(m_.get(), d_.get());
   clearWarnings(d_.get());
+}
+
+void Plant::setExternalForce(Link link, const Vec2& f) {
+  const int l = static_cast<int>(link);
+  mjtNum* x = d_->xfrc_applied + 6 * link_body_[l];
+  x[0] += f.x() - external_[l].x();
+  x[2] += f.y() - external_[l].y();
+  external_[l] = f;
+}
+
+Vec2 Plant::linearMomentum() {
+  mjModel* m = m_.get();
+  mjData* d = d_.get();
+  mj_kinematics(m, d);
+  mj_comPos(m, d);
+  mj_comVel(m, d);
+  mj_subtreeVel(m, d);
+  const double mass = m->body_subtreemass[0];
+  return Vec2(mass * d->subtree_linvel[0], mass * d->subtree_linvel[2]);
 }
 
 // ---- state map -------------------------------------------------------------------
@@ -378,30 +409,67 @@ bool Plant::nonFootGroundContact(int* geom_id) const {
 
 // ---- runtime edits ----------------------------------------------------------------------
 void Plant::setStep(int k, double x_start, double length, double height) {
+  if (!(std::isfinite(height) && height > 0.0 && height <= 1.0)) {
+    throw std::invalid_argument(fmt::format(
+        "{}: step {}: need finite x_start, length > 0 m and height in (0, 1] m (got {}, {}, {})",
+        name_, k, x_start, length, height));
+  }
+  setBox(k, x_start, length, 0.0, height);
+}
+
+void Plant::setBox(int k, double x_start, double length, double z_bottom, double z_top) {
   if (k < 0 || k >= num_steps_) {
     throw std::out_of_range(
         fmt::format("{}: step index {} outside [0, {})", name_, k, num_steps_));
   }
-  if (!(std::isfinite(x_start) && std::isfinite(length) && length > 0.0 &&
-        std::isfinite(height) && height > 0.0 && height <= 1.0)) {
+  if (!(std::isfinite(x_start) && std::isfinite(length) && length > 0.0 && std::isfinite(z_bottom) &&
+        std::isfinite(z_top) && z_top > z_bottom)) {
     throw std::invalid_argument(fmt::format(
-        "{}: step {}: need finite x_start, length > 0 m and height in (0, 1] m (got {}, {}, {})",
-        name_, k, x_start, length, height));
+        "{}: box {}: need finite x_start, length > 0 m and z_top > z_bottom (got {}, {}, {}, {})", name_, k,
+        x_start, length, z_bottom, z_top));
   }
   mjModel* m = m_.get();
   const int g = step_geoms_[k];
   mjtNum* size = m->geom_size + 3 * g;
   size[0] = 0.5 * length;
-  size[2] = 0.5 * height;
+  size[2] = 0.5 * (z_top - z_bottom);
   mjtNum* pos = m->geom_pos + 3 * g;
   pos[0] = x_start + 0.5 * length;
   pos[1] = 0.0;
-  pos[2] = 0.5 * height;
+  pos[2] = 0.5 * (z_top + z_bottom);
   m->geom_rbound[g] = mju_norm3(size);
   m->geom_contype[g] = m->geom_contype[ground_geom_];
   m->geom_conaffinity[g] = m->geom_conaffinity[ground_geom_];
   m->geom_rgba[4 * g + 3] = 1.0f;
   mj_forward(m, d_.get());
+}
+
+void Plant::setGroundPlane(double angle, double x_pivot, double z_pivot) {
+  if (!(std::isfinite(angle) && std::abs(angle) < 0.5 * kPi && std::isfinite(x_pivot) && std::isfinite(z_pivot)))
+    throw std::invalid_argument(fmt::format("{}: ground plane angle {} rad outside (-pi/2, pi/2)", name_, angle));
+  mjModel* m = m_.get();
+  const int g = ground_geom_;
+  // Rotation about +y by -angle: the normal (0, 0, 1) becomes (-sin a, 0, cos a).
+  mjtNum* q = m->geom_quat + 4 * g;
+  q[0] = std::cos(-0.5 * angle);
+  q[1] = 0.0;
+  q[2] = std::sin(-0.5 * angle);
+  q[3] = 0.0;
+  m->geom_pos[3 * g + 0] = x_pivot;
+  m->geom_pos[3 * g + 2] = z_pivot;
+  mj_forward(m, d_.get());
+}
+
+Vec2 Plant::groundNormal() const {
+  const mjtNum* q = m_->geom_quat + 4 * ground_geom_;
+  mjtNum z[3] = {0.0, 0.0, 1.0}, n[3];
+  mju_rotVecQuat(n, z, q);
+  return Vec2(n[0], n[2]);
+}
+
+Vec2 Plant::groundPoint() const {
+  const mjtNum* p = m_->geom_pos + 3 * ground_geom_;
+  return Vec2(p[0], p[2]);
 }
 
 int Plant::stepGeom(int k) const {

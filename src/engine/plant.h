@@ -17,6 +17,7 @@
 /// nothing: fixed-size Eigen only, ids resolved in the constructor.
 #include <array>
 #include <string>
+#include <vector>
 
 #include "engine/mujoco_runtime.h"
 #include "model/params.h"
@@ -60,6 +61,9 @@ class Plant {
   /// missing joint/site/actuator. The state is reset to keyframe "stand" if
   /// present. `name` is informational (e.g. "dehghani/rigid").
   explicit Plant(const std::string& mjcf_path, std::string name = "");
+  /// Bind an already compiled model (e.g. engine::compileModelFromText of an
+  /// MJCF with extra terrain boxes); `label` stands for the file in messages.
+  Plant(ModelPtr model, std::string name, std::string label);
   /// Build from models/<params_name>_<contact>.xml (see plantPath()).
   static Plant fromNamed(const std::string& params_name, const std::string& contact);
 
@@ -160,8 +164,10 @@ class Plant {
   int stepGeom(int k) const;
 
   // ---- runtime edits ----------------------------------------------------------
-  /// Number of step boxes in the MJCF (step0..stepN-1; 4 in models/*.xml).
+  /// Number of step boxes in the MJCF (step0..stepN-1; 4 in models/*.xml,
+  /// at most kMaxSteps).
   int numSteps() const { return num_steps_; }
+  static constexpr int kMaxSteps = 1024;
   /// Enable step k as a box whose top face is at height `height` (m) from
   /// x_start to x_start + length (m), spanning y. Edits geom_pos/size/rbound/
   /// contype/conaffinity/rgba of the disabled box in the MJCF (2.2 cannot add
@@ -169,6 +175,15 @@ class Plant {
   /// or non-positive length/height.
   void setStep(int k, double x_start, double length, double height);
   void disableStep(int k);
+  /// Enable step box k as a solid from z_bottom to z_top (m, z_top > z_bottom)
+  /// over [x_start, x_start + length]: setStep is setBox(k, x, l, 0, h).
+  void setBox(int k, double x_start, double length, double z_bottom, double z_top);
+  /// Tilt the ground plane by `angle` (rad, uphill in +x > 0) about the line
+  /// through (x_pivot, z_pivot) (geom_quat and geom_pos of "ground").
+  void setGroundPlane(double angle, double x_pivot, double z_pivot);
+  /// The ground plane's unit normal (world x, z) and a point on it (x, z), m.
+  model::Vec2 groundNormal() const;
+  model::Vec2 groundPoint() const;
   /// Softness of every contact geom (feet, links, ground, steps).
   void setContactSoftness(const ContactSoftness& s);
   ContactSoftness contactSoftness() const;  ///< of the left foot geom
@@ -198,6 +213,17 @@ class Plant {
   void copyCtrl(double* out) const;        ///< numActuators() values, N·m
   std::string geomName(int id) const;      ///< the MJCF name, or the id as text
 
+  // ---- external forces --------------------------------------------------------
+  /// A force on `link` at its centre of mass, world (x, z), N, held until
+  /// changed. Only this call's previous value is replaced in xfrc_applied, so
+  /// forces others add there (the Hunt-Crossley ground) stay. reset() zeroes it.
+  void setExternalForce(Link link, const model::Vec2& force_W);
+  model::Vec2 externalForce(Link link) const { return external_[static_cast<int>(link)]; }
+  /// Total linear momentum, world (x, z), kg m/s, of the current qpos/qvel
+  /// (recomputes the kinematics and subtree velocities of this mjData; the
+  /// next step recomputes them anyway).
+  model::Vec2 linearMomentum();
+
   /// Body id of a link (for renderers / tests).
   int bodyId(Link link) const { return link_body_[static_cast<int>(link)]; }
 
@@ -220,7 +246,8 @@ class Plant {
   std::array<int, 5> link_body_{};
   std::array<std::array<int, 2>, 2> foot_geoms_{{{-1, -1}, {-1, -1}}};  ///< per leg up to 2
   int ground_geom_ = -1;
-  std::array<int, 8> step_geoms_{};
+  std::vector<int> step_geoms_;  ///< step0, step1, ... (bound in the constructor)
+  std::array<model::Vec2, 5> external_{};  ///< setExternalForce per link
   int num_steps_ = 0;
   double foot_radius_ = 0.0;
   double ankle_kp_ = 20.0, ankle_kd_ = 0.2;

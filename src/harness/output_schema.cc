@@ -17,6 +17,15 @@ const std::vector<SummaryKey>& summaryKeys() {
       {"real_time_factor_stepping", "", "duration_s / wall_time_per_phase_s.stepping"},
       {"mu", "", "the ground's friction coefficient (the LuGre beta on Hunt-Crossley ground)"},
       {"renders", "", "frames written and the stick diagram's path (--render)"},
+      {"disturbances", "", "the scenario's [[disturbance]] entries, in file order (absent without any)"},
+      {"disturbances[].kind", "", "push, stairs, slope, rough, sensor_noise, quantization, sensor_delay, "
+                                  "torque_limit, motor_lag, control_rate"},
+      {"disturbances[].name", "", "the entry's name (sweeps: disturbance.<name>.<key>)"},
+      {"disturbances[].keys", "", "every key of the entry with the value the run used (docs/scenarios.md)"},
+      {"disturbances[].applied", "",
+       "what it did: push started_at_s (-1: never), engine_steps_applied, impulse_x_Ns, impulse_z_Ns, "
+       "body_link (0 torso, 1 left thigh, 2 left shank, 3 right thigh, 4 right shank); torque_limit "
+       "joint_steps_clipped"},
       {"plots_error", "", "set when scripts/plots.py failed"},
       {"metrics.controller", "", "controller name"},
       {"metrics.max_abs_torque", "N·m", "largest |ctrl| per actuator"},

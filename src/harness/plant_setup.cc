@@ -3,7 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
 #include <fmt/format.h>
+
+#include "engine/mjcf_text_model.h"
+#include "harness/disturbance.h"
 
 namespace fivelink::harness {
 namespace {
@@ -14,10 +21,54 @@ engine::Link linkOf(int k) {
   return links[k];
 }
 
+/// The plant's MJCF with step boxes up to step<count - 1> (copies of its last
+/// step box line), compiled from text: MuJoCo 2.2 cannot add geoms at run time.
+engine::Plant plantWithBoxes(const Scenario& s, int have, int count) {
+  std::ifstream in(s.plant.mjcf, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string xml = text.str();
+  const std::string last = fmt::format("name=\"step{}\"", have - 1);
+  const size_t at = xml.find(last);
+  if (have < 1 || at == std::string::npos)
+    throw ScenarioError(fmt::format("{}: the terrain needs {} boxes, but '{}' has no step box to copy", s.source,
+                                    count, s.plant.mjcf));
+  const size_t begin = xml.rfind('\n', at) + 1, end = xml.find('\n', at);
+  const std::string line = xml.substr(begin, end - begin);
+  std::string extra;
+  for (int k = have; k < count; ++k) {
+    std::string copy = line;
+    copy.replace(copy.find(last), last.size(), fmt::format("name=\"step{}\"", k));
+    extra += "\n" + copy;
+  }
+  xml.insert(end, extra);
+  const std::string label = fmt::format("{} + {} terrain boxes", s.plant.mjcf, count - have);
+  // Relative asset paths (none in models/*.xml) would resolve from the working folder.
+  return engine::Plant(engine::compileModelFromText(xml, label), s.name, label);
+}
+
+void buildTerrain(engine::Plant& plant, const TerrainPlan& terrain, int first_box) {
+  if (terrain.slope_angle) plant.setGroundPlane(*terrain.slope_angle, terrain.slope_x, terrain.ground_z);
+  else if (terrain.ground_z != 0.0) plant.setGroundPlane(0.0, 0.0, terrain.ground_z);
+  for (size_t i = 0; i < terrain.boxes.size(); ++i) {
+    const TerrainBox& b = terrain.boxes[i];
+    plant.setBox(first_box + static_cast<int>(i), b.x_start, b.length, b.z_bottom, b.z_top);
+  }
+}
+
 }  // namespace
 
 engine::Plant buildPlant(const Scenario& s) {
+  const TerrainPlan terrain = terrainPlan(s.disturbances);
+  const int first_box = s.plant.step.enabled ? 1 : 0;
+  const int boxes = first_box + static_cast<int>(terrain.boxes.size());
   engine::Plant plant(s.plant.mjcf, s.name);
+  if (boxes > plant.numSteps()) {
+    if (boxes > engine::Plant::kMaxSteps)
+      throw ScenarioError(fmt::format("{}: the terrain needs {} boxes, more than {}", s.source, boxes,
+                                      engine::Plant::kMaxSteps));
+    plant = plantWithBoxes(s, plant.numSteps(), boxes);
+  }
   if (s.plant.timestep) plant.setTimestep(*s.plant.timestep);
   for (int k = 0; k < 5; ++k) {
     const model::LinkScale& f = s.plant.scale.link(k);
@@ -40,13 +91,17 @@ engine::Plant buildPlant(const Scenario& s) {
       plant.setStep(0, s.plant.step.x_start - platform, platform, h);
     }
   }
+  if (!terrain.empty()) buildTerrain(plant, terrain, first_box);
   return plant;
 }
 
 double startGroundHeight(const Scenario& s) {
+  double h = 0.0;
   if (s.plant.step.enabled && s.plant.step.height < 0 && s.initial.base_x < s.plant.step.x_start)
-    return -s.plant.step.height;
-  return 0.0;
+    h = -s.plant.step.height;
+  const TerrainPlan terrain = terrainPlan(s.disturbances);
+  if (!terrain.empty()) h = std::max(h, terrain.heightAt(s.initial.base_x));
+  return h;
 }
 
 model::FiveLinkModel truthModel(const Scenario& s) {
@@ -65,7 +120,11 @@ model::FloatingState initialState(const Scenario& s, const engine::Plant& plant)
     start_penetration = std::pow(plant.totalMass() * 9.81 / (std::max(spheres, 1) * s.plant.hunt_crossley.k_v),
                                  1.0 / s.plant.hunt_crossley.n);
   }
-  init.p_W_base = model::Vec2(s.initial.base_x, startGroundHeight(s) + plant.footRadius() - start_penetration);
+  // On a slope the sphere centre (the foot tip) sits r / cos(angle) above the plane.
+  const TerrainPlan terrain = terrainPlan(s.disturbances);
+  const bool on_slope = terrain.slope_angle && (*terrain.slope_angle < 0.0 || s.initial.base_x >= terrain.slope_x);
+  const double lift = on_slope ? plant.footRadius() / std::cos(*terrain.slope_angle) : plant.footRadius();
+  init.p_W_base = model::Vec2(s.initial.base_x, startGroundHeight(s) + lift - start_penetration);
   return init;
 }
 

@@ -8,6 +8,7 @@
 
 #include "harness/analytic_replay.h"
 #include "harness/contact_metrics.h"
+#include "harness/disturbance_spec.h"
 #include "harness/dsp_force_check.h"
 #include "harness/run_status.h"
 #include "harness/stop_rules.h"
@@ -45,6 +46,7 @@ struct RunSummary {
   std::optional<WalkingResult> walk;
   std::optional<ForceCheckResult> force;
   std::optional<ReplayResult> replay;
+  std::vector<DisturbanceRecord> disturbances;  ///< [[disturbance]] entries and what they applied
 };
 
 }  // namespace fivelink::harness

@@ -54,6 +54,10 @@ toml::table readToml(const std::string& path) { return readTomlFile(path); }
 Scenario loadScenario(const std::string& path) { return parseScenario(readToml(path), path); }
 
 void setKey(toml::table& table, const std::string& dotted, const toml::node& value) {
+  if (isDisturbanceKey(dotted)) {
+    setDisturbanceKey(table, dotted, value);
+    return;
+  }
   std::vector<std::string> parts;
   std::stringstream ss(dotted);
   for (std::string part; std::getline(ss, part, '.');) {

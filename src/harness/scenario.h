@@ -17,6 +17,7 @@
 
 #include "common/data_paths.h"
 #include "engine/hunt_crossley.h"
+#include "harness/disturbance_spec.h"
 #include "model/params.h"
 #include "model/types.h"
 
@@ -107,6 +108,7 @@ struct Scenario {
   InitialSpec initial;
   StopSpec stop;
   RecordSpec record;
+  std::vector<DisturbanceSpec> disturbances;  ///< [[disturbance]] entries, in file order
   toml::table resolved;    ///< every key with its resolved value (paths absolute)
 };
 
@@ -118,6 +120,7 @@ toml::table readToml(const std::string& path);
 Scenario loadScenario(const std::string& path);
 /// Set a dotted key (e.g. "plant.scale.torso_mass") in a table, creating
 /// sub-tables; value is a TOML value (double, int, bool or string).
+/// `disturbance.<name>.<key>` sets the key of the [[disturbance]] entry named <name>.
 void setKey(toml::table& table, const std::string& dotted, const toml::node& value);
 
 }  // namespace fivelink::harness

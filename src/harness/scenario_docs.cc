@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "controllers/controller_registry.h"
+#include "harness/disturbance_spec.h"
 #include "harness/scenario_docs_text.h"
 #include "harness/scenario_keys.h"
 
@@ -130,6 +131,7 @@ std::string scenarioKeysMarkdown() {
     if (std::string(section.prefix) == "controller.")
       md << "\n" << docs_text::kControllerOptions << controllerOptionsMarkdown();
   }
+  md << "\n" << docs_text::kDisturbances << disturbanceKeysMarkdown();
   md << "\n" << docs_text::kSweepsAndSummary;
   return md.str();
 }

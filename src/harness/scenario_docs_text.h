@@ -35,6 +35,35 @@ checked like every other key (an unknown key lists the declared ones) and
 written with their resolved values into `scenario.resolved.toml`.
 )md";
 
+inline constexpr const char* kDisturbances = R"md(## `[[disturbance]]`: disturbances (unknown to the controller)
+
+Any number of entries, each with a `kind` (below), a `name` (default: the
+kind; unique in the file; a sweep addresses its keys as
+`disturbance.<name>.<key>`) and the keys of its kind. They act where the
+session hooks them: terrain when the plant is built (real MuJoCo
+geometry: the MJCF's step boxes, more compiled in from the MJCF text when
+needed, and the ground plane), sensing on the observation the controller
+gets (in file order), actuation on the torque the plant gets (motor lag,
+in file order: list `motor_lag` before `torque_limit` for a saturating motor), a push through `xfrc_applied` before each
+engine step. The evaluators keep the true state. On non-flat ground the
+fall rule stays "hip above the lower foot", `peak_swing_height` is above
+the stance foot, the start state stands on the terrain under
+`initial.base_x`, and the first stair riser counts as the stair of
+`stair_touchdown`. `summary.json` lists the entries under `disturbances`
+with what each applied; a push adds `push_<name>_fx`, `push_<name>_fz` to
+`trace.csv`. Boxes are axis-aligned and stand on the ground plane, so
+combine `slope` with no other terrain.
+
+```toml
+[[disturbance]]
+kind = "push"
+name = "shove"
+magnitude = 60.0
+after_touchdown = 2
+phase = 0.3
+```
+)md";
+
 inline constexpr const char* kSweepsAndSummary = R"md(## Sweep files
 
 ```toml

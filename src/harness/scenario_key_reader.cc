@@ -89,6 +89,7 @@ std::map<std::string, std::string> readScenarioKeys(const toml::table& table, co
     if (r.given) given.emplace(k.key, r.where);
     k.store(s, r);
   }
+  s.disturbances = readDisturbances(tree.at(""));
   tree.finish();
   return given;
 }
@@ -138,6 +139,7 @@ toml::table resolvedScenarioTable(const Scenario& s) {
         },
         v);
   }
+  if (!s.disturbances.empty()) out.insert("disturbance", resolvedDisturbances(s.disturbances));
   return out;
 }
 

@@ -16,6 +16,17 @@ Session::Session(const Scenario& s, bool record_trace, bool record_snapshots,
   // each foot and applies it through xfrc_applied; MuJoCo's foot contact is off.
   if (s.plant.contact == "hunt_crossley")
     hunt_crossley_ = std::make_unique<engine::HuntCrossleyGround>(plant_, s.plant.hunt_crossley);
+  disturbances_ = makeDisturbances(s.disturbances, truth_);
+  for (const auto& d : disturbances_) {
+    d->prepare(plant_);
+    const std::string& family = findDisturbanceKind(d->spec().kind)->family;
+    if (family == "sensing") sensing_.push_back(d.get());
+    if (family == "actuation") actuation_.push_back(d.get());
+    if (family == "push") forcing_.push_back(d.get());
+    control_every_ = std::max(control_every_, d->engineStepsPerControl());
+  }
+  if (!sensing_.empty()) sensed_ = std::make_unique<controllers::Observation>();
+  clock_ = GaitClock(s.initial.stance == "right" ? model::Leg::kRight : model::Leg::kLeft);
 
   const model::FloatingState start = initialState(s, plant_);
   ControllerBuild build = controller ? controller(s, start) : buildController(s, start);
@@ -54,6 +65,7 @@ Session::Session(const Scenario& s, bool record_trace, bool record_snapshots,
       if (signal_info_[i].quantity == "phase") phase = static_cast<int>(i);
     std::optional<double> stair;
     if (s.plant.step.enabled) stair = s.plant.step.x_start;
+    else if (const TerrainPlan terrain = terrainPlan(s.disturbances); terrain.first_riser) stair = terrain.first_riser;
     walking_ = std::make_unique<WalkingMetrics>(truth_, *contact_, build.zeta0_predicted, stair, phase,
                                                 s.stop.max_steps);
     evaluators_.push_back(walking_.get());
@@ -64,8 +76,16 @@ Session::Session(const Scenario& s, bool record_trace, bool record_snapshots,
   }
   evaluators_.push_back(&stop_);
   if (record_trace) {
-    trace_ = std::make_unique<TraceRecorder>(traceColumns(actuators_, signal_info_), s.record.trace_every, n_steps);
+    std::vector<TraceColumn> columns = traceColumns(actuators_, signal_info_);
+    for (const auto& d : disturbances_) {
+      std::vector<TraceColumn> own = d->traceColumns();
+      trace_widths_.push_back(own.size());
+      for (TraceColumn& c : own) columns.push_back(std::move(c));
+    }
+    disturbance_trace_.assign(columns.size() - traceColumns(actuators_, signal_info_).size(), 0.0);
+    trace_ = std::make_unique<TraceRecorder>(std::move(columns), s.record.trace_every, n_steps);
     trace_->setSignalSource(signals_);
+    trace_->setExtraSource(disturbance_trace_);
     recorders_.push_back(trace_.get());
   }
   if (record_snapshots) {
@@ -150,23 +170,38 @@ bool Session::step() {
 bool Session::stepUnguarded() {
   const double dt = plant_.timestep();
   // obs_ already holds the current state: the constructor and the previous
-  // step (or its touchdown relabelling) observed it.
-  controller_->compute(obs_, dt, tau_);
-  if (!tau_.allFinite()) {
-    diverge(RunStatus::kDiverged, fmt::format("t = {:.3f} s: controller '{}' returned a non-finite torque",
-                                              plant_.time(), controller_->name()));
-    return false;
+  // step (or its touchdown relabelling) observed it. The controller updates
+  // every control_every_ engine steps and its torque is held in between.
+  if (engine_steps_ % control_every_ == 0) {
+    const controllers::Observation* seen = &obs_;
+    if (sensed_) {
+      *sensed_ = obs_;
+      for (Disturbance* d : sensing_) d->sense(*sensed_);
+      seen = sensed_.get();
+    }
+    const double period = dt * control_every_;
+    controller_->compute(*seen, period, command_);
+    command_stance_ = controller_->stance();
+    if (!command_.allFinite()) {
+      tau_ = command_;
+      diverge(RunStatus::kDiverged, fmt::format("t = {:.3f} s: controller '{}' returned a non-finite torque",
+                                                plant_.time(), controller_->name()));
+      return false;
+    }
+    controller_->signalValues(signals_.data());
+    ControlSample c;
+    c.t = obs_.t;
+    c.dt = period;
+    c.obs = seen;
+    c.tau = &command_;
+    c.signals = signals_;
+    for (StepObserver* o : evaluators_) o->onControl(c);
   }
-  controller_->signalValues(signals_.data());
-  ControlSample c;
-  c.t = obs_.t;
-  c.dt = dt;
-  c.obs = &obs_;
-  c.tau = &tau_;
-  c.signals = signals_;
-  for (StepObserver* o : evaluators_) o->onControl(c);
+  tau_ = command_;
+  for (Disturbance* d : actuation_) d->actuate(tau_, command_stance_, dt);
+  for (Disturbance* d : forcing_) d->applyForces(plant_, clock_, plant_.time(), dt);
 
-  plant_.setJointTorques(controller_->stance(), tau_);
+  plant_.setJointTorques(command_stance_, tau_);
   const double t_before = plant_.time();
   if (hunt_crossley_) {
     // The ground's forces from the kinematics the first half of mj_step computes.
@@ -183,6 +218,7 @@ bool Session::stepUnguarded() {
     return false;
   }
   if (!hunt_crossley_) contacts_ = plant_.footContacts();
+  clock_.update(plant_.time(), dt, contacts_);
   observe();
   if (!obs_.state.theta.allFinite() || !obs_.state.dtheta.allFinite()) {
     diverge(RunStatus::kDiverged, fmt::format("t = {:.3f} s: state became non-finite", plant_.time()));
@@ -201,6 +237,13 @@ bool Session::stepUnguarded() {
       handleTouchdown();
   } else if (touchdown_.armed()) {
     touchdown_.disarm();
+  }
+  if (!disturbance_trace_.empty()) {
+    double* out = disturbance_trace_.data();
+    for (size_t i = 0; i < disturbances_.size(); ++i) {
+      disturbances_[i]->traceValues(out);
+      out += trace_widths_[i];
+    }
   }
   const StepSample after = sample();  // in the new chain after a touchdown
   for (StepObserver* o : recorders_) o->onStep(after);
@@ -242,6 +285,7 @@ RunSummary Session::summary() const {
   r.tracking = tracking_->result();
   if (walking_) r.walk = walking_->result(status_ != RunStatus::kCompleted);
   if (force_check_) r.force = force_check_->result();
+  for (const auto& d : disturbances_) r.disturbances.push_back(d->record());
   return r;
 }
 

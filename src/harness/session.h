@@ -24,6 +24,8 @@
 #include "engine/touchdown.h"
 #include "harness/analytic_replay.h"
 #include "harness/contact_metrics.h"
+#include "harness/disturbance.h"
+#include "harness/gait_clock.h"
 #include "harness/controller_factory.h"
 #include "harness/dsp_force_check.h"
 #include "harness/run_summary.h"
@@ -78,6 +80,17 @@ class Session {
   const std::vector<double>& frameSnapshots() const;
   const std::vector<double>& stickSnapshots() const;
   int nq() const { return plant_.nq(); }
+  /// What the controller saw at its last update (== the plant's measurement
+  /// unless a sensing disturbance acts).
+  const controllers::Observation& sensed() const { return sensed_ ? *sensed_ : obs_; }
+  /// The true measurement after the last step (the evaluators' view).
+  const controllers::Observation& observation() const { return obs_; }
+  /// Foot contacts of the last engine step (the forces applied over it).
+  const std::array<engine::FootContact, 2>& contacts() const { return contacts_; }
+  /// The touchdowns the harness observes itself (pushes after touchdown k).
+  const GaitClock& gaitClock() const { return clock_; }
+  /// Engine steps per control update (control_rate; 1 without it).
+  int engineStepsPerControl() const { return control_every_; }
   /// The ControllerError detail of a run that ended with status "error".
   const std::string& errorDetail() const { return error_detail_; }
 
@@ -101,7 +114,18 @@ class Session {
 
   // the current measurement (after the last engine step)
   controllers::Observation obs_;
-  model::Vec5 tau_ = model::Vec5::Zero();
+  model::Vec5 tau_ = model::Vec5::Zero();      ///< applied over the step (after the actuation disturbances)
+  model::Vec5 command_ = model::Vec5::Zero();  ///< the controller's last torque (held between updates)
+  model::Leg command_stance_ = model::Leg::kLeft;  ///< the chain of command_
+
+  // disturbances ([[disturbance]], unknown to the controller)
+  std::vector<std::unique_ptr<Disturbance>> disturbances_;
+  std::vector<Disturbance*> sensing_, actuation_, forcing_;
+  std::unique_ptr<controllers::Observation> sensed_;  ///< the controller's view with sensing disturbances
+  GaitClock clock_{model::Leg::kLeft};
+  int control_every_ = 1;
+  std::vector<double> disturbance_trace_;  ///< their trace values, in column order
+  std::vector<size_t> trace_widths_;       ///< trace columns per disturbance
   std::array<engine::FootContact, 2> contacts_{};
   std::array<model::Vec2, 2> foot_W_{};
   double hip_height_ = 0.0;

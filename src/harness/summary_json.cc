@@ -127,6 +127,16 @@ json summaryJson(const RunSummary& r) {
   j["metrics"] = metricsJson(r);
   const json& m = j["metrics"];
   j["mu"] = r.mu;  // the plots' friction-cone line
+  if (!r.disturbances.empty()) {
+    json list = json::array();
+    for (const DisturbanceRecord& d : r.disturbances) {
+      json keys = json::object(), applied = json::object();
+      for (const auto& [k, v] : d.values) std::visit([&](const auto& x) { keys[k] = x; }, v);
+      for (const auto& [k, v] : d.applied) applied[k] = v;
+      list.push_back({{"kind", d.kind}, {"name", d.name}, {"keys", keys}, {"applied", applied}});
+    }
+    j["disturbances"] = list;
+  }
   if (r.walk) {
     for (const char* k : {"zeta0", "zeta0_predicted", "zeta0_converged", "zeta0_offset", "steps_to_converge",
                           "zeta0_engine_vs_analytic_max_rel", "zeta0_analytic", "per_step", "max_friction_ratio",

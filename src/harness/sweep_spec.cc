@@ -60,11 +60,19 @@ void checkDottedKey(const std::string& key, const std::string& where) {
 }
 
 /// The swept key named by `reader`'s "key": a dotted key of the scenario key table.
-std::string sweptKey(TomlReader& r) {
+std::string sweptKey(TomlReader& r, const toml::table& base) {
   r.require("key");
   const std::string key = r.string("key", "");
   const std::string where = at(r.source(), r.lineOf("key"));
   checkDottedKey(key, where);
+  if (isDisturbanceKey(key)) {
+    try {
+      checkDisturbanceKey(base, key, nullptr, where);
+    } catch (const ScenarioError& e) {
+      throw SweepError(e.what());
+    }
+    return key;
+  }
   if (!findScenarioKey(key)) throw SweepError(where + ": unknown scenario key '" + key + "'");
   return key;
 }
@@ -94,11 +102,11 @@ double requiredNumber(TomlReader& r, const std::string& key, double lo = -kBig) 
   return r.number(key, 0.0, lo, kBig, "");
 }
 
-SweepAxis parseAxis(TomlReader& a) {
+SweepAxis parseAxis(TomlReader& a, const toml::table& base) {
   a.only({"key", "values", "grid"});
   SweepAxis axis;
   axis.line = a.lineOf();
-  axis.key = sweptKey(a);
+  axis.key = sweptKey(a, base);
   const bool has_values = a.has("values"), has_grid = a.has("grid");
   if (has_values == has_grid)
     throw SweepError(at(a.source(), axis.line) + ": axis '" + axis.key +
@@ -128,14 +136,14 @@ SweepAxis parseAxis(TomlReader& a) {
   return axis;
 }
 
-MonteCarloParam parseParam(TomlReader& t) {
+MonteCarloParam parseParam(TomlReader& t, const toml::table& base) {
   MonteCarloParam p;
   p.line = t.lineOf();
   t.require("dist");
   const std::string dist = t.string("dist", "", {"uniform", "normal"});
   if (dist == "uniform") {
     t.only({"key", "dist", "low", "high"});
-    p.key = sweptKey(t);
+    p.key = sweptKey(t, base);
     p.dist = Distribution::kUniform;
     p.low = requiredNumber(t, "low");
     p.high = requiredNumber(t, "high");
@@ -143,7 +151,7 @@ MonteCarloParam parseParam(TomlReader& t) {
       throw SweepError(t.where("high") + " must be >= low (" + formatValue(p.low) + ")");
   } else {
     t.only({"key", "dist", "mean", "stddev", "low", "high"});
-    p.key = sweptKey(t);
+    p.key = sweptKey(t, base);
     p.dist = Distribution::kNormal;
     p.mean = requiredNumber(t, "mean");
     p.stddev = requiredNumber(t, "stddev", 0.0);
@@ -170,6 +178,12 @@ void applySet(SweepSpec& spec, const toml::table& set) {
   for (const auto& [key, node] : leaves) {
     const int line = lineOf(*node);
     checkDottedKey(key, at(spec.source, line));
+    if (isDisturbanceKey(key)) {
+      checkDisturbanceKey(spec.base, key, node, at(spec.source, line));
+      setKey(spec.base, key, *node);
+      spec.set_keys.push_back(key);
+      continue;
+    }
     const ScenarioKey& k = checkScenarioKey(key, *node, spec.source, line);
     const auto written = node->value<std::string>();
     if (k.type == KeyType::kPath && written && !written->empty()) {
@@ -216,7 +230,7 @@ SweepSpec parseSweepTable(const toml::table& table, const std::string& source) {
     const toml::table* set = r.rawTable("set");
     applySet(spec, *set);
   }
-  for (TomlReader& a : r.tableArray("axis")) spec.axes.push_back(parseAxis(a));
+  for (TomlReader& a : r.tableArray("axis")) spec.axes.push_back(parseAxis(a, spec.base));
 
   if (r.has("montecarlo")) {
     TomlReader mc = r.sub("montecarlo");
@@ -226,7 +240,7 @@ SweepSpec parseSweepTable(const toml::table& table, const std::string& source) {
     std::vector<TomlReader> params = mc.tableArray("param");
     if (params.empty())
       throw SweepError(at(source, mc.lineOf()) + ": [montecarlo] needs at least one [[montecarlo.param]] table");
-    for (TomlReader& p : params) spec.mc.push_back(parseParam(p));
+    for (TomlReader& p : params) spec.mc.push_back(parseParam(p, spec.base));
     mc.finish();
   }
   r.finish();

@@ -87,6 +87,7 @@ void TraceRecorder::record(const StepSample& s) {
   }
   for (const engine::FootContact& fc : *s.contacts) data_.push_back(fc.frictionRatio());
   data_.insert(data_.end(), signals_.begin(), signals_.end());
+  data_.insert(data_.end(), extra_.begin(), extra_.end());
 }
 
 std::string TraceRecorder::csv() const {

@@ -31,6 +31,8 @@ class TraceRecorder final : public StepObserver {
   void onStep(const StepSample& sample) override;
   /// The controller's current signal values, read at each recorded row.
   void setSignalSource(std::span<const double> signals) { signals_ = signals; }
+  /// Values of the columns after the signals (the disturbances'), read at each row.
+  void setExtraSource(std::span<const double> extra) { extra_ = extra; }
   const std::vector<TraceColumn>& columns() const { return columns_; }
   const std::vector<double>& data() const { return data_; }  ///< row-major
   std::string csv() const;
@@ -40,6 +42,7 @@ class TraceRecorder final : public StepObserver {
   std::vector<TraceColumn> columns_;
   int every_;
   std::span<const double> signals_;
+  std::span<const double> extra_;
   std::vector<double> data_;
 };
 

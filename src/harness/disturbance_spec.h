@@ -1,0 +1,97 @@
+#pragma once
+/// `[[disturbance]]` entries of a scenario: each has a `kind`, a `name`
+/// (default: the kind; unique in the file) and the keys its kind declares,
+/// all applied by the harness and unknown to the controller. The key table of
+/// every kind (type, unit, range, default, meaning) is declared once here: the
+/// parser, the sweep checks of `disturbance.<name>.<key>`, the resolved
+/// scenario and docs/scenarios.md read it.
+#include <map>
+#include <set>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include <toml++/toml.h>
+
+namespace fivelink::harness {
+
+class TomlReader;
+
+/// A value of one disturbance key.
+using DisturbanceValue = std::variant<double, int64_t, std::string, std::vector<double>>;
+
+struct DisturbanceSpec {
+  std::string kind, name;
+  /// Every key of the kind that has a value (given, or its default).
+  std::map<std::string, DisturbanceValue> values;
+  std::set<std::string> given;                   ///< keys written in the file
+  std::string where;                             ///< "FILE:LINE: disturbance 'name'"
+  std::map<std::string, std::string> key_where;  ///< "FILE:LINE: key 'disturbance[i].k'"
+
+  bool has(const std::string& key) const { return values.count(key) > 0; }
+  double number(const std::string& key) const;
+  int64_t integer(const std::string& key) const;
+  const std::string& text(const std::string& key) const;
+  const std::vector<double>& list(const std::string& key) const;
+  /// "FILE:LINE: key 'disturbance[i].k'" (or the entry's `where`).
+  std::string whereOf(const std::string& key) const;
+};
+
+/// What one disturbance did in a run (summary.json "disturbances").
+struct DisturbanceRecord {
+  std::string kind, name;
+  std::map<std::string, DisturbanceValue> values;        ///< the keys it ran with
+  std::vector<std::pair<std::string, double>> applied;   ///< measured: e.g. push start and impulse
+};
+
+enum class DisturbanceKeyType { kNumber, kInteger, kString, kNumberList };
+
+struct DisturbanceKey {
+  std::string key;
+  DisturbanceKeyType type = DisturbanceKeyType::kNumber;
+  double lo = 0.0, hi = 0.0;
+  bool lo_open = false;
+  std::string unit;
+  std::vector<std::string> allowed;  ///< kString: the allowed values
+  bool has_default = false;
+  DisturbanceValue fallback = 0.0;
+  std::string default_doc;           ///< docs text when there is no plain default
+  std::string meaning;
+};
+
+struct DisturbanceKind {
+  std::string kind;
+  std::string family;   ///< push | terrain | sensing | actuation
+  std::string meaning;  ///< one paragraph for the docs
+  std::vector<DisturbanceKey> keys;
+};
+
+/// Every kind, in docs order.
+const std::vector<DisturbanceKind>& disturbanceKinds();
+const DisturbanceKind* findDisturbanceKind(const std::string& kind);
+
+/// Reads the `[[disturbance]]` array of the scenario's root table (marks it
+/// read). Throws ScenarioError "FILE:LINE: key 'disturbance[i].k' ..." for
+/// an unknown kind or key, a wrong type, a value out of range or a rule
+/// between keys.
+std::vector<DisturbanceSpec> readDisturbances(TomlReader& root);
+
+/// The resolved `[[disturbance]]` array (every value the run used).
+toml::array resolvedDisturbances(const std::vector<DisturbanceSpec>& specs);
+
+/// `disturbance.<name>.<key>` (the sweep form of a disturbance key).
+bool isDisturbanceKey(const std::string& dotted);
+/// Checks a sweep key `disturbance.<name>.<key>` against the base scenario's
+/// table: an entry with that name exists and its kind has that key. With a
+/// value, its type and range are checked too. Throws ScenarioError "AT: ...".
+void checkDisturbanceKey(const toml::table& base, const std::string& dotted, const toml::node* value,
+                         const std::string& at);
+/// Sets `disturbance.<name>.<key>` in a scenario table (the entry named
+/// <name>); throws ScenarioError when there is none.
+void setDisturbanceKey(toml::table& table, const std::string& dotted, const toml::node& value);
+
+/// The `[[disturbance]]` part of docs/scenarios.md.
+std::string disturbanceKeysMarkdown();
+
+}  // namespace fivelink::harness

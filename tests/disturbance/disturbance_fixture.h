@@ -1,0 +1,28 @@
+#pragma once
+/// Scenarios with [[disturbance]] entries for the disturbance tests: the
+/// committed nominal law (40) walk (4 kHz engine) with entries prepended.
+#include <string>
+
+#include "harness/scenario.h"
+#include "harness/session.h"
+#include "harness/harness_fixture.h"
+
+namespace fivelink::harness::test {
+
+/// dehghani_nominal.toml with `entries` (TOML [[disturbance]] text) and
+/// top-level `overrides` (dotted keys) applied.
+inline Scenario nominalWith(const std::string& entries, const std::string& overrides = "",
+                            const std::string& base = "scenarios/dehghani_nominal.toml") {
+  std::ifstream in(sourcePath(base));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string body = text.str();
+  // The entries go before the first table header, after the top-level keys.
+  const size_t at = body.find("\n[");
+  body.insert(at + 1, entries + "\n");
+  static int counter = 0;
+  const std::string path = writeScenarioFile("disturbed_" + std::to_string(++counter) + ".toml", body);
+  return loadWithOverrides(path, overrides);
+}
+
+}  // namespace fivelink::harness::test
