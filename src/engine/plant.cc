@@ -457,6 +457,9 @@ void Plant::setGroundPlane(double angle, double x_pivot, double z_pivot) {
   q[3] = 0.0;
   m->geom_pos[3 * g + 0] = x_pivot;
   m->geom_pos[3 * g + 2] = z_pivot;
+  // The compiler marks an untransformed geom "same frame as its body" and
+  // mj_kinematics then ignores geom_pos/geom_quat: clear the flag.
+  m->geom_sameframe[g] = 0;
   mj_forward(m, d_.get());
 }
 

@@ -100,7 +100,7 @@ double startGroundHeight(const Scenario& s) {
   if (s.plant.step.enabled && s.plant.step.height < 0 && s.initial.base_x < s.plant.step.x_start)
     h = -s.plant.step.height;
   const TerrainPlan terrain = terrainPlan(s.disturbances);
-  if (!terrain.empty()) h = std::max(h, terrain.heightAt(s.initial.base_x));
+  if (!terrain.empty()) h = h > 0.0 ? std::max(h, terrain.heightAt(s.initial.base_x)) : terrain.heightAt(s.initial.base_x);
   return h;
 }
 

@@ -43,9 +43,10 @@ kind; unique in the file; a sweep addresses its keys as
 session hooks them: terrain when the plant is built (real MuJoCo
 geometry: the MJCF's step boxes, more compiled in from the MJCF text when
 needed, and the ground plane), sensing on the observation the controller
-gets (in file order), actuation on the torque the plant gets (motor lag,
-in file order: list `motor_lag` before `torque_limit` for a saturating motor), a push through `xfrc_applied` before each
-engine step. The evaluators keep the true state. On non-flat ground the
+gets (in file order), actuation on the torque the plant gets (in file
+order: list `motor_lag` before `torque_limit` for a saturating motor), a
+push through `xfrc_applied` before each engine step (added to what the
+Hunt-Crossley ground applies to a shank). The evaluators keep the true state. On non-flat ground the
 fall rule stays "hip above the lower foot", `peak_swing_height` is above
 the stance foot, the start state stands on the terrain under
 `initial.base_x`, and the first stair riser counts as the stair of

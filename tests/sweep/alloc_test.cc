@@ -108,7 +108,10 @@ INSTANTIATE_TEST_SUITE_P(Walking, WalkingStepAllocations,
                          ::testing::Values("scenarios/dehghani_nominal.toml",
                                            "scenarios/dehghani_hunt_crossley.toml",
                                            "scenarios/dehghani_stairdown20.toml",
-                                           "scenarios/dehghani_soft_native.toml"));
+                                           "scenarios/dehghani_soft_native.toml",
+                                           "scenarios/dehghani_sensor_realistic.toml",
+                                           "scenarios/dehghani_push.toml",
+                                           "scenarios/dehghani_rough.toml"));
 
 }  // namespace
 }  // namespace fivelink::harness

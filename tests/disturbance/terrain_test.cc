@@ -1,0 +1,91 @@
+// Terrain disturbances are real MuJoCo geometry where the keys put it: a
+// robot standing on a stair tread, on a slope and on a rough block rests
+// there (its foot in contact, the foot sphere's centre one radius above the
+// surface along the normal).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "disturbance_fixture.h"
+#include "harness/disturbance.h"
+#include "harness/plant_setup.h"
+
+namespace fivelink::harness::test {
+namespace {
+
+/// Stands the upright robot (posture_ct holds it; both feet at base_x) for 40 ms and
+/// returns the stance foot's height above `surface` minus the sphere's
+/// reach r / cos(angle); the foot must be in contact.
+double restingGap(const std::string& entries, double base_x, double surface, double angle = 0.0,
+                  const std::string& contact = "rigid") {
+  const std::string text = "name = \"stand\"\n" + entries +
+                           "\n[plant]\nparams = \"dehghani\"\ncontact = \"" + contact +
+                           "\"\n[controller]\ntype = \"posture_ct\"\n[initial]\nbase_x = " +
+                           std::to_string(base_x) + "\n[stop]\nduration = 0.04\n";
+  static int counter = 0;
+  const Scenario s = loadScenario(writeScenarioFile("stand_" + std::to_string(++counter) + ".toml", text));
+  Session session(s, false, false);
+  while (session.step()) {
+  }
+  EXPECT_EQ(session.summary().status, RunStatus::kCompleted) << session.summary().fall_detail;
+  EXPECT_TRUE(session.contacts()[0].inContact());
+  const double r = session.plant().footRadius();
+  return session.plant().footPosition(model::Leg::kLeft).y() - surface - r / std::cos(angle);
+}
+
+// Rigid contact settles within 1 mm (solref of models/*.xml: ~0.1-0.5 mm under
+// the robot's weight); a foot on the wrong tread would be off by 10 mm or more.
+constexpr double kRest = 1e-3;
+
+TEST(TerrainTest, StairsUpPutTheTreadsAtTheirHeights) {
+  const std::string stairs = "[[disturbance]]\nkind = \"stairs\"\nx_start = 0.2\nheight = 0.02\ntread = 0.2\ncount = 3\n";
+  EXPECT_NEAR(restingGap(stairs, 0.3, 0.02), 0.0, kRest);
+  EXPECT_NEAR(restingGap(stairs, 0.5, 0.04), 0.0, kRest);
+  EXPECT_NEAR(restingGap(stairs, 1.5, 0.06), 0.0, kRest);  // the last tread runs on
+}
+
+TEST(TerrainTest, StairsDownAndListedStepsToo) {
+  const std::string down = "[[disturbance]]\nkind = \"stairs\"\nx_start = 0.2\nheight = -0.02\ntread = 0.2\ncount = 2\n";
+  EXPECT_NEAR(restingGap(down, 0.0, 0.0), 0.0, kRest);     // the platform before the flight
+  EXPECT_NEAR(restingGap(down, 0.3, -0.02), 0.0, kRest);
+  EXPECT_NEAR(restingGap(down, 0.7, -0.04), 0.0, kRest);   // the lowered ground plane
+  const std::string listed = "[[disturbance]]\nkind = \"stairs\"\npositions = [0.1, 0.5, 0.9]\nheights = [0.03, 0.01, 0.05]\n";
+  EXPECT_NEAR(restingGap(listed, 0.7, 0.01), 0.0, kRest);
+  EXPECT_NEAR(restingGap(listed, 0.95, 0.05), 0.0, kRest);
+  // The same on the Hunt-Crossley ground (its own surface model sees the boxes).
+  EXPECT_NEAR(restingGap(listed, 0.3, 0.03, 0.0, "hunt_crossley"), -0.0015, 0.0015);
+}
+
+TEST(TerrainTest, SlopeTiltsTheGroundPlane) {
+  const double a = 5.0 * M_PI / 180.0;
+  const std::string slope = "[[disturbance]]\nkind = \"slope\"\nangle_deg = 5.0\nx_start = 0.1\n";
+  EXPECT_NEAR(restingGap(slope, 0.6, 0.5 * std::tan(a), a), 0.0, kRest);
+  EXPECT_NEAR(restingGap(slope, -0.3, 0.0), 0.0, kRest);  // the flat run-in before it
+  const std::string down = "[[disturbance]]\nkind = \"slope\"\nangle_deg = -4.0\n";
+  EXPECT_NEAR(restingGap(down, 0.4, -0.4 * std::tan(4.0 * M_PI / 180.0), -4.0 * M_PI / 180.0), 0.0, kRest);
+}
+
+TEST(TerrainTest, RoughBlocksAreSeededAndInTheirOwnModel) {
+  const std::string rough = "[[disturbance]]\nkind = \"rough\"\nseed = 3\nmax_height = 0.02\nblock_length = 0.1\n"
+                            "x_start = 0.0\nlength = 1.0\n";
+  const Scenario s = nominalWith(rough);
+  const TerrainPlan plan = terrainPlan(s.disturbances);
+  ASSERT_GE(plan.boxes.size(), 8u);  // 10 blocks, a rare one below 1 µm is left out
+  for (const TerrainBox& b : plan.boxes) {
+    EXPECT_GE(b.z_top, 0.0);
+    EXPECT_LE(b.z_top, 0.02);
+    EXPECT_NEAR(b.length, 0.1, 1e-12);
+  }
+  // Own compiled model: more step boxes than the MJCF's four.
+  EXPECT_GE(buildPlant(s).numSteps(), static_cast<int>(plan.boxes.size()));
+  // Reproducible per seed, different across seeds.
+  EXPECT_EQ(terrainPlan(nominalWith(rough).disturbances).boxes[2].z_top, plan.boxes[2].z_top);
+  const Scenario other = nominalWith("[[disturbance]]\nkind = \"rough\"\nseed = 4\nmax_height = 0.02\n"
+                                     "block_length = 0.1\nx_start = 0.0\nlength = 1.0\n");
+  EXPECT_NE(terrainPlan(other.disturbances).boxes[2].z_top, plan.boxes[2].z_top);
+  // A robot standing on block 3 (x in [0.3, 0.4)) rests on its top.
+  EXPECT_NEAR(restingGap(rough, 0.35, plan.heightAt(0.35)), 0.0, kRest);
+}
+
+}  // namespace
+}  // namespace fivelink::harness::test
