@@ -157,7 +157,19 @@ std::array<FootContact, 2> HuntCrossleyGround::evaluate(
         if (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0) continue;
         const mjtNum* p = m->geom_pos + 3 * g;
         const mjtNum* h = m->geom_size + 3 * g;
-        const Surface b = boxSurface(c, p[0] - h[0], p[0] + h[0], p[2] - h[2], p[2] + h[2]);
+        const mjtNum* q = m->geom_quat + 4 * g;
+        Surface b;
+        if (q[0] == 1.0 && q[2] == 0.0) {
+          b = boxSurface(c, p[0] - h[0], p[0] + h[0], p[2] - h[2], p[2] + h[2]);
+        } else {
+          // A box pitched about y (Plant::setSlopedBox): the same in its own frame.
+          const double pitch = -2.0 * std::atan2(q[2], q[0]);  // the top face rises by `pitch` along +x
+          const double cs = std::cos(pitch), sn = std::sin(pitch);
+          const Vec2 d = c - Vec2(p[0], p[2]);
+          const Vec2 local(cs * d.x() + sn * d.y(), -sn * d.x() + cs * d.y());
+          b = boxSurface(local, -h[0], h[0], -h[2], h[2]);
+          b.normal = Vec2(cs * b.normal.x() - sn * b.normal.y(), sn * b.normal.x() + cs * b.normal.y());
+        }
         if (b.dist < best.dist) best = b;
       }
       const Vec2& n = best.normal;

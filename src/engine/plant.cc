@@ -444,6 +444,23 @@ void Plant::setBox(int k, double x_start, double length, double z_bottom, double
   mj_forward(m, d_.get());
 }
 
+void Plant::setSlopedBox(int k, double x_top, double z_top, double length, double thickness, double angle) {
+  setBox(k, x_top, length, z_top - thickness, z_top);  // checks; then rotate about the top-left edge
+  mjModel* m = m_.get();
+  const int g = step_geoms_[k];
+  const double c = std::cos(angle), s = std::sin(angle);
+  // Centre = top-left edge + R(angle) (length/2, -thickness/2).
+  m->geom_pos[3 * g + 0] = x_top + c * 0.5 * length + s * 0.5 * thickness;
+  m->geom_pos[3 * g + 2] = z_top + s * 0.5 * length - c * 0.5 * thickness;
+  mjtNum* q = m->geom_quat + 4 * g;  // rotation about +y by -angle (z toward -x)
+  q[0] = std::cos(-0.5 * angle);
+  q[1] = 0.0;
+  q[2] = std::sin(-0.5 * angle);
+  q[3] = 0.0;
+  m->geom_sameframe[g] = 0;
+  mj_forward(m, d_.get());
+}
+
 void Plant::setGroundPlane(double angle, double x_pivot, double z_pivot) {
   if (!(std::isfinite(angle) && std::abs(angle) < 0.5 * kPi && std::isfinite(x_pivot) && std::isfinite(z_pivot)))
     throw std::invalid_argument(fmt::format("{}: ground plane angle {} rad outside (-pi/2, pi/2)", name_, angle));

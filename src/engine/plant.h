@@ -178,6 +178,10 @@ class Plant {
   /// Enable step box k as a solid from z_bottom to z_top (m, z_top > z_bottom)
   /// over [x_start, x_start + length]: setStep is setBox(k, x, l, 0, h).
   void setBox(int k, double x_start, double length, double z_bottom, double z_top);
+  /// Enable step box k as a box pitched by `angle` (rad, rising along +x > 0):
+  /// its top face runs `length` m from (x_top, z_top) along (cos, sin)(angle),
+  /// `thickness` m deep (a slope's face that can end, unlike the plane).
+  void setSlopedBox(int k, double x_top, double z_top, double length, double thickness, double angle);
   /// Tilt the ground plane by `angle` (rad, uphill in +x > 0) about the line
   /// through (x_pivot, z_pivot) (geom_quat and geom_pos of "ground").
   void setGroundPlane(double angle, double x_pivot, double z_pivot);

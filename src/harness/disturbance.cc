@@ -42,12 +42,27 @@ TerrainPlan terrainPlan(const std::vector<DisturbanceSpec>& specs) {
   return plan;
 }
 
-double TerrainPlan::heightAt(double x) const {
-  double h = ground_z;
-  if (slope_angle) h = ground_z + (x - slope_x) * std::tan(*slope_angle);
-  for (const TerrainBox& b : boxes)
-    if (x >= b.x_start && x < b.x_start + b.length) h = std::max(h, b.z_top);
-  return h;
+namespace {
+/// The surface at x: (height, inclination).
+std::pair<double, double> surfaceAt(const TerrainPlan& p, double x) {
+  double h = p.ground_z, a = 0.0;
+  if (p.slope_angle) {
+    h = p.ground_z + (x - p.slope_x) * std::tan(*p.slope_angle);
+    a = *p.slope_angle;
+  }
+  for (const TerrainBox& b : p.boxes) {
+    const double run = b.length * std::cos(b.pitch);
+    const double top = b.z_top + (x - b.x_start) * std::tan(b.pitch);
+    if (x >= b.x_start && x < b.x_start + run && top >= h) {
+      h = top;
+      a = b.pitch;
+    }
+  }
+  return {h, a};
 }
+}  // namespace
+
+double TerrainPlan::heightAt(double x) const { return surfaceAt(*this, x).first; }
+double TerrainPlan::angleAt(double x) const { return surfaceAt(*this, x).second; }
 
 }  // namespace fivelink::harness

@@ -95,9 +95,10 @@ std::vector<DisturbanceKind> buildKinds() {
   {
     DisturbanceKind k{.kind = "slope",
                       .family = "terrain",
-                      .meaning = "the ground plane tilted (its geom_quat) through (x_start, 0); uphill "
-                                 "(> 0) keeps a flat run-in for x < x_start (a box whose top is z = 0), downhill "
-                                 "slopes everywhere (a plane cannot end)"};
+                      .meaning = "a slope from (x_start, 0) after a flat run-in (a box whose top is z = 0): "
+                                 "uphill (> 0) the ground plane tilted (its geom_quat) through that point, "
+                                 "downhill (a plane cannot end) a 30 m box pitched by the angle, over the plane "
+                                 "lowered below it"};
     k.keys.push_back(num("angle_deg", -20.0, 20.0, "deg", "inclination, uphill in +x > 0", 2.0));
     k.keys.push_back(num("x_start", -5.0, 50.0, "m", "where the slope crosses z = 0", 0.0));
     kinds.push_back(k);

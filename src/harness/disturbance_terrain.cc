@@ -10,6 +10,7 @@ namespace fivelink::harness {
 namespace {
 
 constexpr double kRunOn = 20.0;  ///< m, length of a last tread / a run-in platform
+constexpr double kSlope = 30.0;  ///< m, length of a downhill slope's face
 
 class Stairs final : public Disturbance {
  public:
@@ -44,10 +45,19 @@ class Slope final : public Disturbance {
   using Disturbance::Disturbance;
   void addTerrain(TerrainPlan& plan) const override {
     const double a = spec().number("angle_deg") * M_PI / 180.0, x0 = spec().number("x_start");
-    plan.slope_angle = a;
-    plan.slope_x = x0;
-    // Uphill: a flat run-in whose top is the old ground, over the plane below it.
-    if (a > 0.0) plan.boxes.push_back({x0 - kRunOn, kRunOn, plan.ground_z - kRunOn * std::tan(a) - 0.1, plan.ground_z});
+    if (a > 0.0) {
+      // Uphill: the plane tilted through (x0, 0), a flat run-in box over it before x0.
+      plan.slope_angle = a;
+      plan.slope_x = x0;
+      plan.boxes.push_back({x0 - kRunOn, kRunOn, plan.ground_z - kRunOn * std::tan(a) - 0.1, plan.ground_z});
+    } else {
+      // Downhill: a plane cannot end, so the slope is a pitched box of kSlope m
+      // from (x0, 0) down, after a flat run-in box, over the plane lowered below both.
+      const double low = plan.ground_z + kSlope * std::sin(a) - 1.0, top = plan.ground_z;
+      plan.boxes.push_back({x0 - kRunOn, kRunOn, low, top});
+      plan.boxes.push_back({x0, kSlope, top - 0.5, top, a});
+      plan.ground_z = low;
+    }
   }
 };
 

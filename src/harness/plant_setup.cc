@@ -52,7 +52,10 @@ void buildTerrain(engine::Plant& plant, const TerrainPlan& terrain, int first_bo
   else if (terrain.ground_z != 0.0) plant.setGroundPlane(0.0, 0.0, terrain.ground_z);
   for (size_t i = 0; i < terrain.boxes.size(); ++i) {
     const TerrainBox& b = terrain.boxes[i];
-    plant.setBox(first_box + static_cast<int>(i), b.x_start, b.length, b.z_bottom, b.z_top);
+    if (b.pitch != 0.0)
+      plant.setSlopedBox(first_box + static_cast<int>(i), b.x_start, b.z_top, b.length, b.z_top - b.z_bottom, b.pitch);
+    else
+      plant.setBox(first_box + static_cast<int>(i), b.x_start, b.length, b.z_bottom, b.z_top);
   }
 }
 
@@ -122,8 +125,8 @@ model::FloatingState initialState(const Scenario& s, const engine::Plant& plant)
   }
   // On a slope the sphere centre (the foot tip) sits r / cos(angle) above the plane.
   const TerrainPlan terrain = terrainPlan(s.disturbances);
-  const bool on_slope = terrain.slope_angle && (*terrain.slope_angle < 0.0 || s.initial.base_x >= terrain.slope_x);
-  const double lift = on_slope ? plant.footRadius() / std::cos(*terrain.slope_angle) : plant.footRadius();
+  const double lift = terrain.empty() ? plant.footRadius()
+                                      : plant.footRadius() / std::cos(terrain.angleAt(s.initial.base_x));
   init.p_W_base = model::Vec2(s.initial.base_x, startGroundHeight(s) + lift - start_penetration);
   return init;
 }

@@ -10,6 +10,9 @@ namespace fivelink::harness {
 struct TerrainBox {
   double x_start = 0.0, length = 0.0;  ///< m
   double z_bottom = 0.0, z_top = 0.0;  ///< m
+  /// ≠ 0: a box pitched by this angle (rad): its top face runs `length` from
+  /// (x_start, z_top) along (cos, sin)(pitch), z_top − z_bottom deep.
+  double pitch = 0.0;
 };
 
 struct TerrainPlan {
@@ -21,6 +24,8 @@ struct TerrainPlan {
   bool empty() const { return boxes.empty() && !slope_angle && ground_z == 0.0; }
   /// Height of the terrain surface at x (plane or the highest box top over x), m.
   double heightAt(double x) const;
+  /// Inclination (rad) of that surface at x.
+  double angleAt(double x) const;
 };
 
 }  // namespace fivelink::harness

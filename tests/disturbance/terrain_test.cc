@@ -53,7 +53,9 @@ TEST(TerrainTest, StairsDownAndListedStepsToo) {
   EXPECT_NEAR(restingGap(listed, 0.7, 0.01), 0.0, kRest);
   EXPECT_NEAR(restingGap(listed, 0.95, 0.05), 0.0, kRest);
   // The same on the Hunt-Crossley ground (its own surface model sees the boxes).
-  EXPECT_NEAR(restingGap(listed, 0.3, 0.03, 0.0, "hunt_crossley"), -0.0015, 0.0015);
+  // Hunt-Crossley: a penetration in (0, 2] mm (measured 0.7-0.8 mm with both feet sharing the
+  // weight after 40 ms); a wrong surface would be off by 10 mm or more.
+  EXPECT_NEAR(restingGap(listed, 0.3, 0.03, 0.0, "hunt_crossley"), -0.001, 0.001);
 }
 
 TEST(TerrainTest, SlopeTiltsTheGroundPlane) {
@@ -61,8 +63,15 @@ TEST(TerrainTest, SlopeTiltsTheGroundPlane) {
   const std::string slope = "[[disturbance]]\nkind = \"slope\"\nangle_deg = 5.0\nx_start = 0.1\n";
   EXPECT_NEAR(restingGap(slope, 0.6, 0.5 * std::tan(a), a), 0.0, kRest);
   EXPECT_NEAR(restingGap(slope, -0.3, 0.0), 0.0, kRest);  // the flat run-in before it
+  // Downhill: a pitched box after the run-in, on both grounds.
   const std::string down = "[[disturbance]]\nkind = \"slope\"\nangle_deg = -4.0\n";
-  EXPECT_NEAR(restingGap(down, 0.4, -0.4 * std::tan(4.0 * M_PI / 180.0), -4.0 * M_PI / 180.0), 0.0, kRest);
+  const double b = -4.0 * M_PI / 180.0;
+  EXPECT_NEAR(restingGap(down, 0.4, 0.4 * std::tan(b), b), 0.0, kRest);
+  EXPECT_NEAR(restingGap(down, -0.3, 0.0), 0.0, kRest);
+  // Hunt-Crossley: a penetration in (0, 2] mm (measured 0.7-0.8 mm with both feet sharing the
+  // weight after 40 ms); a wrong surface would be off by 10 mm or more.
+  EXPECT_NEAR(restingGap(down, 0.4, 0.4 * std::tan(b), b, "hunt_crossley"), -0.001, 0.001);
+  EXPECT_NEAR(restingGap(slope, 0.6, 0.5 * std::tan(a), a, "hunt_crossley"), -0.001, 0.001);
 }
 
 TEST(TerrainTest, RoughBlocksAreSeededAndInTheirOwnModel) {

@@ -320,3 +320,31 @@ TEST_F(HuntCrossleyGroundTest, XfrcIsAppliedAtTheBodyComAsAssumed) {
 
 }  // namespace
 }  // namespace fivelink::testing
+
+namespace fivelink::testing {
+namespace {
+
+// The ground replaces only its own wrench in xfrc_applied: a force set on the
+// same shank (Plant::setExternalForce, a push) is still there after apply(),
+// step after step, and goes when it is set back to zero.
+TEST_F(HuntCrossleyGroundTest, AddsItsWrenchToOtherForcesOnTheFootBody) {
+  Plant plant = Plant::fromNamed("dehghani", "rigid");
+  HuntCrossleyGround ground(plant);
+  plant.setState(onOneLeg(Leg::kLeft, plant.footRadius() - 0.002));
+  const int shank = plant.bodyId(engine::Link::kLeftShank);
+  const double* x = plant.data()->xfrc_applied + 6 * shank;
+  plant.setExternalForce(engine::Link::kLeftShank, Vec2(25.0, -5.0));
+  for (int k = 0; k < 3; ++k) {
+    const auto c = ground.apply(plant, plant.timestep());
+    ASSERT_GT(c[0].force_W.y(), 10.0);  // loaded: the ground's force is not zero
+    EXPECT_NEAR(x[0], 25.0 + c[0].force_W.x(), 1e-9) << "apply " << k;
+    EXPECT_NEAR(x[2], -5.0 + c[0].force_W.y(), 1e-9) << "apply " << k;
+  }
+  plant.setExternalForce(engine::Link::kLeftShank, Vec2::Zero());
+  const auto c = ground.apply(plant, plant.timestep());
+  EXPECT_NEAR(x[0], c[0].force_W.x(), 1e-9);
+  EXPECT_NEAR(x[2], c[0].force_W.y(), 1e-9);
+}
+
+}  // namespace
+}  // namespace fivelink::testing
