@@ -30,6 +30,7 @@ std::map<std::string, ModelPtr>& textCache() {
 
 ModelPtr compileModelFromText(const std::string& xml, const std::string& label) {
   ensureMujocoRuntime();
+  if (xml.empty()) throw std::runtime_error(fmt::format("cannot compile MJCF '{}': empty text", label));
   // mjVFS holds fixed arrays of file names (about 2 MB in 2.2): heap, not stack.
   std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
   mj_defaultVFS(vfs.get());

@@ -1,6 +1,9 @@
 #pragma once
 /// Compile an MJCF document held in memory (MuJoCo 2.2.2: mj_loadXML reads it
-/// from a one-file virtual file system, mjVFS).
+/// from a one-file virtual file system, mjVFS): the plants generated from robot
+/// files and the plant MJCF with extra terrain boxes of a rough-ground run. The
+/// text must not refer to other files (meshes, includes) by relative path.
+/// Thread-safe: MuJoCo 2.2 serialises mj_loadXML behind its own global lock.
 #include <string>
 
 #include "engine/mujoco_runtime.h"
