@@ -17,6 +17,8 @@
 #include "common/data_paths.h"
 #include "harness/gait_front.h"
 #include "harness/output_files.h"
+#include "harness/poincare_domain.h"
+#include "harness/robustness_map.h"
 #include "harness/runner.h"
 #include "harness/sweep.h"
 #include "harness/sweep_spec.h"
@@ -61,7 +63,7 @@ nlohmann::json groundForceComparison(const nlohmann::json& run, const nlohmann::
 struct SuiteArgs {
   std::string out = "renders";
   std::string scenarios;  ///< default: <data root>/scenarios
-  bool no_render = false, quiet = false, no_sweeps = false, no_front = false;
+  bool no_render = false, quiet = false, no_sweeps = false, no_front = false, no_maps = false;
   int jobs = 2;
 };
 
@@ -73,6 +75,7 @@ std::function<int()> setupSuite(CLI::App& app) {
   sub->add_flag("--no-render", args->no_render, "Skip frames and stick diagrams");
   sub->add_flag("--quiet", args->quiet, "Only the final table");
   sub->add_flag("--no-sweeps", args->no_sweeps, "Skip scenarios/suite_sweeps/*.toml");
+  sub->add_flag("--no-maps", args->no_maps, "Skip the robustness maps (scenarios/suite_maps/*.toml) and the Poincare domain");
   sub->add_flag("--no-front", args->no_front, "Skip the gait front (DIR/gait_front/front.json)");
   sub->add_option("--jobs", args->jobs, "Worker threads for the sweeps")->check(CLI::Range(1, 256));
   return [args]() {
@@ -177,6 +180,42 @@ std::function<int()> setupSuite(CLI::App& app) {
         row["wall_s"] = out.wall_s;
         table.push_back(row);
       }
+    }
+    // Robustness maps (scenarios/suite_maps/*.toml) and the Poincaré domain
+    // against the engine: DIR/maps/ (harness/robustness_map.h, poincare_domain.h).
+    if (!args->no_sweeps && !args->no_maps) {
+      const fs::path map_dir = fs::path(args->scenarios) / "suite_maps";
+      std::vector<fs::path> maps;
+      if (fs::is_directory(map_dir))
+        for (const auto& e : fs::directory_iterator(map_dir))
+          if (e.is_regular_file() && e.path().extension() == ".toml") maps.push_back(e.path());
+      std::sort(maps.begin(), maps.end());
+      const std::string maps_out = (fs::path(args->out) / "maps").string();
+      fivelink::harness::ensureDirectory(maps_out);
+      if (!maps.empty()) text += "\n" + fivelink::harness::mapTableHeader();
+      for (const fs::path& f : maps) {
+        const fivelink::harness::MapSpec spec = fivelink::harness::loadMap(f.string());
+        if (!args->quiet) std::fprintf(stderr, "suite: map %s ...\n", spec.sweep.name.c_str());
+        fivelink::harness::MapOptions mo;
+        mo.out_dir = maps_out;
+        mo.jobs = args->jobs;
+        mo.progress = !args->quiet;
+        const fivelink::harness::MapOutcome m = fivelink::harness::runMap(spec, mo);
+        text += m.text;
+        timing += fmt::format("  {:<40} {:>8.1f} s\n", "map " + spec.sweep.name, m.wall_s);
+        table.push_back({{"name", spec.sweep.name}, {"kind", "map"}, {"out_dir", m.map["sweep_dir"]},
+                         {"png", m.png}, {"survival_rate", m.map["survival_rate"]}, {"runs", m.map["runs"]},
+                         {"wall_s", m.wall_s}});
+      }
+      if (!args->quiet) std::fprintf(stderr, "suite: Poincare domain ...\n");
+      fivelink::harness::DomainOptions dopt;
+      dopt.jobs = args->jobs;
+      dopt.out_dir = maps_out;
+      const fivelink::harness::DomainReport dom = fivelink::harness::runPoincareDomain(dopt);
+      text += dom.text;
+      timing += fmt::format("  {:<40} {:>8.1f} s\n", "Poincare domain", dom.wall_s);
+      table.push_back({{"name", "poincare_domain"}, {"kind", "domain"}, {"out_dir", maps_out},
+                       {"runs", dom.runs}, {"wall_s", dom.wall_s}});
     }
     if (!args->no_front) {  // seed 002's convergence claim: harness/gait_front.h
       fivelink::harness::FrontOptions fo;

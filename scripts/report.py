@@ -16,7 +16,8 @@ from what `fivelink suite` wrote there:
 - a section per sweep (every folder under OUT_DIR with results.csv and
   summary.json): counts, the tables of docs/report_views.toml
   (scripts/report_views.py), the metric percentiles, the per-run table,
-  and every PNG in the folder (a map);
+  every PNG in the folder, and a robustness map's DIR.png beside the folder
+  (OUT_DIR/maps/NAME.png next to OUT_DIR/maps/NAME/);
 - the gait front (OUT_DIR/gait_front, scripts/report_front.py): front.png and
   a table of its points with units;
 - every other folder or JSON file under OUT_DIR as a generic section
@@ -424,7 +425,12 @@ def sweep_section(out_dir, d, views):
                          for p in sorted(glob.glob(os.path.join(d, "*"))) if os.path.isfile(p)) + "</p>",
              "<table><tr>" + "".join(f"<th>{esc(k)}</th>" for k, _ in facts) + "</tr><tr>"
              + "".join(f'<td class="num">{esc(v)}</td>' for _, v in facts) + "</tr></table>"]
-    for p in sorted(glob.glob(os.path.join(d, "*.png"))):
+    # A robustness map's sweep folder DIR has its heat map beside it: DIR.png, DIR.json.
+    beside = [p for p in (d + ".png", d + ".json") if os.path.isfile(p)]
+    if beside:
+        parts.append("<p>map: " + ", ".join(f'<a href="{href(out_dir, p)}">{esc(os.path.basename(p))}</a>'
+                                            for p in beside) + "</p>")
+    for p in [q for q in beside if q.endswith(".png")] + sorted(glob.glob(os.path.join(d, "*.png"))):
         parts.append(f'<figure class="wide"><img src="{href(out_dir, p)}" alt="{esc(os.path.basename(p))}">'
                      f'<figcaption>{esc(os.path.basename(p))}</figcaption></figure>')
     metrics = sm.get("metrics") if isinstance(sm.get("metrics"), dict) else {}
@@ -609,7 +615,8 @@ def build(out_dir, claims_path, docs_root, views_path):
             inner = [os.path.join(p, e) for e in sorted(os.listdir(p))]
             found = [q for q in inner if os.path.isdir(q) and is_sweep_dir(q)]
             sweeps += found
-            rest = [q for q in inner if q not in found]
+            rest = [q for q in inner if q not in found
+                    and os.path.splitext(q)[0] not in found]  # a map's DIR.png / DIR.json: its sweep shows them
             if rest:
                 extras.append(p)
         elif entry.endswith(".json") and entry != "suite.json":

@@ -13,6 +13,15 @@ int stepsToConverge(const std::vector<double>& z, double target, double tol) {
   return 0;
 }
 
+int stepsToReconverge(const std::vector<double>& z, const std::vector<double>& u, double fixed, double tol) {
+  if (z.empty() || fixed == 0.0) return -1;
+  size_t kd = 1;
+  while (kd < z.size() && kd < u.size() && std::abs(z[kd] - u[kd]) <= 1e-9 * std::abs(fixed)) ++kd;
+  if (kd >= z.size()) kd = z.size();  // no difference: only the last value counts
+  const std::vector<double> after(z.begin() + static_cast<long>(kd - 1), z.end());
+  return stepsToConverge(after, fixed, tol);
+}
+
 std::vector<double> predictedZeta0(const PoincareMap& map, double zeta_scale, int touchdowns) {
   std::vector<double> z;
   const double eta_star = map.fixedPoint();

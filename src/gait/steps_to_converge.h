@@ -21,6 +21,20 @@ int stepsToConverge(const std::vector<double>& zeta0, double target, double tol)
 /// (eq. 31: the gait would fall or slip there).
 std::vector<double> predictedZeta0(const PoincareMap& map, double zeta_scale, int touchdowns);
 
+/// Touchdowns after a disturbance until ζ0 is back, to stay, within `tol`
+/// (relative) of `fixed`, the undisturbed run's fixed point. `undisturbed`
+/// is the undisturbed run's ζ0 sequence from the same start: the
+/// disturbance first shows at k_d, the first index k >= 1 where zeta0[k]
+/// differs from undisturbed[k] by more than 1e-9·|fixed| (or where the
+/// undisturbed sequence ends). The count is stepsToConverge of
+/// zeta0[k_d − 1 ..] (the last undisturbed value, then every touchdown after
+/// the disturbance began): 0 if ζ0 never left the band, n if touchdown
+/// k_d − 1 + n is the first that stays inside; -1 if it is not back inside
+/// by the end of the sequence. A sequence identical to the undisturbed one
+/// gives 0 (within the band at its end) or -1.
+int stepsToReconverge(const std::vector<double>& zeta0, const std::vector<double>& undisturbed,
+                      double fixed, double tol);
+
 struct PredictedSteps {
   int steps = -1;            ///< stepsToConverge of predictedZeta0 to ζ0*, -1 if not
   bool left_domain = false;  ///< a pre-impact η left D_p (steps is then -1)

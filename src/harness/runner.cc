@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "common/data_paths.h"
 #include "harness/output_files.h"
 #include "harness/output_schema.h"
 #include "harness/render_outputs.h"
@@ -82,6 +83,13 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
     const int rc = render::runPlotScript(options.out_dir, options.quiet);
     result.wall.plots = since(t0);
     writeSummary(rc != 0 ? fmt::format("scripts/plots.py exited with {}", rc) : "");
+  }
+  // The video of the frames (walk.mp4, or walk.gif without ffmpeg); a failure
+  // is reported on stderr by the script and leaves the run's results alone.
+  if (options.render && options.video) {
+    t0 = Clock::now();
+    render::runPlotScript(options.out_dir, options.quiet, common::dataPath("scripts/video.py"));
+    result.wall.renders += since(t0);
   }
   return result;
 }

@@ -17,6 +17,7 @@ namespace fivelink::harness {
 struct RunOptions {
   std::string out_dir;    ///< empty: no files (sweeps)
   bool render = false;    ///< frames/ and stick.png
+  bool video = true;      ///< with render: walk.mp4 (or walk.gif) of the frames, scripts/video.py
   bool plots = true;      ///< run scripts/plots.py when out_dir is set
   bool quiet = false;     ///< no progress on stderr
   /// Builds the controller instead of the scenario's controller.type (the

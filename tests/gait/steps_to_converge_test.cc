@@ -34,6 +34,26 @@ TEST(StepsToConverge, FirstIndexAfterWhichTheSequenceStaysInside) {
   EXPECT_EQ(stepsToConverge({0.8, 0.9, 0.95}, 1.0, 0.02), -1);
 }
 
+TEST(StepsToReconverge, CountsTouchdownsAfterTheFirstDifferenceFromTheUndisturbedRun) {
+  const std::vector<double> u = {1.0, 1.0, 1.0, 1.0, 1.0, 1.0};
+  // Pushed before touchdown 2: 2 and 3 outside 2 %, back from 4 on, which is
+  // 3 touchdowns after the disturbance first showed (k_d = 2, counted from 1).
+  EXPECT_EQ(stepsToReconverge({1.0, 1.0, 0.9, 0.95, 0.99, 1.0}, u, 1.0, 0.02), 3);
+  // A disturbance that stays inside the band: 0.
+  EXPECT_EQ(stepsToReconverge({1.0, 1.0, 0.99, 1.0, 1.0, 1.0}, u, 1.0, 0.02), 0);
+  // Not back by the end: -1.
+  EXPECT_EQ(stepsToReconverge({1.0, 1.0, 0.9, 0.9, 0.9, 0.9}, u, 1.0, 0.02), -1);
+  // A change from the first touchdown (e.g. sensor noise from t = 0).
+  EXPECT_EQ(stepsToReconverge({1.0, 0.9, 1.0, 1.0}, u, 1.0, 0.02), 2);
+  // Undisturbed: 0. Before the disturbance, the sequence may be anywhere
+  // (a start away from the fixed point is not counted).
+  EXPECT_EQ(stepsToReconverge(u, u, 1.0, 0.02), 0);
+  const std::vector<double> start_off = {0.8, 0.95, 1.0, 1.0, 1.0};
+  EXPECT_EQ(stepsToReconverge({0.8, 0.95, 1.0, 0.9, 1.0}, start_off, 1.0, 0.02), 2);
+  // Longer than the undisturbed sequence: the difference starts where it ends.
+  EXPECT_EQ(stepsToReconverge({1.0, 1.0, 1.0, 0.9, 1.0}, {1.0, 1.0, 1.0}, 1.0, 0.02), 2);
+}
+
 TEST(StepsToConverge, AffineMapMatchesTheClosedForm) {
   for (double r : {0.3, 0.5, 0.58, 0.7, 0.81}) {
     const PoincareMap m = affine(r, -27.8);

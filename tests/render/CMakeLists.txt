@@ -18,4 +18,10 @@ if(FIVELINK_PYTHON3)
            COMMAND ${FIVELINK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/plots_test.py
                    $<TARGET_FILE:fivelink> ${CMAKE_SOURCE_DIR}/scripts/plots.py)
   set_tests_properties(render_plots_py PROPERTIES TIMEOUT 120)
+  # The run video: walk.mp4 (H.264, one frame per rendered frame, real-time
+  # length; ffprobe) and the animated-GIF fallback without ffmpeg.
+  add_test(NAME render_video_py
+           COMMAND ${FIVELINK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/video_test.py
+                   $<TARGET_FILE:fivelink> ${CMAKE_SOURCE_DIR}/scripts/video.py)
+  set_tests_properties(render_video_py PROPERTIES TIMEOUT 300)
 endif()

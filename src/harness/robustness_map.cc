@@ -1,0 +1,194 @@
+#include "harness/robustness_map.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "common/data_paths.h"
+#include "gait/steps_to_converge.h"
+#include "harness/output_files.h"
+#include "harness/runner.h"
+#include "harness/sweep.h"
+#include "harness/toml_reader.h"
+#include "render/plot_script.h"
+
+namespace fivelink::harness {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<double> zeta0Of(const nlohmann::json& metrics) {
+  std::vector<double> z;
+  if (metrics.contains("zeta0") && metrics["zeta0"].is_array())
+    for (const auto& v : metrics["zeta0"]) z.push_back(v.is_number() ? v.get<double>() : std::nan(""));
+  return z;
+}
+
+nlohmann::json toJson(const SweepValue& v) {
+  return std::visit([](const auto& x) { return nlohmann::json(x); }, v);
+}
+
+/// A cell's number from its results.csv text ("" = null).
+nlohmann::json number(const std::map<std::string, std::string>& cells, const std::string& col) {
+  const auto it = cells.find(col);
+  if (it == cells.end() || it->second.empty()) return nullptr;
+  return std::stod(it->second);
+}
+
+}  // namespace
+
+MapSpec loadMap(const std::string& path) {
+  toml::table table;
+  try {
+    table = readTomlFile(path);
+  } catch (const ScenarioError& e) {
+    throw SweepError(e.what());
+  }
+  const toml::table* map = table["map"].as_table();
+  if (!map) throw SweepError(path + ": a map file needs a [map] table (metric, title, [map.undisturbed])");
+  MapSpec spec;
+  const std::string metric = (*map)["metric"].value_or(std::string());
+  if (metric == "survival") {
+    spec.metric = MapMetric::kSurvival;
+  } else if (metric == "steps_to_reconverge") {
+    spec.metric = MapMetric::kStepsToReconverge;
+  } else {
+    throw SweepError(path + ": map.metric = \"" + metric + "\" must be \"survival\" or \"steps_to_reconverge\"");
+  }
+  spec.title = (*map)["title"].value_or(std::string());
+  if (const toml::table* u = (*map)["undisturbed"].as_table()) {
+    for (const auto& [k, node] : *u) {
+      const std::string key(k.str());
+      if (auto d = node.value_exact<double>()) spec.undisturbed.emplace_back(key, *d);
+      else if (auto i = node.value_exact<int64_t>()) spec.undisturbed.emplace_back(key, *i);
+      else if (auto b = node.value_exact<bool>()) spec.undisturbed.emplace_back(key, *b);
+      else if (auto s = node.value_exact<std::string>()) spec.undisturbed.emplace_back(key, *s);
+      else throw SweepError(path + ": map.undisturbed.\"" + key + "\" must be a scalar");
+    }
+  }
+  table.erase("map");
+  spec.sweep = parseSweep(table, path);
+  if (spec.sweep.axes.size() != 2 || spec.sweep.mc_count != 0)
+    throw SweepError(path + ": a map needs exactly two [[axis]] entries (x, then y) and no [montecarlo]");
+  return spec;
+}
+
+std::string mapTableHeader() {
+  return fmt::format("{:<34} {:>6} {:>9} {:>9} {:>11} {:>8} {:>8}  {}\n", "map", "cells", "survived", "survival",
+                     "reconverged", "max rec.", "wall [s]", "map");
+}
+
+MapOutcome runMap(const MapSpec& spec, const MapOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const SweepSpec& sw = spec.sweep;
+  // The undisturbed run: its fixed point and ζ0 sequence.
+  toml::table ut = sw.base;
+  for (const auto& [k, v] : spec.undisturbed) setValue(ut, k, v);
+  Scenario us;
+  try {
+    us = parseScenario(ut, sw.base_path);
+  } catch (const ScenarioError& e) {
+    throw SweepError(sw.source + ": the undisturbed run ([map.undisturbed]): " + e.what());
+  }
+  RunOptions quiet;
+  quiet.quiet = true;
+  const RunResult u = runScenario(us, quiet);
+  const std::vector<double> zu = zeta0Of(u.metrics);
+  const double fixed = u.walk && u.walk->zeta0_converged ? *u.walk->zeta0_converged : std::nan("");
+
+  SweepOptions so;
+  so.jobs = options.jobs;
+  so.progress = options.progress;
+  so.replace = true;
+  if (!options.out_dir.empty()) so.out_dir = (fs::path(options.out_dir) / sw.name).string();
+  so.run = [&](const Scenario& s, const RunOptions& o) {
+    RunResult r = runScenario(s, o);
+    nlohmann::json rec = nullptr;
+    if (r.status == RunStatus::kCompleted && std::isfinite(fixed)) {
+      const int k = gait::stepsToReconverge(zeta0Of(r.metrics), zu, fixed, kReconvergeTolerance);
+      if (k >= 0) rec = k;
+    }
+    r.metrics["map"] = {{"steps_to_reconverge", rec}};
+    return r;
+  };
+  const SweepOutcome out = runSweep(sw, so);
+
+  const size_t ny = sw.axes[1].values.size();
+  nlohmann::json cells = nlohmann::json::array();
+  nlohmann::json points = nlohmann::json::array();  // the cells as a list with their x, y (docs markers)
+  for (size_t iy = 0; iy < ny; ++iy) cells.push_back(nlohmann::json::array());
+  int survived = 0, reconverged = 0, max_rec = -1;
+  for (const ResultRow& row : out.table.rows) {
+    const size_t iy = static_cast<size_t>(row.index) % ny;  // index = ix·ny + iy (the last axis fastest)
+    const std::string status = row.cells.at("status");
+    const bool ok = status == "completed";
+    const nlohmann::json rec = number(row.cells, "map.steps_to_reconverge");
+    survived += ok;
+    if (rec.is_number()) {
+      ++reconverged;
+      max_rec = std::max(max_rec, static_cast<int>(rec.get<double>()));
+    }
+    nlohmann::json c = {{"status", status},
+                        {"survived", ok},
+                        {"steps", number(row.cells, "steps")},
+                        {"steps_to_reconverge", rec.is_number() ? nlohmann::json(static_cast<int>(rec.get<double>())) : nlohmann::json()},
+                        {"fall_category", row.cells.count("fall_category") ? row.cells.at("fall_category") : ""}};
+    c["value"] = spec.metric == MapMetric::kSurvival ? nlohmann::json(ok ? 1 : 0) : c["steps_to_reconverge"];
+    nlohmann::json pt = c;
+    pt["x"] = toJson(sw.axes[0].values[static_cast<size_t>(row.index) / ny]);
+    pt["y"] = toJson(sw.axes[1].values[iy]);
+    points.push_back(pt);
+    cells[iy].push_back(c);
+  }
+  auto axisJson = [](const SweepAxis& a) {
+    nlohmann::json v = nlohmann::json::array();
+    for (const auto& x : a.values) v.push_back(toJson(x));
+    return nlohmann::json{{"key", a.key}, {"values", v}};
+  };
+  nlohmann::json undisturbed_keys = nlohmann::json::object();
+  for (const auto& [k, v] : spec.undisturbed) undisturbed_keys[k] = toJson(v);
+  const size_t runs = out.table.rows.size();
+  MapOutcome m;
+  m.map = {{"name", sw.name},
+           {"title", spec.title},
+           {"metric", spec.metric == MapMetric::kSurvival ? "survival" : "steps_to_reconverge"},
+           {"map_file", sw.source},
+           {"base", sw.base_path},
+           {"x", axisJson(sw.axes[0])},
+           {"y", axisJson(sw.axes[1])},
+           {"cells", cells},
+           {"points", points},
+           {"tolerance", kReconvergeTolerance},
+           {"undisturbed", {{"keys", undisturbed_keys},
+                            {"status", toString(u.status)},
+                            {"steps", u.steps},
+                            {"zeta0_fixed", std::isfinite(fixed) ? nlohmann::json(fixed) : nlohmann::json()}}},
+           {"runs", runs},
+           {"survived", survived},
+           {"survival_rate", runs ? static_cast<double>(survived) / static_cast<double>(runs) : 0.0},
+           {"reconverged", reconverged},
+           {"max_steps_to_reconverge", max_rec >= 0 ? nlohmann::json(max_rec) : nlohmann::json()},
+           {"sweep_dir", so.out_dir}};
+  std::string png;
+  if (!options.out_dir.empty()) {
+    const fs::path json_path = fs::path(options.out_dir) / (sw.name + ".json");
+    writeJsonAtomic(json_path.string(), m.map);
+    if (options.plot) {
+      const fs::path png_path = fs::path(options.out_dir) / (sw.name + ".png");
+      const int rc = render::runPlotScript(json_path, true, common::dataPath("scripts/plot_map.py"),
+                                           {png_path.string()});
+      if (rc == 0) png = png_path.string();
+    }
+  }
+  m.png = png;
+  m.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  m.text = fmt::format("{:<34} {:>6} {:>9} {:>9.3f} {:>11} {:>8} {:>8.1f}  {}\n", sw.name, runs, survived,
+                       m.map["survival_rate"].get<double>(), reconverged,
+                       max_rec >= 0 ? std::to_string(max_rec) : std::string("-"), m.wall_s,
+                       png.empty() ? std::string("(no png)") : png);
+  return m;
+}
+
+}  // namespace fivelink::harness
