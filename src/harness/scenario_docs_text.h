@@ -80,6 +80,27 @@ key or a `[set]` value of the wrong type or range is reported at the sweep
 file's line. A path in `[set]` (e.g. `initial.gait`) follows the path rule
 from the sweep file's folder.
 
+## Map files
+
+A robustness map (`scenarios/suite_maps/*.toml`, drawn by the main job into
+`renders/maps/`) is a sweep file with exactly two `[[axis]]` entries (x, then
+y), no `[montecarlo]`, and a `[map]` table:
+
+```toml
+[map]
+metric = "steps_to_reconverge"      # or "survival"
+title = "law (40): stair height x stair position"
+[map.undisturbed]                   # keys that make the base run undisturbed
+"plant.step.enabled" = false
+```
+
+The undisturbed run gives the fixed point ζ0_u (its `zeta0_converged`) and
+the ζ0 sequence each run is compared with: `steps_to_reconverge` counts the
+touchdowns after the disturbance first shows in ζ0 until ζ0 is back, to stay,
+within 2 % of ζ0_u (null when the run fell or is not back by its end).
+`fivelink map FILE --out DIR` writes `DIR/NAME/` (the sweep), `DIR/NAME.json`
+(axes, cells, `points`) and `DIR/NAME.png`.
+
 ## Keys of `summary.json`
 
 Every run folder holds `schema.json`, which lists every `summary.json` key

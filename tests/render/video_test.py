@@ -88,20 +88,22 @@ class VideoTest(unittest.TestCase):
         self.assertAlmostEqual(float(info["format"]["duration"]), len(self.frames) / FPS, delta=0.011)
 
     def test_gif_fallback(self):
+        run_dir = os.path.join(self.tmp, "gif_run")  # a copy: the mp4 test reads the original
+        shutil.copytree(self.run_dir, run_dir)
         for extra in (["--gif"], ["--ffmpeg", os.path.join(self.tmp, "no-such-ffmpeg")]):
             with self.subTest(extra=extra):
-                open(os.path.join(self.run_dir, "walk.mp4"), "a").close()  # a stale video to replace
-                r = subprocess.run([PYTHON, VIDEO, self.run_dir, *extra], capture_output=True, text=True)
+                open(os.path.join(run_dir, "walk.mp4"), "a").close()  # a stale video to replace
+                r = subprocess.run([PYTHON, VIDEO, run_dir, *extra], capture_output=True, text=True)
                 self.assertEqual(r.returncode, 0, r.stderr)
-                gif = os.path.join(self.run_dir, "walk.gif")
+                gif = os.path.join(run_dir, "walk.gif")
                 self.assertEqual(r.stdout.strip(), gif)
-                self.assertFalse(os.path.exists(os.path.join(self.run_dir, "walk.mp4")))
+                self.assertFalse(os.path.exists(os.path.join(run_dir, "walk.mp4")))
                 with Image.open(gif) as im:
                     self.assertEqual(im.n_frames, len(self.frames))
                     self.assertEqual(im.info["duration"], 1000 / FPS)
                     im.seek(0)
                     labelled = im.convert("RGB")
-                with Image.open(os.path.join(self.run_dir, "frames", self.frames[0])) as raw:
+                with Image.open(os.path.join(run_dir, "frames", self.frames[0])) as raw:
                     raw = raw.convert("RGB")
                 # The label is drawn in the top-left corner: the GIF's pixels
                 # differ there from the raw frame (palette quantisation alone

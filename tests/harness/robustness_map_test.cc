@@ -1,0 +1,134 @@
+// Robustness maps (harness/robustness_map.h) and the Poincaré domain against
+// the engine (harness/poincare_domain.h): map files are checked, every cell
+// carries the steps_to_reconverge of its own run against the undisturbed
+// one, and the domain's boundaries bracket a change of survival.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "gait/steps_to_converge.h"
+#include "harness/harness_fixture.h"
+#include "harness/poincare_domain.h"
+#include "harness/robustness_map.h"
+
+namespace fivelink::harness::test {
+namespace {
+
+std::string mapFile(const std::string& file, const std::string& map_table, const std::string& axes) {
+  return writeScenarioFile(file, "base = \"" + sourcePath("scenarios/dehghani_stair20.toml") +
+                                     "\"\nname = \"m\"\nseed = 3\n" + map_table +
+                                     "\n[set]\nsuite = false\nstop.max_steps = 8\n"
+                                     "controller.options.analytic_steps = 0\n" + axes);
+}
+
+const char* kAxes =
+    "[[axis]]\nkey = \"plant.step.height\"\nvalues = [0.0, 0.03]\n"
+    "[[axis]]\nkey = \"plant.step.x_start\"\nvalues = [0.55]\n";
+const char* kMap =
+    "[map]\nmetric = \"steps_to_reconverge\"\ntitle = \"t\"\n[map.undisturbed]\n\"plant.step.enabled\" = false\n";
+
+std::string loadError(const std::string& path) {
+  try {
+    loadMap(path);
+  } catch (const SweepError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RobustnessMap, BadMapFilesNameTheFileAndTheProblem) {
+  const std::string no_map = mapFile("no_map.toml", "", kAxes);
+  EXPECT_NE(loadError(no_map).find(no_map + ": a map file needs a [map] table"), std::string::npos);
+  const std::string bad_metric = mapFile("bad_metric.toml", "[map]\nmetric = \"speed\"\n", kAxes);
+  EXPECT_NE(loadError(bad_metric).find("map.metric = \"speed\" must be \"survival\" or \"steps_to_reconverge\""),
+            std::string::npos);
+  const std::string one_axis =
+      mapFile("one_axis.toml", kMap, "[[axis]]\nkey = \"plant.step.height\"\nvalues = [0.0, 0.03]\n");
+  EXPECT_NE(loadError(one_axis).find("exactly two [[axis]] entries"), std::string::npos);
+  const std::string good = mapFile("good.toml", kMap, kAxes);
+  EXPECT_EQ(loadError(good), "");
+  const MapSpec ok = loadMap(good);
+  EXPECT_EQ(ok.metric, MapMetric::kStepsToReconverge);
+  ASSERT_EQ(ok.undisturbed.size(), 1u);
+  EXPECT_EQ(ok.undisturbed[0].first, "plant.step.enabled");
+}
+
+TEST(RobustnessMap, EachCellIsItsRunAgainstTheUndisturbedRun) {
+  const MapSpec spec = loadMap(mapFile("stair_map.toml", kMap, kAxes));
+  const fs::path dir = scratchDir("map_out");
+  MapOptions o;
+  o.out_dir = dir.string();
+  o.plot = false;  // the PNG is scripts/plot_map.py's (drawn by the main job)
+  const MapOutcome m = runMap(spec, o);
+  const nlohmann::json& doc = m.map;
+  ASSERT_EQ(doc["cells"].size(), 1u);     // y: one x_start
+  ASSERT_EQ(doc["cells"][0].size(), 2u);  // x: two heights
+  ASSERT_EQ(doc["points"].size(), 2u);
+  EXPECT_TRUE(fs::exists(dir / "m.json"));
+  EXPECT_TRUE(fs::exists(dir / "m" / "results.csv"));
+  // The undisturbed run: the flat plant, its fixed point.
+  RunOptions quiet;
+  quiet.quiet = true;
+  const std::string base = sourcePath("scenarios/dehghani_stair20.toml");
+  const RunResult flat = runScenario(
+      loadWithOverrides(base, "suite = false\nstop.max_steps = 8\ncontroller.options.analytic_steps = 0\n"
+                              "plant.step.enabled = false"),
+      quiet);
+  ASSERT_TRUE(flat.walk && flat.walk->zeta0_converged);
+  EXPECT_DOUBLE_EQ(doc["undisturbed"]["zeta0_fixed"].get<double>(), *flat.walk->zeta0_converged);
+  // The 30 mm cell: the count of its own run, recomputed here.
+  const RunResult up = runScenario(
+      loadWithOverrides(base, "suite = false\nstop.max_steps = 8\ncontroller.options.analytic_steps = 0\n"
+                              "plant.step.height = 0.03\nplant.step.x_start = 0.55"),
+      quiet);
+  ASSERT_EQ(up.status, RunStatus::kCompleted);
+  const int k = gait::stepsToReconverge(up.walk->zeta0, flat.walk->zeta0, *flat.walk->zeta0_converged,
+                                        kReconvergeTolerance);
+  const nlohmann::json& cell = doc["cells"][0][1];
+  EXPECT_EQ(cell["status"], "completed");
+  if (k >= 0) {
+    EXPECT_EQ(cell["steps_to_reconverge"].get<int>(), k);
+    EXPECT_GT(k, 0);  // a 30 mm stair moves ζ0 by more than 2 %
+  } else {
+    EXPECT_TRUE(cell["steps_to_reconverge"].is_null());
+  }
+  EXPECT_EQ(cell["value"], cell["steps_to_reconverge"]);
+  EXPECT_DOUBLE_EQ(doc["points"][1]["x"].get<double>(), 0.03);
+  EXPECT_DOUBLE_EQ(doc["points"][1]["y"].get<double>(), 0.55);
+  // A zero-height stair barely changes ζ0: back within 2 % at once.
+  EXPECT_EQ(doc["cells"][0][0]["steps_to_reconverge"], 0);
+}
+
+TEST(PoincareDomain, BoundariesBracketAChangeOfSurvival) {
+  DomainOptions o;
+  o.grounds = {{"rigid", "scenarios/dehghani_nominal.toml"}};
+  o.lo = 0.6;
+  o.hi = 0.8;
+  o.coarse = 0.1;
+  o.resolution = 0.05;
+  o.max_steps = 3;
+  const DomainReport r = runPoincareDomain(o);
+  const nlohmann::json& g = r.doc["grounds"][0];
+  // 0.6, 0.7, 0.8 then one bisection of the 0.6-0.7 change (0.65): 4 runs.
+  EXPECT_EQ(r.runs, 4);
+  ASSERT_EQ(g["boundaries"].size(), 1u);
+  const nlohmann::json& b = g["boundaries"][0];
+  EXPECT_EQ(b["kind"], "lower");
+  const double a = b["bracket"][0].get<double>(), c = b["bracket"][1].get<double>();
+  EXPECT_LE(c - a, o.resolution + 1e-9);
+  EXPECT_NEAR(b["zeta_scale"].get<double>(), 0.5 * (a + c), 1e-6);
+  // The runs at the bracket ends differ: a fell, c completed.
+  for (const auto& run : g["runs"]) {
+    if (std::abs(run["zeta_scale"].get<double>() - a) < 1e-9) EXPECT_NE(run["status"], "completed");
+    if (std::abs(run["zeta_scale"].get<double>() - c) < 1e-9) EXPECT_EQ(run["status"], "completed");
+  }
+  // The prediction: ζ0/ζ0* = √(η/η*) at the ends of D_p (gait analyze: 65.3 and 271.7, η* = 146.9).
+  const nlohmann::json& p = r.doc["predicted"];
+  EXPECT_NEAR(p["zeta_scale_lo"].get<double>(), std::sqrt(p["eta_lo"].get<double>() / p["eta_star"].get<double>()),
+              1e-12);
+  EXPECT_NEAR(p["eta_star"].get<double>(), 146.9, 0.05);
+}
+
+}  // namespace
+}  // namespace fivelink::harness::test
