@@ -36,6 +36,8 @@ def draw(doc, out):
         raise ValueError("cells do not match the axes")
     fig, ax = plt.subplots(figsize=(1.0 + 0.62 * max(len(xs), 4), 1.4 + 0.45 * max(len(ys), 3)), dpi=110)
     survival = doc["metric"] == "survival"
+    fixed = doc.get("undisturbed", {}).get("zeta0_fixed")
+    walking = isinstance(fixed, (int, float))
     grid = np.full((len(ys), len(xs)), np.nan)
     for iy, row in enumerate(cells):
         for ix, c in enumerate(row):
@@ -60,7 +62,8 @@ def draw(doc, out):
                         fontsize=12)
             elif survival:
                 k = c["steps_to_reconverge"]
-                ax.text(ix, iy, "–" if k is None else str(k), ha="center", va="center", fontsize=8)
+                if walking:  # no ζ0 (e.g. a double support): no count
+                    ax.text(ix, iy, "–" if k is None else str(k), ha="center", va="center", fontsize=8)
             else:
                 k = c["steps_to_reconverge"]
                 ax.text(ix, iy, "–" if k is None else str(k), ha="center", va="center", fontsize=8,
@@ -69,10 +72,9 @@ def draw(doc, out):
     ax.set_yticks(range(len(ys)), [label(v) for v in ys])
     ax.set_xlabel(doc["x"]["key"])
     ax.set_ylabel(doc["y"]["key"])
-    u = doc.get("undisturbed", {})
-    fixed = u.get("zeta0_fixed")
-    sub = (f"survived {doc['survived']}/{doc['runs']}, × fell; numbers: touchdowns until ζ0 is back within 2 % of "
-           + (f"{fixed:.3f}" if isinstance(fixed, (int, float)) else "?") + ", – not back by the end")
+    sub = f"survived {doc['survived']}/{doc['runs']}, × fell"
+    if walking:
+        sub += f"; numbers: touchdowns until ζ0 is back within 2 % of {fixed:.3f}, – not back by the end"
     ax.set_title((doc.get("title") or doc["name"]) + "\n" + "\n".join(textwrap.wrap(sub, 70)), fontsize=8)
     fig.tight_layout()
     tmp = out + ".tmp.png"
