@@ -183,12 +183,12 @@ std::function<int()> setupSuite(CLI::App& app) {
     }
     // Robustness maps (scenarios/suite_maps/*.toml) and the Poincaré domain
     // against the engine: DIR/maps/ (harness/robustness_map.h, poincare_domain.h).
-    if (!args->no_sweeps && !args->no_maps) {
-      const fs::path map_dir = fs::path(args->scenarios) / "suite_maps";
+    // A scenario folder without suite_maps/ (a small suite of the tests) skips both.
+    const fs::path map_dir = fs::path(args->scenarios) / "suite_maps";
+    if (!args->no_sweeps && !args->no_maps && fs::is_directory(map_dir)) {
       std::vector<fs::path> maps;
-      if (fs::is_directory(map_dir))
-        for (const auto& e : fs::directory_iterator(map_dir))
-          if (e.is_regular_file() && e.path().extension() == ".toml") maps.push_back(e.path());
+      for (const auto& e : fs::directory_iterator(map_dir))
+        if (e.is_regular_file() && e.path().extension() == ".toml") maps.push_back(e.path());
       std::sort(maps.begin(), maps.end());
       const std::string maps_out = (fs::path(args->out) / "maps").string();
       fivelink::harness::ensureDirectory(maps_out);
