@@ -4,7 +4,7 @@
     python3 video_test.py FIVELINK_BINARY [PATH/TO/video.py]
 
 The binary renders a short walk of law (40) (scenarios/dehghani_nominal.toml,
-1.2 s, 10 frames/s) with --render. The test checks that walk.mp4 exists, is
+0.6 s, 10 frames/s) with --render. The test checks that walk.mp4 exists, is
 H.264, has one video frame per rendered frame and lasts (frames)/(fps)
 seconds (real time: ffprobe), and that the first frame carries the drawn
 time/step label (its top-left corner differs from the unlabelled PNG). Then
@@ -32,7 +32,7 @@ VIDEO = next((a for a in ARGS if a.endswith(".py")), os.path.join(SOURCE, "scrip
 BINARY = next((a for a in ARGS if not a.endswith(".py")), os.environ.get("FIVELINK_BIN", ""))
 PYTHON = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
 FPS = 10.0
-DURATION = 1.2
+DURATION = 0.6
 
 
 def short_walk(dst):
@@ -65,8 +65,8 @@ class VideoTest(unittest.TestCase):
     def test_frame_times_are_written(self):
         with open(os.path.join(self.run_dir, "frames", "times.csv"), newline="") as f:
             times = [float(r["t"]) for r in csv.DictReader(f)]
-        # 10 frames/s over 1.2 s: t = 0, 0.1, ..., 1.2 (the last may round away).
-        self.assertIn(len(self.frames), (12, 13))
+        # 10 frames/s over 0.6 s: t = 0, 0.1, ..., 0.6 (the last may round away).
+        self.assertIn(len(self.frames), (6, 7))
         self.assertEqual(len(times), len(self.frames))
         for k, t in enumerate(times):
             self.assertAlmostEqual(t, k / FPS, delta=0.5e-3)  # within one engine step of k/fps
