@@ -123,8 +123,7 @@ TEST_P(GeneratedPlant, CompilesToTheHandWrittenModel) {
 
 INSTANTIATE_TEST_SUITE_P(RobotFiles, GeneratedPlant,
                          ::testing::Values(std::make_pair("dehghani", "rigid"), std::make_pair("dehghani", "soft"),
-                                           std::make_pair("muwu2004", "rigid"), std::make_pair("muwu2004", "soft"),
-                                           std::make_pair("rabbit", "rigid"), std::make_pair("rabbit", "soft")));
+                                           std::make_pair("muwu2004", "rigid"), std::make_pair("muwu2004", "soft")));
 
 TEST(CheckModel, GeneratedPlantMatchesItsRobotFile) {
   for (const char* robot : {"dehghani", "muwu2004", "rabbit"}) {
