@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <memory>
 #include <string>
 
 #include "model/robot_file.h"
@@ -31,7 +32,8 @@ inline void addRobotOption(CLI::App* sub, std::string& robot, const std::string&
   CLI::Option* o = sub->add_option("--robot", robot, "robot: a name under models/robots/ or a .toml path")
                        ->check(robotValidator());
   if (!required) o->capture_default_str();
-  auto* seen_old = new bool(false);  // lives as long as the command tree
+  // Shared by the two callbacks below; freed with the command tree.
+  auto seen_old = std::make_shared<bool>(false);
   CLI::Option* alias = sub->add_option_function<std::string>(
                               old_name,
                               [&robot, seen_old, old_name](const std::string& v) {

@@ -56,7 +56,8 @@ int expectImpulse(const Scenario& s, const model::Vec2& impulse) {
   Session quiet(none, false, false);
   const Balance q = balance(quiet, 0.19, 0.25);
   EXPECT_LT(q.unexplained.norm(), tol);
-  for (const auto& [k, v] : session.summary().disturbances.at(0).applied)
+  const RunSummary summary = session.summary();  // by value: keep it while iterating
+  for (const auto& [k, v] : summary.disturbances.at(0).applied)
     if (k == "body_link") return static_cast<int>(v);
   return -1;
 }
