@@ -420,7 +420,8 @@ void checkDisturbanceKey(const toml::table& base, const std::string& dotted, con
                                     kind->kind, key, fmt::join(allowedKeys(*kind), ", ")));
   if (!value) return;
   toml::table one;
-  value->visit([&](const auto& v) { one.insert(key, v); });
+  // An init-capture: clang 14 cannot capture a structured binding.
+  value->visit([&one, entry_key = std::string(key)](const auto& v) { one.insert(entry_key, v); });
   TomlReader r(one, at, "disturbance." + name + ".");
   DisturbanceSpec scratch;
   readOne(r, *k, scratch);
@@ -430,7 +431,7 @@ void setDisturbanceKey(toml::table& table, const std::string& dotted, const toml
   const auto [name, key] = splitKey(dotted, "sweep");
   toml::table* entry = entryNamed(table, name);
   if (!entry) throw ScenarioError(fmt::format("key '{}': no [[disturbance]] named '{}'", dotted, name));
-  value.visit([&](const auto& v) { entry->insert_or_assign(key, v); });
+  value.visit([entry, entry_key = std::string(key)](const auto& v) { entry->insert_or_assign(entry_key, v); });
 }
 
 std::string disturbanceKeysMarkdown() {

@@ -132,7 +132,10 @@ json summaryJson(const RunSummary& r) {
     json list = json::array();
     for (const DisturbanceRecord& d : r.disturbances) {
       json keys = json::object(), applied = json::object();
-      for (const auto& [k, v] : d.values) std::visit([&](const auto& x) { keys[k] = x; }, v);
+      for (const auto& entry : d.values) {  // no structured binding: clang 14 cannot capture one
+        const std::string& k = entry.first;
+        std::visit([&](const auto& x) { keys[k] = x; }, entry.second);
+      }
       for (const auto& [k, v] : d.applied) applied[k] = v;
       list.push_back({{"kind", d.kind}, {"name", d.name}, {"keys", keys}, {"applied", applied}});
     }
