@@ -239,8 +239,8 @@ ScenarioKey robotKey(std::string key, std::string default_doc, std::string meani
       out = fallback_field ? fallback_field(s) : std::string("dehghani");
       return;
     }
-    const bool is_path = written.find('/') != std::string::npos || written.size() > 5 &&
-                         written.compare(written.size() - 5, 5, ".toml") == 0;
+    const bool is_path = written.find('/') != std::string::npos ||
+                         (written.size() > 5 && written.compare(written.size() - 5, 5, ".toml") == 0);
     if (is_path) {
       const FileLookup f = findFile(written, r.source);
       if (!f.found())
