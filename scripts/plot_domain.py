@@ -8,14 +8,14 @@ domain `gait analyze` predicts (blue band, the same for every ground: the
 map knows no ground). The PNG is written to a temporary name, then renamed.
 """
 
-import json
-import os
 import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+from figure_io import json_to_png_main, save_png  # noqa: E402
 
 
 def draw(doc, out):
@@ -47,24 +47,11 @@ def draw(doc, out):
                  f"boundaries to {doc['resolution']}", fontsize=9)
     ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=4)
     fig.tight_layout()
-    tmp = out + ".tmp.png"
-    fig.savefig(tmp, format="png")
-    plt.close(fig)
-    os.replace(tmp, out)
+    save_png(fig, out)
 
 
 def main(argv):
-    if len(argv) != 2:
-        print("usage: plot_domain.py DOMAIN.json OUT.png", file=sys.stderr)
-        return 2
-    try:
-        with open(argv[0]) as f:
-            draw(json.load(f), argv[1])
-    except (OSError, ValueError, KeyError, TypeError) as e:
-        print(f"plot_domain.py: {argv[0]}: {e}", file=sys.stderr)
-        return 1
-    print(argv[1])
-    return 0
+    return json_to_png_main(argv, "plot_domain.py", "DOMAIN", draw)
 
 
 if __name__ == "__main__":

@@ -18,6 +18,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from figure_io import save_png  # noqa: E402
+
 COLORS = {"table2": "tab:blue", "free": "tab:orange"}
 
 
@@ -70,9 +72,7 @@ def main(argv):
     ax_s.grid(alpha=0.3)
     fig.tight_layout()
     out = os.path.join(d, "front.png")
-    tmp = out + ".tmp"
-    fig.savefig(tmp, dpi=110, format="png")
-    os.replace(tmp, out)
+    save_png(fig, out, dpi=110)
     print(out)
     return 0
 

@@ -19,6 +19,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from figure_io import save_png  # noqa: E402
+
 
 def read_csv(path):
     with open(path, newline="") as f:
@@ -32,9 +34,7 @@ def read_csv(path):
 def save(fig, out_dir, name):
     path = os.path.join(out_dir, name)
     fig.tight_layout()
-    fig.savefig(path + ".tmp.png", dpi=110)
-    os.replace(path + ".tmp.png", path)
-    plt.close(fig)
+    save_png(fig, path, dpi=110)
 
 
 def main():

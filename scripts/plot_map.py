@@ -6,12 +6,12 @@ x and y axes, and per cell its status and steps_to_reconverge. A survival
 map colours survived cells green and fallen ones red; a steps_to_reconverge
 map colours the count (touchdowns until ζ0 is back within 2 % of the
 undisturbed fixed point) and marks fallen cells with a cross, completed runs
-not back by the end of the run with "–". The PNG is written to a temporary
-name, then renamed. One-line error and exit 1 on a bad file.
+not back by the end of the run with "–". With [map.limits], a completed run
+over a limit does not survive: its cell is orange and marked "L". The PNG is
+written to a temporary name, then renamed. One-line error and exit 1 on a
+bad file.
 """
 
-import json
-import os
 import sys
 import textwrap
 
@@ -21,6 +21,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.colors import ListedColormap  # noqa: E402
+
+from figure_io import json_to_png_main, save_png  # noqa: E402
 
 
 def label(v):
@@ -39,14 +41,20 @@ def draw(doc, out):
     fixed = doc.get("undisturbed", {}).get("zeta0_fixed")
     walking = isinstance(fixed, (int, float))
     grid = np.full((len(ys), len(xs)), np.nan)
+    limits = doc.get("limits") or []
+
+    def over_limit(c):
+        return c["status"] == "completed" and not c["survived"]
+
     for iy, row in enumerate(cells):
         for ix, c in enumerate(row):
             if survival:
-                grid[iy, ix] = 1.0 if c["survived"] else 0.0
+                grid[iy, ix] = 1.0 if c["survived"] else 0.5 if over_limit(c) else 0.0
             elif c["steps_to_reconverge"] is not None:
                 grid[iy, ix] = c["steps_to_reconverge"]
     if survival:
-        im = ax.imshow(grid, origin="lower", aspect="auto", cmap=ListedColormap(["#d9534f", "#5cb85c"]),
+        im = ax.imshow(grid, origin="lower", aspect="auto",
+                       cmap=ListedColormap(["#d9534f", "#f0ad4e", "#5cb85c"] if limits else ["#d9534f", "#5cb85c"]),
                        vmin=0, vmax=1)
     else:
         finite = grid[np.isfinite(grid)]
@@ -57,7 +65,9 @@ def draw(doc, out):
         fig.colorbar(im, ax=ax, label="touchdowns to within 2 % of the undisturbed ζ0")
     for iy, row in enumerate(cells):
         for ix, c in enumerate(row):
-            if not c["survived"]:
+            if over_limit(c):
+                ax.text(ix, iy, "L", ha="center", va="center", color="black", fontsize=9)
+            elif not c["survived"]:
                 ax.text(ix, iy, "×", ha="center", va="center", color="black" if survival else "#b00000",
                         fontsize=12)
             elif survival:
@@ -73,29 +83,18 @@ def draw(doc, out):
     ax.set_xlabel(doc["x"]["key"])
     ax.set_ylabel(doc["y"]["key"])
     sub = f"survived {doc['survived']}/{doc['runs']}, × fell"
+    if limits:
+        bounds = ", ".join(f"{lim['key']} ≤ {lim['max']:g}" for lim in limits)
+        sub += f"; L completed over a limit (survive: {bounds})"
     if walking:
         sub += f"; numbers: touchdowns until ζ0 is back within 2 % of {fixed:.3f}, – not back by the end"
     ax.set_title((doc.get("title") or doc["name"]) + "\n" + "\n".join(textwrap.wrap(sub, 70)), fontsize=8)
     fig.tight_layout()
-    tmp = out + ".tmp.png"
-    fig.savefig(tmp, format="png")
-    plt.close(fig)
-    os.replace(tmp, out)
+    save_png(fig, out)
 
 
 def main(argv):
-    if len(argv) != 2:
-        print("usage: plot_map.py MAP.json OUT.png", file=sys.stderr)
-        return 2
-    try:
-        with open(argv[0]) as f:
-            doc = json.load(f)
-        draw(doc, argv[1])
-    except (OSError, ValueError, KeyError, TypeError) as e:
-        print(f"plot_map.py: {argv[0]}: {e}", file=sys.stderr)
-        return 1
-    print(argv[1])
-    return 0
+    return json_to_png_main(argv, "plot_map.py", "MAP", draw)
 
 
 if __name__ == "__main__":

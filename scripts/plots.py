@@ -57,6 +57,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+# figure_io sits beside this file; put its folder first also when this file
+# is imported by path (importlib), not run as a script.
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from figure_io import save_png, write_json_atomic  # noqa: E402
+
 FIGURE_NAMES = ("joint_angles", "torques", "ground_forces", "tracking_errors", "phase_torso",
                 "zeta_return_map")
 SCHEMA_VERSION = 1
@@ -235,22 +240,11 @@ def figure_sources(fig):
     return out
 
 
-def write_json_atomic(path, doc):
-    tmp = path + ".tmp"
-    with open(tmp, "w") as f:
-        json.dump(doc, f, indent=2)
-        f.write("\n")
-    os.replace(tmp, path)
-
-
 def save(fig, out_dir, name, written, manifest):
     """Writes out_dir/name.png atomically (tmp then rename); notes its sources."""
     path = os.path.join(out_dir, name + ".png")
-    tmp = path + ".tmp"
     manifest[name + ".png"] = figure_sources(fig)
-    fig.savefig(tmp, format="png", dpi=110)
-    plt.close(fig)
-    os.replace(tmp, path)
+    save_png(fig, path, dpi=110)
     written.append(path)
 
 

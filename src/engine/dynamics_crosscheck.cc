@@ -198,18 +198,20 @@ Vec5 randomCheckTorques(std::mt19937_64& rng, bool with_ankle) {
 
 CrossCheckReport runDynamicsCrossCheck(const std::string& params_name, int samples,
                                        std::uint64_t seed,
-                                       const model::PhysicalParams* analytic_override) {
+                                       const model::PhysicalParams* analytic_override,
+                                       const std::string& mjcf_path) {
   if (samples < 1 || samples > 1000000) {
     throw std::invalid_argument(
         fmt::format("check-dynamics: --samples {} outside [1, 1000000]", samples));
   }
   const model::PhysicalParams params =
       analytic_override ? *analytic_override : model::namedParams(params_name);
-  const Plant plant = Plant::fromNamed(params_name, "rigid");
+  const Plant plant = mjcf_path.empty() ? Plant::fromNamed(params_name, "rigid") : Plant(mjcf_path);
   DynamicsCrossCheck check(plant, params);
   std::mt19937_64 rng(seed);
   CrossCheckReport report;
   report.model = params_name;
+  report.mjcf = mjcf_path;
   report.samples = samples;
   report.seed = seed;
   for (int k = 0; k < samples; ++k) {

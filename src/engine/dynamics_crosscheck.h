@@ -83,18 +83,23 @@ model::Vec5 randomCheckTorques(std::mt19937_64& rng, bool with_ankle);
 
 struct CrossCheckReport {
   std::string model;
+  std::string mjcf;  ///< the user MJCF checked ("" = the plant generated from the robot file)
   int samples = 0;
   std::uint64_t seed = 0;
   CrossCheckErrors max;  ///< maxima over the samples (both stance legs)
 };
 
 /// The `fivelink check-dynamics` computation: `samples` random states and
-/// torques (stance leg alternating), the rigid plant generated from the robot
-/// file `params_name` (a name under models/robots/ or a path; contact
-/// parameters are irrelevant with contacts off). `analytic_override`
-/// replaces namedParams(params_name) on the analytic side.
+/// torques (stance leg alternating). The analytic side is the robot file
+/// `params_name` (a name under models/robots/ or a path), or
+/// `analytic_override` if given. The engine side is the rigid plant generated
+/// from that robot file, or the MJCF file `mjcf_path` if it is not empty (a
+/// user's own plant, engine/plant.h naming): then the errors measure how far
+/// that MJCF's dynamics are from the robot file's. Contact parameters are
+/// irrelevant with contacts off.
 CrossCheckReport runDynamicsCrossCheck(const std::string& params_name, int samples,
                                        std::uint64_t seed,
-                                       const model::PhysicalParams* analytic_override = nullptr);
+                                       const model::PhysicalParams* analytic_override = nullptr,
+                                       const std::string& mjcf_path = "");
 
 }  // namespace fivelink::engine

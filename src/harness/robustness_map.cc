@@ -1,5 +1,7 @@
 #include "harness/robustness_map.h"
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -28,6 +30,39 @@ std::vector<double> zeta0Of(const nlohmann::json& metrics) {
 
 nlohmann::json toJson(const SweepValue& v) {
   return std::visit([](const auto& x) { return nlohmann::json(x); }, v);
+}
+
+/// metrics.<dotted> of a run summary (objects only), nullptr if absent.
+const nlohmann::json* metricAt(const nlohmann::json& metrics, const std::string& dotted) {
+  const nlohmann::json* at = &metrics;
+  size_t from = 0;
+  while (true) {
+    const size_t dot = dotted.find('.', from);
+    const std::string part = dotted.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
+    if (!at->is_object() || !at->contains(part)) return nullptr;
+    at = &(*at)[part];
+    if (dot == std::string::npos) return at;
+    from = dot + 1;
+  }
+}
+
+bool isMetricPath(const std::string& key) {
+  bool ok = !key.empty() && key.front() != '.' && key.back() != '.';
+  for (size_t i = 0; ok && i < key.size(); ++i)
+    ok = std::isalnum(static_cast<unsigned char>(key[i])) || key[i] == '_' ||
+         (key[i] == '.' && key[i + 1] != '.');
+  return ok;
+}
+
+/// 1-based index of the first limit `metrics` is over (a missing or
+/// non-finite value counts as over), 0 if it is within every one.
+int firstLimitExceeded(const std::vector<MapLimit>& limits, const nlohmann::json& metrics) {
+  for (size_t i = 0; i < limits.size(); ++i) {
+    const nlohmann::json* v = metricAt(metrics, limits[i].key);
+    const double x = v && v->is_number() ? v->get<double>() : std::nan("");
+    if (!(x <= limits[i].max)) return static_cast<int>(i) + 1;
+  }
+  return 0;
 }
 
 /// A cell's number from its results.csv text ("" = null).
@@ -68,6 +103,26 @@ MapSpec loadMap(const std::string& path) {
       else throw SweepError(path + ": map.undisturbed.\"" + key + "\" must be a scalar");
     }
   }
+  if (const toml::table* l = (*map)["limits"].as_table()) {
+    // In file order (a toml::table iterates by key): the first bound a run is over is named.
+    std::vector<std::pair<std::string, const toml::node*>> entries;
+    for (const auto& [k, node] : *l) entries.emplace_back(std::string(k.str()), &node);
+    std::stable_sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
+      return a.second->source().begin.line < b.second->source().begin.line;
+    });
+    for (const auto& [key, n] : entries) {
+      const toml::node& node = *n;
+      const std::string at = fmt::format("{}:{}: map.limits.\"{}\"", path, node.source().begin.line, key);
+      if (!isMetricPath(key))
+        throw SweepError(at + " must be a dotted path below the summary's metrics (segments of [A-Za-z0-9_])");
+      const auto v = node.value<double>();
+      if (!(node.is_floating_point() || node.is_integer()) || !v || !std::isfinite(*v))
+        throw SweepError(at + " must be a finite number (the largest value a surviving run may have)");
+      spec.limits.push_back({key, *v});
+    }
+  } else if (map->contains("limits")) {
+    throw SweepError(path + ": map.limits must be a table of \"metric.path\" = upper bound");
+  }
   table.erase("map");
   spec.sweep = parseSweep(table, path);
   if (spec.sweep.axes.size() != 2 || spec.sweep.mc_count != 0)
@@ -97,6 +152,13 @@ MapOutcome runMap(const MapSpec& spec, const MapOptions& options) {
   const RunResult u = runScenario(us, quiet);
   const std::vector<double> zu = zeta0Of(u.metrics);
   const double fixed = u.walk && u.walk->zeta0_converged ? *u.walk->zeta0_converged : std::nan("");
+  for (const MapLimit& l : spec.limits) {
+    const nlohmann::json* v = metricAt(u.metrics, l.key);
+    if (!v || !v->is_number())
+      throw SweepError(fmt::format("{}: map.limits.\"{}\": the undisturbed run's summary has no number "
+                                   "metrics.{} (e.g. \"foot_lift_mm.right\", \"max_abs_torque.l_hip\")",
+                                   sw.source, l.key, l.key));
+  }
 
   SweepOptions so;
   so.jobs = options.jobs;
@@ -111,6 +173,11 @@ MapOutcome runMap(const MapSpec& spec, const MapOptions& options) {
       if (k >= 0) rec = k;
     }
     r.metrics["map"] = {{"steps_to_reconverge", rec}};
+    if (!spec.limits.empty()) {
+      const int over = firstLimitExceeded(spec.limits, r.metrics);
+      r.metrics["map"]["within_limits"] = over == 0 ? 1 : 0;
+      r.metrics["map"]["limit_exceeded"] = over;
+    }
     return r;
   };
   const SweepOutcome out = runSweep(sw, so);
@@ -123,10 +190,12 @@ MapOutcome runMap(const MapSpec& spec, const MapOptions& options) {
   for (const ResultRow& row : out.table.rows) {
     const size_t iy = static_cast<size_t>(row.index) % ny;  // index = ix·ny + iy (the last axis fastest)
     const std::string status = row.cells.at("status");
-    const bool ok = status == "completed";
+    const nlohmann::json over = spec.limits.empty() ? nlohmann::json(0) : number(row.cells, "map.limit_exceeded");
+    const int over_index = over.is_number() ? static_cast<int>(over.get<double>()) : 0;
+    const bool ok = status == "completed" && over_index == 0;
     const nlohmann::json rec = number(row.cells, "map.steps_to_reconverge");
     survived += ok;
-    if (rec.is_number()) {
+    if (ok && rec.is_number()) {  // without limits a count exists only for a completed run
       ++reconverged;
       max_rec = std::max(max_rec, static_cast<int>(rec.get<double>()));
     }
@@ -135,7 +204,14 @@ MapOutcome runMap(const MapSpec& spec, const MapOptions& options) {
                         {"steps", number(row.cells, "steps")},
                         {"steps_to_reconverge", rec.is_number() ? nlohmann::json(static_cast<int>(rec.get<double>())) : nlohmann::json()},
                         {"fall_category", row.cells.count("fall_category") ? row.cells.at("fall_category") : ""}};
-    c["value"] = spec.metric == MapMetric::kSurvival ? nlohmann::json(ok ? 1 : 0) : c["steps_to_reconverge"];
+    if (!spec.limits.empty()) {
+      c["within_limits"] = over_index == 0;
+      c["limit_exceeded"] = over_index > 0 ? spec.limits[static_cast<size_t>(over_index) - 1].key : "";
+    }
+    // A run that does not survive has no count to draw (without limits its count is null already).
+    c["value"] = spec.metric == MapMetric::kSurvival ? nlohmann::json(ok ? 1 : 0)
+                 : ok                                 ? c["steps_to_reconverge"]
+                                                      : nlohmann::json();
     nlohmann::json pt = c;
     pt["x"] = toJson(sw.axes[0].values[static_cast<size_t>(row.index) / ny]);
     pt["y"] = toJson(sw.axes[1].values[iy]);
@@ -171,6 +247,11 @@ MapOutcome runMap(const MapSpec& spec, const MapOptions& options) {
            {"reconverged", reconverged},
            {"max_steps_to_reconverge", max_rec >= 0 ? nlohmann::json(max_rec) : nlohmann::json()},
            {"sweep_dir", so.out_dir}};
+  if (!spec.limits.empty()) {
+    nlohmann::json limits = nlohmann::json::array();
+    for (const MapLimit& l : spec.limits) limits.push_back({{"key", l.key}, {"max", l.max}});
+    m.map["limits"] = limits;
+  }
   std::string png;
   if (!options.out_dir.empty()) {
     const fs::path json_path = fs::path(options.out_dir) / (sw.name + ".json");

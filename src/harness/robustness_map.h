@@ -10,6 +10,16 @@
 ///   title = "law (40): stair height x stair position"
 ///   [map.undisturbed]                   # keys that make the base run undisturbed
 ///   "plant.step.height" = 0.0
+///   [map.limits]                        # optional: upper bounds on summary metrics
+///   "foot_lift_mm.right" = 2.0
+///
+/// With [map.limits], a run survives only if it completed and every listed
+/// number of its summary's `metrics` (a dotted path below it) is at most the
+/// bound: "completed" alone says nothing of, e.g., a double support that
+/// lost a foot. Each path must name a number in the undisturbed run's
+/// metrics. The cell then also carries within_limits and the first key over
+/// its bound (results.csv columns map.within_limits and map.limit_exceeded,
+/// the 1-based index of that key, 0 = none).
 ///
 /// Before the sweep, the undisturbed run (the base scenario with the
 /// [map.undisturbed] keys) gives the fixed point ζ0_u (its zeta0_converged)
@@ -36,15 +46,23 @@ namespace fivelink::harness {
 
 enum class MapMetric { kSurvival, kStepsToReconverge };
 
+/// One [map.limits] entry: metrics.<key> of a run's summary must be <= max.
+struct MapLimit {
+  std::string key;  ///< dotted path below the summary's metrics, e.g. "foot_lift_mm.right"
+  double max = 0.0;
+};
+
 struct MapSpec {
   SweepSpec sweep;
   MapMetric metric = MapMetric::kSurvival;
   std::string title;
   std::vector<std::pair<std::string, SweepValue>> undisturbed;  ///< keys of the undisturbed run
+  std::vector<MapLimit> limits;                                 ///< [map.limits], in file order
 };
 
 /// Throws SweepError naming the file and the bad key (two axes, no Monte
-/// Carlo, metric one of the two, [map.undisturbed] values scalars).
+/// Carlo, metric one of the two, [map.undisturbed] values scalars,
+/// [map.limits] values finite numbers, their keys dotted paths).
 MapSpec loadMap(const std::string& path);
 
 /// The relative band of steps_to_reconverge: 2 % of the undisturbed fixed point.

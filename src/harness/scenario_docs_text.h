@@ -131,6 +131,20 @@ within 2 % of ζ0_u (null when the run fell or is not back by its end).
 `fivelink map FILE --out DIR` writes `DIR/NAME/` (the sweep), `DIR/NAME.json`
 (axes, cells, `points`) and `DIR/NAME.png`.
 
+An optional `[map.limits]` table makes survival stricter than "completed":
+each entry is a dotted path below the run summary's `metrics` and the
+largest value a surviving run may have, e.g.
+
+```toml
+[map.limits]                        # a double support that keeps both feet down
+"foot_lift_mm.left" = 2.0
+"foot_lift_mm.right" = 2.0
+```
+
+Each path must name a number in the undisturbed run's metrics. A completed
+run over a bound does not survive; its cell says which key (`limit_exceeded`)
+and is drawn orange with an "L".
+
 ## Keys of `summary.json`
 
 Every run folder holds `schema.json`, which lists every `summary.json` key

@@ -1,6 +1,7 @@
 #pragma once
 /// Scenarios with [[disturbance]] entries for the disturbance tests: the
 /// committed nominal law (40) walk (4 kHz engine) with entries prepended.
+#include <limits>
 #include <string>
 
 #include "harness/scenario.h"
@@ -23,6 +24,14 @@ inline Scenario nominalWith(const std::string& entries, const std::string& overr
   static int counter = 0;
   const std::string path = writeScenarioFile("disturbed_" + std::to_string(++counter) + ".toml", body);
   return loadWithOverrides(path, overrides);
+}
+
+/// The value `key` that disturbance `entry` reports in the run summary
+/// ("applied" of summary.json), NaN if it reports no such key.
+inline double appliedValue(const RunSummary& summary, size_t entry, const std::string& key) {
+  for (const auto& [k, v] : summary.disturbances.at(entry).applied)
+    if (k == key) return v;
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace fivelink::harness::test

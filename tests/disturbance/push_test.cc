@@ -56,10 +56,8 @@ int expectImpulse(const Scenario& s, const model::Vec2& impulse) {
   Session quiet(none, false, false);
   const Balance q = balance(quiet, 0.19, 0.25);
   EXPECT_LT(q.unexplained.norm(), tol);
-  const RunSummary summary = session.summary();  // by value: keep it while iterating
-  for (const auto& [k, v] : summary.disturbances.at(0).applied)
-    if (k == "body_link") return static_cast<int>(v);
-  return -1;
+  const double link = appliedValue(session.summary(), 0, "body_link");
+  return std::isnan(link) ? -1 : static_cast<int>(link);
 }
 
 TEST(PushTest, TorsoMomentumChangesByTheImpulseOnRigidGround) {
@@ -106,9 +104,7 @@ phase = 0.5
   }
   const RunSummary r = session.summary();
   ASSERT_EQ(r.disturbances.size(), 1u);
-  double started = -1;
-  for (const auto& [k, v] : r.disturbances[0].applied)
-    if (k == "started_at_s") started = v;
+  const double started = appliedValue(r, 0, "started_at_s");
   ASSERT_GE(session.gaitClock().count(), 2);
   // Touchdowns 1 and 2 of the harness's own clock, at 0.5 of the step they bound
   // (one engine step of 0.25 ms: the push starts on a step boundary).

@@ -100,6 +100,60 @@ TEST(RobustnessMap, EachCellIsItsRunAgainstTheUndisturbedRun) {
   EXPECT_EQ(doc["cells"][0][0]["steps_to_reconverge"], 0);
 }
 
+TEST(RobustnessMap, BadLimitsNameTheFileTheLineAndTheKey) {
+  const std::string not_number =
+      mapFile("limit_text.toml", std::string(kMap) + "[map.limits]\n\"max_abs_torque.r_hip\" = \"big\"\n", kAxes);
+  EXPECT_NE(loadError(not_number).find(not_number + ":10: map.limits.\"max_abs_torque.r_hip\" must be a finite number"),
+            std::string::npos)
+      << loadError(not_number);
+  const std::string not_path =
+      mapFile("limit_path.toml", std::string(kMap) + "[map.limits]\n\"max_abs_torque..r_hip\" = 1.0\n", kAxes);
+  EXPECT_NE(loadError(not_path).find("must be a dotted path below the summary's metrics"), std::string::npos)
+      << loadError(not_path);
+  const std::string not_table = mapFile("limit_scalar.toml", "[map]\nmetric = \"survival\"\nlimits = 3\n", kAxes);
+  EXPECT_NE(loadError(not_table).find("map.limits must be a table"), std::string::npos) << loadError(not_table);
+  // A path the run summary does not have is found on the undisturbed run, before the sweep.
+  const std::string unknown =
+      mapFile("limit_unknown.toml", std::string(kMap) + "[map.limits]\n\"max_abs_torque.r_elbow\" = 1.0\n", kAxes);
+  const MapSpec spec = loadMap(unknown);
+  ASSERT_EQ(spec.limits.size(), 1u);
+  MapOptions o;
+  o.plot = false;
+  try {
+    runMap(spec, o);
+    ADD_FAILURE() << "a limit on a metric the summary lacks was accepted";
+  } catch (const SweepError& e) {
+    EXPECT_NE(std::string(e.what()).find(unknown + ": map.limits.\"max_abs_torque.r_elbow\": the undisturbed run's "
+                                          "summary has no number metrics.max_abs_torque.r_elbow"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(RobustnessMap, ACompletedRunOverALimitDoesNotSurvive) {
+  // Two bounds on the stair map: a loose one every run keeps, then one on the
+  // stance hip torque that no walk of law (40) keeps (it peaks near 70 N m).
+  const std::string limits = "[map.limits]\n\"min_hip_height\" = 1e9\n\"max_abs_torque.r_hip\" = 1.0\n";
+  const MapSpec spec = loadMap(mapFile("limit_map.toml", std::string(kMap) + limits, kAxes));
+  ASSERT_EQ(spec.limits.size(), 2u);
+  EXPECT_EQ(spec.limits[1].key, "max_abs_torque.r_hip");
+  EXPECT_EQ(spec.limits[1].max, 1.0);
+  MapOptions o;
+  o.out_dir = scratchDir("limit_map_out").string();
+  o.plot = false;
+  const MapOutcome m = runMap(spec, o);
+  const nlohmann::json& doc = m.map;
+  ASSERT_EQ(doc["limits"].size(), 2u);
+  EXPECT_EQ(doc["survived"], 0);
+  for (const auto& c : doc["cells"][0]) {
+    EXPECT_EQ(c["status"], "completed");  // the walk itself completes ...
+    EXPECT_FALSE(c["survived"].get<bool>());  // ... but over the hip torque bound
+    EXPECT_FALSE(c["within_limits"].get<bool>());
+    EXPECT_EQ(c["limit_exceeded"], "max_abs_torque.r_hip");
+    EXPECT_TRUE(c["value"].is_null());  // steps_to_reconverge map: no count for a run that does not survive
+  }
+}
+
 TEST(PoincareDomain, BoundariesBracketAChangeOfSurvival) {
   DomainOptions o;
   o.grounds = {{"rigid", "scenarios/dehghani_nominal.toml"}};
@@ -120,8 +174,12 @@ TEST(PoincareDomain, BoundariesBracketAChangeOfSurvival) {
   EXPECT_NEAR(b["zeta_scale"].get<double>(), 0.5 * (a + c), 1e-6);
   // The runs at the bracket ends differ: a fell, c completed.
   for (const auto& run : g["runs"]) {
-    if (std::abs(run["zeta_scale"].get<double>() - a) < 1e-9) EXPECT_NE(run["status"], "completed");
-    if (std::abs(run["zeta_scale"].get<double>() - c) < 1e-9) EXPECT_EQ(run["status"], "completed");
+    if (std::abs(run["zeta_scale"].get<double>() - a) < 1e-9) {
+      EXPECT_NE(run["status"], "completed");
+    }
+    if (std::abs(run["zeta_scale"].get<double>() - c) < 1e-9) {
+      EXPECT_EQ(run["status"], "completed");
+    }
   }
   // The prediction: ζ0/ζ0* = √(η/η*) at the ends of D_p (gait analyze: 65.3 and 271.7, η* = 146.9).
   const nlohmann::json& p = r.doc["predicted"];

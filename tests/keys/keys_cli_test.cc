@@ -259,6 +259,41 @@ TEST(KeysCli, CheckModelReportsAPlantedThighMassChange) {
   EXPECT_THAT(s["plant_model_differences"][0].get<std::string>(), HasSubstr("r_thigh mass: 2 -> 2.1"));
 }
 
+TEST(KeysCli, CheckDynamicsOfAUserMjcfSeesAPlantedThighMassChange) {
+  const fs::path cwd = scratch("check_dynamics_mjcf");
+  // `check-dynamics --robot dehghani --mjcf FILE --json`: exit code and report.
+  auto check = [&cwd](const std::string& mjcf) {
+    const std::string cmd = "cd '" + cwd.string() + "' && '" + FIVELINK_BINARY +
+                            "' check-dynamics --robot dehghani --mjcf '" + mjcf +
+                            "' --samples 20 --json > out.json 2> err.txt";
+    const int status = std::system(cmd.c_str());
+    EXPECT_TRUE(fs::file_size(cwd / "err.txt") == 0) << slurp(cwd / "err.txt");
+    return std::make_pair(WEXITSTATUS(status), nlohmann::json::parse(slurp(cwd / "out.json")));
+  };
+  const fs::path fixture = kSource / "tests/fixtures/mjcf/dehghani_rigid.xml";
+  // The MJCF written for the robot agrees with its analytic model to rounding
+  // (about 1e-14; the check's bound is 1e-8).
+  const auto [same_code, same] = check(fixture.string());
+  EXPECT_EQ(same_code, 0) << same.dump();
+  EXPECT_EQ(same.at("mjcf"), fixture.string());
+  EXPECT_LT(same["max_rel_error"]["mass_matrix"].get<double>(), 1e-12) << same.dump();
+  // The same MJCF with a 5 % heavier right thigh: the mass matrix entries of
+  // that leg change by a few per cent of their scale, far above 1e-8.
+  std::string xml = slurp(fixture);
+  const std::string from = "<joint name=\"r_hip\"/>\n        <inertial pos=\"0 0 -0.2\" mass=\"2.0\"";
+  ASSERT_NE(xml.find(from), std::string::npos);
+  xml.replace(xml.find(from), from.size(), "<joint name=\"r_hip\"/>\n        <inertial pos=\"0 0 -0.2\" mass=\"2.1\"");
+  std::ofstream(cwd / "heavy.xml") << xml;
+  const auto [heavy_code, heavy] = check("heavy.xml");
+  EXPECT_EQ(heavy_code, 3) << heavy.dump();  // 3: above the bound
+  EXPECT_GT(heavy["max_rel_error"]["mass_matrix"].get<double>(), 1e-3) << heavy.dump();
+  EXPECT_LT(heavy["max_rel_error"]["mass_matrix"].get<double>(), 0.2) << heavy.dump();
+  // A missing MJCF: an error naming it, non-zero exit.
+  const Result missing = fivelink("check-dynamics --robot dehghani --mjcf nowhere.xml", cwd);
+  EXPECT_NE(missing.code, 0);
+  EXPECT_THAT(missing.err, HasSubstr("nowhere.xml"));
+}
+
 /// stdout of `fivelink ARGS` run in `cwd`, parsed as JSON.
 nlohmann::json jsonOf(const std::string& args, const fs::path& cwd) {
   const std::string cmd = "cd '" + cwd.string() + "' && '" + FIVELINK_BINARY + "' " + args + " > out.json 2> err.txt";

@@ -24,4 +24,9 @@ if(FIVELINK_PYTHON3)
            COMMAND ${FIVELINK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/video_test.py
                    $<TARGET_FILE:fivelink> ${CMAKE_SOURCE_DIR}/scripts/video.py)
   set_tests_properties(render_video_py PROPERTIES TIMEOUT 300)
+  # The JSON-to-PNG figure scripts (robustness map, Poincaré domain): a PNG
+  # through a temporary name, one-line errors naming the file.
+  add_test(NAME render_figure_scripts_py
+           COMMAND ${FIVELINK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/figure_scripts_test.py ${CMAKE_SOURCE_DIR}/scripts)
+  set_tests_properties(render_figure_scripts_py PROPERTIES TIMEOUT 120)
 endif()

@@ -132,7 +132,8 @@ class Capture:
         cap = self
 
         def savefig(fig, fname, *a, **kw):
-            name = os.path.basename(str(fname)).replace(".tmp", "")
+            name = os.path.basename(str(fname))  # NAME.png.tmp.png: the temporary of NAME.png
+            name = name[:-len(".tmp.png")] if name.endswith(".tmp.png") else name
             cap.figures[name] = [
                 {"xlabel": ax.get_xlabel(), "ylabel": ax.get_ylabel(),
                  "lines": [(ln.get_gid(), np.asarray(ln.get_xdata(orig=True), dtype=float).copy(),
