@@ -33,8 +33,9 @@ std::vector<std::unique_ptr<Disturbance>> makeDisturbances(const std::vector<Dis
   return out;
 }
 
-TerrainPlan terrainPlan(const std::vector<DisturbanceSpec>& specs) {
+TerrainPlan terrainPlan(const std::vector<DisturbanceSpec>& specs, double start_x) {
   TerrainPlan plan;
+  plan.start_x = start_x;
   for (const DisturbanceSpec& s : specs) {
     const DisturbanceKind* kind = findDisturbanceKind(s.kind);
     if (kind && kind->family == "terrain") makeTerrain(s)->addTerrain(plan);

@@ -55,8 +55,9 @@ std::unique_ptr<Disturbance> makeDisturbance(const DisturbanceSpec& spec, const 
 std::vector<std::unique_ptr<Disturbance>> makeDisturbances(const std::vector<DisturbanceSpec>& specs,
                                                            const model::FiveLinkModel& truth);
 
-/// The terrain of every terrain entry of `specs`.
-TerrainPlan terrainPlan(const std::vector<DisturbanceSpec>& specs);
+/// The terrain of every terrain entry of `specs`, for a run whose base foot
+/// starts at x = `start_x` (initial.base_x): run-in platforms reach back past it.
+TerrainPlan terrainPlan(const std::vector<DisturbanceSpec>& specs, double start_x);
 
 // One factory per family (disturbance_<family>.cc).
 std::unique_ptr<Disturbance> makePush(const DisturbanceSpec& spec);

@@ -11,6 +11,16 @@ namespace {
 
 constexpr double kRunOn = 20.0;  ///< m, length of a last tread / a run-in platform
 constexpr double kSlope = 30.0;  ///< m, length of a downhill slope's face
+/// m: a run-in platform reaches back at least this far behind the run's
+/// start (its base foot; the other foot is within a step of it), so a slope
+/// or a flight down that begins more than kRunOn ahead still has the robot
+/// start on the flat run-in, not on the tilted or lowered plane behind it.
+constexpr double kRunInBehindStart = 5.0;
+
+/// Where the run-in platform before `x` begins: kRunOn before it, or earlier.
+double runInStart(const TerrainPlan& plan, double x) {
+  return std::min(x - kRunOn, plan.start_x - kRunInBehindStart);
+}
 
 class Stairs final : public Disturbance {
  public:
@@ -29,7 +39,8 @@ class Stairs final : public Disturbance {
     }
     const double low = std::min(plan.ground_z, *std::min_element(h.begin(), h.end()));
     if (low < plan.ground_z) {  // a flight down: lower the plane, start on a platform at the old ground
-      plan.boxes.push_back({x.front() - kRunOn, kRunOn, low, plan.ground_z});
+      const double from = runInStart(plan, x.front());
+      plan.boxes.push_back({from, x.front() - from, low, plan.ground_z});
       plan.ground_z = low;
     }
     for (size_t i = 0; i < x.size(); ++i) {
@@ -49,12 +60,14 @@ class Slope final : public Disturbance {
       // Uphill: the plane tilted through (x0, 0), a flat run-in box over it before x0.
       plan.slope_angle = a;
       plan.slope_x = x0;
-      plan.boxes.push_back({x0 - kRunOn, kRunOn, plan.ground_z - kRunOn * std::tan(a) - 0.1, plan.ground_z});
+      const double from = runInStart(plan, x0), len = x0 - from;
+      plan.boxes.push_back({from, len, plan.ground_z - len * std::tan(a) - 0.1, plan.ground_z});
     } else {
       // Downhill: a plane cannot end, so the slope is a pitched box of kSlope m
       // from (x0, 0) down, after a flat run-in box, over the plane lowered below both.
       const double low = plan.ground_z + kSlope * std::sin(a) - 1.0, top = plan.ground_z;
-      plan.boxes.push_back({x0 - kRunOn, kRunOn, low, top});
+      const double from = runInStart(plan, x0);
+      plan.boxes.push_back({from, x0 - from, low, top});
       plan.boxes.push_back({x0, kSlope, top - 0.5, top, a});
       plan.ground_z = low;
     }

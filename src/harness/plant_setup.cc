@@ -72,7 +72,7 @@ void buildTerrain(engine::Plant& plant, const TerrainPlan& terrain, int first_bo
 
 engine::Plant buildPlant(const Scenario& s) {
   const std::string family = s.plant.contact == "hunt_crossley" ? "rigid" : s.plant.contact;
-  const TerrainPlan terrain = terrainPlan(s.disturbances);
+  const TerrainPlan terrain = terrainPlan(s.disturbances, s.initial.base_x);
   const int first_box = s.plant.step.enabled ? 1 : 0;
   const int boxes = first_box + static_cast<int>(terrain.boxes.size());
   engine::Plant plant = s.plant.mjcf.empty()
@@ -114,7 +114,7 @@ double startGroundHeight(const Scenario& s) {
   double h = 0.0;
   if (s.plant.step.enabled && s.plant.step.height < 0 && s.initial.base_x < s.plant.step.x_start)
     h = -s.plant.step.height;
-  const TerrainPlan terrain = terrainPlan(s.disturbances);
+  const TerrainPlan terrain = terrainPlan(s.disturbances, s.initial.base_x);
   if (!terrain.empty()) h = h > 0.0 ? std::max(h, terrain.heightAt(s.initial.base_x)) : terrain.heightAt(s.initial.base_x);
   return h;
 }
@@ -153,7 +153,7 @@ model::FloatingState initialState(const Scenario& s, const engine::Plant& plant)
                                  1.0 / s.plant.hunt_crossley.n);
   }
   // On a slope the sphere centre (the foot tip) sits r / cos(angle) above the plane.
-  const TerrainPlan terrain = terrainPlan(s.disturbances);
+  const TerrainPlan terrain = terrainPlan(s.disturbances, s.initial.base_x);
   const double lift = terrain.empty() ? plant.footRadius()
                                       : plant.footRadius() / std::cos(terrain.angleAt(s.initial.base_x));
   init.p_W_base = model::Vec2(s.initial.base_x, startGroundHeight(s) + lift - start_penetration);

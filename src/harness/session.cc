@@ -65,7 +65,7 @@ Session::Session(const Scenario& s, bool record_trace, bool record_snapshots,
       if (signal_info_[i].quantity == "phase") phase = static_cast<int>(i);
     std::optional<double> stair;
     if (s.plant.step.enabled) stair = s.plant.step.x_start;
-    else if (const TerrainPlan terrain = terrainPlan(s.disturbances); terrain.first_riser) stair = terrain.first_riser;
+    else if (const TerrainPlan terrain = terrainPlan(s.disturbances, s.initial.base_x); terrain.first_riser) stair = terrain.first_riser;
     walking_ = std::make_unique<WalkingMetrics>(truth_, *contact_, build.zeta0_predicted, stair, phase,
                                                 s.stop.max_steps);
     evaluators_.push_back(walking_.get());

@@ -21,6 +21,7 @@ struct TerrainPlan {
   std::optional<double> slope_angle;     ///< rad, uphill > 0
   double slope_x = 0.0;                  ///< m, the plane's pivot
   std::optional<double> first_riser;     ///< m, x of the first stair riser (walking metrics)
+  double start_x = 0.0;                  ///< m, the run's base foot at the start (initial.base_x)
   bool empty() const { return boxes.empty() && !slope_angle && ground_z == 0.0; }
   /// Height of the terrain surface at x (plane or the highest box top over x), m.
   double heightAt(double x) const;

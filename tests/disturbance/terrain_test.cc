@@ -74,11 +74,22 @@ TEST(TerrainTest, SlopeTiltsTheGroundPlane) {
   EXPECT_NEAR(restingGap(slope, 0.6, 0.5 * std::tan(a), a, "hunt_crossley"), -0.001, 0.001);
 }
 
+TEST(TerrainTest, TerrainThatBeginsFarAheadLeavesTheStartOnFlatGround) {
+  // 30 m ahead: beyond the 20 m a run-in platform needs for the walk, so
+  // the platform must still reach back to the start (x = 0).
+  const std::string up = "[[disturbance]]\nkind = \"slope\"\nangle_deg = 2.0\nx_start = 30.0\n";
+  EXPECT_NEAR(restingGap(up, 0.0, 0.0), 0.0, kRest);  // not on the plane, 1 m below at x = 0
+  const std::string down = "[[disturbance]]\nkind = \"slope\"\nangle_deg = -2.0\nx_start = 30.0\n";
+  EXPECT_NEAR(restingGap(down, 0.0, 0.0), 0.0, kRest);
+  const std::string flight = "[[disturbance]]\nkind = \"stairs\"\nx_start = 30.0\nheight = -0.02\ncount = 2\n";
+  EXPECT_NEAR(restingGap(flight, 0.0, 0.0), 0.0, kRest);
+}
+
 TEST(TerrainTest, RoughBlocksAreSeededAndInTheirOwnModel) {
   const std::string rough = "[[disturbance]]\nkind = \"rough\"\nseed = 3\nmax_height = 0.02\nblock_length = 0.1\n"
                             "x_start = 0.0\nlength = 1.0\n";
   const Scenario s = nominalWith(rough);
-  const TerrainPlan plan = terrainPlan(s.disturbances);
+  const TerrainPlan plan = terrainPlan(s.disturbances, s.initial.base_x);
   ASSERT_GE(plan.boxes.size(), 8u);  // 10 blocks, a rare one below 1 µm is left out
   for (const TerrainBox& b : plan.boxes) {
     EXPECT_GE(b.z_top, 0.0);
@@ -88,10 +99,10 @@ TEST(TerrainTest, RoughBlocksAreSeededAndInTheirOwnModel) {
   // Own compiled model: more step boxes than the MJCF's four.
   EXPECT_GE(buildPlant(s).numSteps(), static_cast<int>(plan.boxes.size()));
   // Reproducible per seed, different across seeds.
-  EXPECT_EQ(terrainPlan(nominalWith(rough).disturbances).boxes[2].z_top, plan.boxes[2].z_top);
+  EXPECT_EQ(terrainPlan(nominalWith(rough).disturbances, 0.0).boxes[2].z_top, plan.boxes[2].z_top);
   const Scenario other = nominalWith("[[disturbance]]\nkind = \"rough\"\nseed = 4\nmax_height = 0.02\n"
                                      "block_length = 0.1\nx_start = 0.0\nlength = 1.0\n");
-  EXPECT_NE(terrainPlan(other.disturbances).boxes[2].z_top, plan.boxes[2].z_top);
+  EXPECT_NE(terrainPlan(other.disturbances, 0.0).boxes[2].z_top, plan.boxes[2].z_top);
   // A robot standing on block 3 (x in [0.3, 0.4)) rests on its top.
   EXPECT_NEAR(restingGap(rough, 0.35, plan.heightAt(0.35)), 0.0, kRest);
 }
