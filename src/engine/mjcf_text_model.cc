@@ -44,11 +44,11 @@ ModelPtr compileModelFromText(const std::string& xml, const std::string& label) 
   try {
     m = mj_loadXML(name, vfs.get(), error, sizeof(error));
   } catch (const MujocoError& e) {
-    throw std::runtime_error(fmt::format("cannot compile MJCF '{}': {}", label, e.what()));
+    throw std::runtime_error(fmt::format("cannot compile MJCF '{}': {}", label, oneLineMujocoText(e.what())));
   }
   if (!m) {
     throw std::runtime_error(
-        fmt::format("cannot compile MJCF '{}': {}", label, error[0] ? error : "unknown MuJoCo error"));
+        fmt::format("cannot compile MJCF '{}': {}", label, error[0] ? oneLineMujocoText(error) : "unknown MuJoCo error"));
   }
   return ModelPtr(m);
 }

@@ -53,6 +53,25 @@ void ensureMujocoRuntime() {
 std::string lastMujocoWarning() { return t_last_warning; }
 long mujocoWarningCount() { return g_warning_count.load(); }
 
+std::string oneLineMujocoText(const std::string& text) {
+  std::string out;
+  bool broke = false;  // a line break since the last character kept
+  for (const char c : text) {
+    if (c == '\n' || c == '\r') {
+      broke = true;
+      continue;
+    }
+    if (broke) {
+      while (!out.empty() && out.back() == ' ') out.pop_back();
+      if (!out.empty()) out += out.back() == ':' ? " " : "; ";
+      broke = false;
+      if (c == ' ') continue;
+    }
+    out += c;
+  }
+  return out;
+}
+
 ModelPtr loadModel(const std::string& path) {
   ensureMujocoRuntime();
   if (!std::filesystem::is_regular_file(path)) {
@@ -63,11 +82,11 @@ ModelPtr loadModel(const std::string& path) {
   try {
     m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
   } catch (const MujocoError& e) {
-    throw std::runtime_error(fmt::format("cannot load MJCF '{}': {}", path, e.what()));
+    throw std::runtime_error(fmt::format("cannot load MJCF '{}': {}", path, oneLineMujocoText(e.what())));
   }
   if (!m) {
     throw std::runtime_error(fmt::format("cannot load MJCF '{}': {}", path,
-                                         error[0] ? error : "unknown MuJoCo error"));
+                                         error[0] ? oneLineMujocoText(error) : "unknown MuJoCo error"));
   }
   return ModelPtr(m);
 }

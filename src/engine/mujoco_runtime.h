@@ -43,9 +43,14 @@ struct DataDeleter {
 using ModelPtr = std::unique_ptr<mjModel_, ModelDeleter>;
 using DataPtr = std::unique_ptr<mjData_, DataDeleter>;
 
+/// MuJoCo's error text (mj_loadXML's buffer spans several lines: "XML parse
+/// error 15:\nError=... Line number=1") as one line: a line break becomes
+/// "; " (" " after a colon), trailing ones are dropped.
+std::string oneLineMujocoText(const std::string& text);
+
 /// Load and compile an MJCF file. Throws std::runtime_error
-/// "cannot load MJCF '<path>': <MuJoCo's error text>" on any failure
-/// (missing file, XML syntax, compile error).
+/// "cannot load MJCF '<path>': <MuJoCo's error text>" (one line) on any
+/// failure (missing file, XML syntax, compile error).
 ModelPtr loadModel(const std::string& path);
 
 /// Deep copy of a compiled model (mj_copyModel).

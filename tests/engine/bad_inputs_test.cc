@@ -40,6 +40,7 @@ TEST_F(BadInputTest, MalformedMjcfKeepsMujocoText) {
   const std::string msg = messageOf([&] { Plant p(path); });
   EXPECT_NE(msg.find(path), std::string::npos) << msg;
   EXPECT_NE(msg.find("XML"), std::string::npos) << msg;  // MuJoCo's "XML Error ..."
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;   // one line, though MuJoCo's text has several
   std::filesystem::remove(path);
 }
 
