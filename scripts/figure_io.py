@@ -20,6 +20,10 @@ def save_png(fig, out, **savefig_args):
     tmp = out + ".tmp.png"
     try:
         fig.savefig(tmp, format="png", **savefig_args)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+        raise
     finally:
         plt.close(fig)
     os.replace(tmp, out)
@@ -43,7 +47,7 @@ def json_to_png_main(argv, prog, what, draw):
         with open(argv[0]) as f:
             doc = json.load(f)
         draw(doc, argv[1])
-    except (OSError, ValueError, KeyError, TypeError) as e:
+    except (OSError, ValueError, KeyError, TypeError, AttributeError, IndexError) as e:
         print(f"{prog}: {argv[0]}: {e}", file=sys.stderr)
         return 1
     print(argv[1])

@@ -7,7 +7,8 @@ map colours survived cells green and fallen ones red; a steps_to_reconverge
 map colours the count (touchdowns until ζ0 is back within 2 % of the
 undisturbed fixed point) and marks fallen cells with a cross, completed runs
 not back by the end of the run with "–". With [map.limits], a completed run
-over a limit does not survive: its cell is orange and marked "L". The PNG is
+over a limit does not survive: its cell is marked "L" (orange in a survival
+map, uncoloured in a steps_to_reconverge map). The PNG is
 written to a temporary name, then renamed. One-line error and exit 1 on a
 bad file.
 """
@@ -50,7 +51,7 @@ def draw(doc, out):
         for ix, c in enumerate(row):
             if survival:
                 grid[iy, ix] = 1.0 if c["survived"] else 0.5 if over_limit(c) else 0.0
-            elif c["steps_to_reconverge"] is not None:
+            elif c["steps_to_reconverge"] is not None and not over_limit(c):
                 grid[iy, ix] = c["steps_to_reconverge"]
     if survival:
         im = ax.imshow(grid, origin="lower", aspect="auto",

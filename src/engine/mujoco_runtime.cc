@@ -61,14 +61,15 @@ std::string oneLineMujocoText(const std::string& text) {
       broke = true;
       continue;
     }
+    if (broke && c == ' ') continue;  // the next line's indentation
     if (broke) {
       while (!out.empty() && out.back() == ' ') out.pop_back();
       if (!out.empty()) out += out.back() == ':' ? " " : "; ";
       broke = false;
-      if (c == ' ') continue;
     }
     out += c;
   }
+  while (!out.empty() && out.back() == ' ') out.pop_back();
   return out;
 }
 

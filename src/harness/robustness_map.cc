@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "common/data_paths.h"
 #include "gait/steps_to_converge.h"
@@ -65,6 +66,43 @@ int firstLimitExceeded(const std::vector<MapLimit>& limits, const nlohmann::json
   return 0;
 }
 
+/// Every number leaf of [map.limits] as (dotted path, node), in file order
+/// (a toml::table iterates by key; the first bound a run is over is named).
+/// An unquoted dotted key (foot_lift_mm.left = 2) is a nested table in TOML:
+/// its path is the same as the quoted key's.
+void collectLimits(const toml::table& t, const std::string& prefix,
+                   std::vector<std::pair<std::string, const toml::node*>>& out) {
+  for (const auto& [k, node] : t) {
+    const std::string key = prefix + std::string(k.str());
+    if (const toml::table* sub = node.as_table()) collectLimits(*sub, key + ".", out);
+    else out.emplace_back(key, &node);
+  }
+}
+
+std::vector<MapLimit> readLimits(const toml::table& map, const std::string& path) {
+  std::vector<MapLimit> limits;
+  if (!map.contains("limits")) return limits;
+  const toml::table* l = map["limits"].as_table();
+  if (!l) throw SweepError(path + ": map.limits must be a table of \"metric.path\" = upper bound");
+  std::vector<std::pair<std::string, const toml::node*>> entries;
+  collectLimits(*l, "", entries);
+  std::stable_sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
+    const auto &x = a.second->source().begin, &y = b.second->source().begin;
+    return x.line != y.line ? x.line < y.line : x.column < y.column;
+  });
+  for (const auto& [key, n] : entries) {
+    const int line = static_cast<int>(n->source().begin.line);
+    const std::string at = fmt::format("{}:{}: map.limits.\"{}\"", path, line, key);
+    if (!isMetricPath(key))
+      throw SweepError(at + " must be a dotted path below the summary's metrics (segments of [A-Za-z0-9_])");
+    const auto v = n->value<double>();
+    if (!(n->is_floating_point() || n->is_integer()) || !v || !std::isfinite(*v))
+      throw SweepError(at + " must be a finite number (the largest value a surviving run may have)");
+    limits.push_back({key, *v, line});
+  }
+  return limits;
+}
+
 /// A cell's number from its results.csv text ("" = null).
 nlohmann::json number(const std::map<std::string, std::string>& cells, const std::string& col) {
   const auto it = cells.find(col);
@@ -83,6 +121,12 @@ MapSpec loadMap(const std::string& path) {
   }
   const toml::table* map = table["map"].as_table();
   if (!map) throw SweepError(path + ": a map file needs a [map] table (metric, title, [map.undisturbed])");
+  for (const auto& [k, node] : *map) {
+    const std::string key(k.str());
+    if (key != "metric" && key != "title" && key != "undisturbed" && key != "limits")
+      throw SweepError(fmt::format("{}:{}: unknown key 'map.{}' (allowed: metric, title, undisturbed, limits)", path,
+                                   node.source().begin.line, key));
+  }
   MapSpec spec;
   const std::string metric = (*map)["metric"].value_or(std::string());
   if (metric == "survival") {
@@ -103,26 +147,7 @@ MapSpec loadMap(const std::string& path) {
       else throw SweepError(path + ": map.undisturbed.\"" + key + "\" must be a scalar");
     }
   }
-  if (const toml::table* l = (*map)["limits"].as_table()) {
-    // In file order (a toml::table iterates by key): the first bound a run is over is named.
-    std::vector<std::pair<std::string, const toml::node*>> entries;
-    for (const auto& [k, node] : *l) entries.emplace_back(std::string(k.str()), &node);
-    std::stable_sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
-      return a.second->source().begin.line < b.second->source().begin.line;
-    });
-    for (const auto& [key, n] : entries) {
-      const toml::node& node = *n;
-      const std::string at = fmt::format("{}:{}: map.limits.\"{}\"", path, node.source().begin.line, key);
-      if (!isMetricPath(key))
-        throw SweepError(at + " must be a dotted path below the summary's metrics (segments of [A-Za-z0-9_])");
-      const auto v = node.value<double>();
-      if (!(node.is_floating_point() || node.is_integer()) || !v || !std::isfinite(*v))
-        throw SweepError(at + " must be a finite number (the largest value a surviving run may have)");
-      spec.limits.push_back({key, *v});
-    }
-  } else if (map->contains("limits")) {
-    throw SweepError(path + ": map.limits must be a table of \"metric.path\" = upper bound");
-  }
+  spec.limits = readLimits(*map, path);
   table.erase("map");
   spec.sweep = parseSweep(table, path);
   if (spec.sweep.axes.size() != 2 || spec.sweep.mc_count != 0)
@@ -154,10 +179,17 @@ MapOutcome runMap(const MapSpec& spec, const MapOptions& options) {
   const double fixed = u.walk && u.walk->zeta0_converged ? *u.walk->zeta0_converged : std::nan("");
   for (const MapLimit& l : spec.limits) {
     const nlohmann::json* v = metricAt(u.metrics, l.key);
+    const std::string at = fmt::format("{}:{}: map.limits.\"{}\"", sw.source, l.line, l.key);
+    if (v && v->is_object()) {
+      std::vector<std::string> keys;
+      for (auto it = v->begin(); it != v->end(); ++it) keys.push_back(it.key());
+      throw SweepError(fmt::format("{}: metrics.{} of the undisturbed run is a table; name one of its keys ({})", at,
+                                   l.key, fmt::join(keys, ", ")));
+    }
     if (!v || !v->is_number())
-      throw SweepError(fmt::format("{}: map.limits.\"{}\": the undisturbed run's summary has no number "
-                                   "metrics.{} (e.g. \"foot_lift_mm.right\", \"max_abs_torque.l_hip\")",
-                                   sw.source, l.key, l.key));
+      throw SweepError(fmt::format("{}: the undisturbed run's summary has no number metrics.{} (e.g. "
+                                   "\"min_hip_height\", \"max_abs_torque.l_hip\"; the keys are in its summary.json)",
+                                   at, l.key));
   }
 
   SweepOptions so;

@@ -19,7 +19,8 @@
 /// lost a foot. Each path must name a number in the undisturbed run's
 /// metrics. The cell then also carries within_limits and the first key over
 /// its bound (results.csv columns map.within_limits and map.limit_exceeded,
-/// the 1-based index of that key, 0 = none).
+/// the 1-based index of that key, 0 = none; evaluated for every run, also
+/// one that fell, where a missing metric counts as over its bound).
 ///
 /// Before the sweep, the undisturbed run (the base scenario with the
 /// [map.undisturbed] keys) gives the fixed point ζ0_u (its zeta0_converged)
@@ -50,6 +51,7 @@ enum class MapMetric { kSurvival, kStepsToReconverge };
 struct MapLimit {
   std::string key;  ///< dotted path below the summary's metrics, e.g. "foot_lift_mm.right"
   double max = 0.0;
+  int line = 0;     ///< in the map file
 };
 
 struct MapSpec {

@@ -143,7 +143,8 @@ largest value a surviving run may have, e.g.
 
 Each path must name a number in the undisturbed run's metrics. A completed
 run over a bound does not survive; its cell says which key (`limit_exceeded`)
-and is drawn orange with an "L".
+and is drawn with an "L" (orange in a survival map). An unquoted dotted key
+(`foot_lift_mm.left = 2.0`) means the same as the quoted one.
 
 ## Keys of `summary.json`
 

@@ -83,6 +83,9 @@ TEST(TerrainTest, TerrainThatBeginsFarAheadLeavesTheStartOnFlatGround) {
   EXPECT_NEAR(restingGap(down, 0.0, 0.0), 0.0, kRest);
   const std::string flight = "[[disturbance]]\nkind = \"stairs\"\nx_start = 30.0\nheight = -0.02\ncount = 2\n";
   EXPECT_NEAR(restingGap(flight, 0.0, 0.0), 0.0, kRest);
+  // A start far behind the slope (initial.base_x = -30): the run-in reaches back past it too.
+  const std::string near = "[[disturbance]]\nkind = \"slope\"\nangle_deg = 2.0\nx_start = 0.0\n";
+  EXPECT_NEAR(restingGap(near, -30.0, 0.0), 0.0, kRest);
 }
 
 TEST(TerrainTest, RoughBlocksAreSeededAndInTheirOwnModel) {

@@ -123,11 +123,31 @@ TEST(RobustnessMap, BadLimitsNameTheFileTheLineAndTheKey) {
     runMap(spec, o);
     ADD_FAILURE() << "a limit on a metric the summary lacks was accepted";
   } catch (const SweepError& e) {
-    EXPECT_NE(std::string(e.what()).find(unknown + ": map.limits.\"max_abs_torque.r_elbow\": the undisturbed run's "
-                                          "summary has no number metrics.max_abs_torque.r_elbow"),
+    EXPECT_NE(std::string(e.what()).find(unknown + ":10: map.limits.\"max_abs_torque.r_elbow\": the undisturbed "
+                                          "run's summary has no number metrics.max_abs_torque.r_elbow"),
               std::string::npos)
         << e.what();
   }
+  // A misspelt [map] table would drop the criterion silently: an unknown key is an error.
+  const std::string typo = mapFile("limit_typo.toml", std::string(kMap) + "[map.limit]\n\"min_hip_height\" = 1.0\n", kAxes);
+  EXPECT_NE(loadError(typo).find(typo + ":9: unknown key 'map.limit' (allowed: metric, title, undisturbed, limits)"),
+            std::string::npos)
+      << loadError(typo);
+}
+
+TEST(RobustnessMap, UnquotedDottedLimitKeysReadAsTheQuotedOnes) {
+  // TOML reads foot_lift_mm.left = 2 as a nested table; the limit is the same.
+  const std::string f = mapFile("limit_dotted.toml",
+                                std::string(kMap) + "[map.limits]\nmax_abs_torque.r_hip = 90.0\n\"min_hip_height\" = 2\n"
+                                                    "max_abs_torque.l_knee = 80.0\n",
+                                kAxes);
+  const MapSpec spec = loadMap(f);
+  ASSERT_EQ(spec.limits.size(), 3u);
+  // In file order, not TOML's key order.
+  EXPECT_EQ(spec.limits[0].key, "max_abs_torque.r_hip");
+  EXPECT_EQ(spec.limits[1].key, "min_hip_height");
+  EXPECT_EQ(spec.limits[2].key, "max_abs_torque.l_knee");
+  EXPECT_EQ(spec.limits[2].line, 12);
 }
 
 TEST(RobustnessMap, ACompletedRunOverALimitDoesNotSurvive) {
