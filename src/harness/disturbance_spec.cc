@@ -355,7 +355,7 @@ std::vector<DisturbanceSpec> readDisturbances(TomlReader& root) {
     r.only(allowedKeys(kind));
     d.name = r.string("name", d.kind);
     if (!isName(d.name))
-      throw ScenarioError(fmt::format("{} = \"{}\" must match [A-Za-z0-9_-]+", r.where("name"), printable(d.name)));
+      throw ScenarioError(fmt::format("{} = \"{}\" must match [A-Za-z0-9_-]+", r.where("name"), d.name));
     for (const DisturbanceSpec& other : out)
       if (other.name == d.name)
         throw ScenarioError(fmt::format("{} = \"{}\": another [[disturbance]] has this name (give each a "

@@ -121,11 +121,10 @@ MapSpec loadMap(const std::string& path) {
   }
   const toml::table* map = table["map"].as_table();
   if (!map) throw SweepError(path + ": a map file needs a [map] table (metric, title, [map.undisturbed])");
-  for (const auto& [k, node] : *map) {
-    const std::string key(k.str());
-    if (key != "metric" && key != "title" && key != "undisturbed" && key != "limits")
-      throw SweepError(fmt::format("{}:{}: unknown key 'map.{}' (allowed: metric, title, undisturbed, limits)", path,
-                                   node.source().begin.line, key));
+  try {
+    TomlReader(*map, path, "map.").only({"metric", "title", "undisturbed", "limits"});
+  } catch (const ScenarioError& e) {
+    throw SweepError(e.what());
   }
   MapSpec spec;
   const std::string metric = (*map)["metric"].value_or(std::string());

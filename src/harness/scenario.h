@@ -27,6 +27,7 @@ namespace fivelink::harness {
 /// A scenario-file mistake. The message is made one line here, whatever
 /// user text it quotes: control characters are written as \n, \t, \xHH
 /// (printable()), so a quoted TOML key holding a newline cannot split it.
+/// Code that throws one quotes user text as it is.
 struct ScenarioError : std::invalid_argument {
   explicit ScenarioError(const std::string& message) : std::invalid_argument(printable(message)) {}
 };

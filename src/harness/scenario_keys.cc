@@ -244,7 +244,7 @@ ScenarioKey robotKey(std::string key, std::string default_doc, std::string meani
     if (is_path) {
       const FileLookup f = findFile(written, r.source);
       if (!f.found())
-        throw ScenarioError(fmt::format("{}: robot file '{}' does not exist (tried {})", where, printable(written),
+        throw ScenarioError(fmt::format("{}: robot file '{}' does not exist (tried {})", where, written,
                                         f.triedList()));
       written = f.path;
     }
@@ -272,7 +272,7 @@ std::vector<ScenarioKey> buildKeys() {
     k.store = [](Scenario& s, const KeyRead& r) {
       s.name = r.given ? std::get<std::string>(r.value) : fs::path(r.source).stem().string();
       if (!isScenarioName(s.name))
-        throw ScenarioError(fmt::format("{} = \"{}\" must match [A-Za-z0-9_-]+", r.where, printable(s.name)));
+        throw ScenarioError(fmt::format("{} = \"{}\" must match [A-Za-z0-9_-]+", r.where, s.name));
     };
     add(k);
   }
@@ -428,7 +428,7 @@ std::vector<ScenarioKey> buildKeys() {
       s.record.compare_with_where = r.where;
       if (!s.record.compare_with.empty() && !isScenarioName(s.record.compare_with))
         throw ScenarioError(fmt::format("{} = \"{}\" must name a scenario ([A-Za-z0-9_-]+)", r.where,
-                                        printable(s.record.compare_with)));
+                                        s.record.compare_with));
     };
     k.resolved = [](const Scenario& s) -> KeyValue {
       if (s.record.compare_with.empty()) return {};

@@ -189,7 +189,7 @@ void applySet(SweepSpec& spec, const toml::table& set) {
     if (k.type == KeyType::kPath && written && !written->empty()) {
       const FileLookup f = findFile(*written, spec.source);
       if (!f.found())
-        throw SweepError(at(spec.source, line) + ": key 'set." + key + "' = \"" + printable(*written) +
+        throw SweepError(at(spec.source, line) + ": key 'set." + key + "' = \"" + *written +
                          "\": no such file (tried " + f.triedList() + ")");
       setKey(spec.base, key, toml::value<std::string>(f.path));
     } else {
@@ -209,7 +209,7 @@ SweepSpec parseSweepTable(const toml::table& table, const std::string& source) {
   bool name_ok = !spec.name.empty();
   for (char c : spec.name)
     name_ok = name_ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-');
-  if (!name_ok) throw SweepError(r.where("name") + " = \"" + printable(spec.name) + "\" must match [A-Za-z0-9_-]+");
+  if (!name_ok) throw SweepError(r.where("name") + " = \"" + spec.name + "\" must match [A-Za-z0-9_-]+");
   r.require("seed");
   spec.seed = static_cast<uint64_t>(r.integer64("seed", 0, 0, std::numeric_limits<int64_t>::max()));
 
@@ -217,13 +217,13 @@ SweepSpec parseSweepTable(const toml::table& table, const std::string& source) {
   const std::string base = r.string("base", "");
   const FileLookup found = findFile(base, source);
   if (!found.found())
-    throw SweepError(r.where("base") + " = \"" + printable(base) + "\": no such scenario file (tried " +
+    throw SweepError(r.where("base") + " = \"" + base + "\": no such scenario file (tried " +
                      found.triedList() + ")");
   spec.base_path = found.path;
   try {
     spec.base = readTomlFile(spec.base_path);
   } catch (const ScenarioError& e) {  // the message names the base file; say which sweep uses it
-    throw SweepError(r.where("base") + " = \"" + printable(base) + "\": " + e.what());
+    throw SweepError(r.where("base") + " = \"" + base + "\": " + e.what());
   }
 
   if (r.has("set")) {

@@ -137,7 +137,7 @@ std::string TomlReader::string(const std::string& key, const std::string& fallba
   }
   if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
     throw ScenarioError(
-        fmt::format("{} = \"{}\" is not one of: {}", where(key), printable(v), fmt::join(allowed, ", ")));
+        fmt::format("{} = \"{}\" is not one of: {}", where(key), v, fmt::join(allowed, ", ")));
   }
   return v;
 }
@@ -184,7 +184,7 @@ void TomlReader::only(const std::vector<std::string>& allowed) const {
     if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
     const int line = lineOf(key);
     const std::string at = line > 0 ? fmt::format("{}:{}", source_, line) : source_;
-    throw ScenarioError(fmt::format("{}: unknown key '{}' (allowed: {})", at, printable(dotted(key)), fmt::join(allowed, ", ")));
+    throw ScenarioError(fmt::format("{}: unknown key '{}' (allowed: {})", at, dotted(key), fmt::join(allowed, ", ")));
   }
 }
 
@@ -193,8 +193,8 @@ void TomlReader::finish() const {
     const std::string key(k.str());
     if (!read_.count(key)) {
       const int line = lineOf(key);
-      if (line == 0) throw ScenarioError(fmt::format("{}: unknown key '{}'", source_, printable(dotted(key))));
-      throw ScenarioError(fmt::format("{}:{}: unknown key '{}'", source_, line, printable(dotted(key))));
+      if (line == 0) throw ScenarioError(fmt::format("{}: unknown key '{}'", source_, dotted(key)));
+      throw ScenarioError(fmt::format("{}:{}: unknown key '{}'", source_, line, dotted(key)));
     }
   }
 }
