@@ -35,8 +35,8 @@ std::function<int()> setupMap(CLI::App& parent) {
       return 2;  // usage (docs/cli.md)
     }
     tuneAllocatorForSweeps();
-    ensureDirectory(args->out_dir);
     if (args->domain) {
+      ensureDirectory(args->out_dir);
       DomainOptions o;
       o.jobs = args->jobs;
       o.out_dir = args->out_dir;
@@ -46,7 +46,11 @@ std::function<int()> setupMap(CLI::App& parent) {
     MapOptions o;
     o.out_dir = args->out_dir;
     o.jobs = args->jobs;
-    const MapOutcome m = runMap(loadMap(args->map_file), o);
+    // Read and check the map file before anything is written (a bad file
+    // leaves no output folder behind).
+    const MapSpec spec = loadMap(args->map_file);
+    ensureDirectory(args->out_dir);
+    const MapOutcome m = runMap(spec, o);
     std::cout << mapTableHeader() << m.text;
     return 0;
   };

@@ -113,6 +113,8 @@ TEST(ExitCodes, BadInputIsOneWithOneErrorLine) {
     EXPECT_THAT(r.err, HasSubstr("fivelink: error: ")) << "fivelink " << args;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "fivelink " << args << ": " << r.err;
   }
+  // A file refused before any run leaves no output folder behind (run, sweep and map).
+  EXPECT_FALSE(fs::exists(cwd / "o")) << "a bad run, sweep or map file made the output folder";
   // The misspelt robot key is named with its file.
   const auto typo = fivelinkIn(cwd, "check-model typo.toml plant.xml");
   EXPECT_THAT(typo.err, HasSubstr("typo.toml"));
