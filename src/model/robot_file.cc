@@ -156,6 +156,8 @@ LinkParams readLink(Reader& r, const std::string& link, const std::vector<std::s
   return p;
 }
 
+RobotDescription robotFromTable(const toml::table& root, const std::string& path);
+
 }  // namespace
 
 bool RobotDescription::anklesActuated() const {
@@ -171,7 +173,16 @@ const ContactSpec& RobotDescription::contact(const std::string& family) const {
 RobotDescription loadRobotFile(const std::string& path) {
   if (!fs::is_regular_file(path))
     throw config::ConfigError(fmt::format("{}: robot file not found", path));
-  const toml::table root = config::readTomlFile(path);
+  return robotFromTable(config::readTomlFile(path), path);
+}
+
+RobotDescription parseRobotText(std::string_view text, const std::string& source) {
+  return robotFromTable(config::parseTomlText(text, source), source);
+}
+
+namespace {
+
+RobotDescription robotFromTable(const toml::table& root, const std::string& path) {
   Reader r(root, path);
   RobotDescription d;
   d.path = path;
@@ -226,6 +237,8 @@ RobotDescription loadRobotFile(const std::string& path) {
   p.validate();
   return d;
 }
+
+}  // namespace
 
 std::string robotFilePath(const std::string& name_or_path) {
   const bool is_path = name_or_path.find('/') != std::string::npos ||

@@ -6,6 +6,7 @@
 /// [lo, hi] (unit)" (std::invalid_argument), unknown keys are errors too.
 #include <array>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "model/params.h"
@@ -49,6 +50,9 @@ struct RobotDescription {
 };
 
 RobotDescription loadRobotFile(const std::string& path);
+/// The same reader on text already in memory (`source` names it in errors):
+/// what loadRobotFile does after reading the file.
+RobotDescription parseRobotText(std::string_view text, const std::string& source);
 
 /// A robot name (a file models/robots/<name>.toml under the data root) or a
 /// path to a .toml file (contains '/' or ends in .toml) -> the file's path.
