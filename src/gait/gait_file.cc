@@ -32,8 +32,9 @@ bool isRobotName(const std::string& s) {
   return !s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") == std::string::npos;
 }
 
-/// The `robot` block ({name, file, hash}), or an older file's `params` (a robot name).
-GaitRobot robotOf(const nlohmann::json& doc, const std::string& origin) {
+}  // namespace
+
+GaitRobot parseGaitRobot(const nlohmann::json& doc, const std::string& origin) {
   GaitRobot r;
   if (!doc.contains("robot")) {
     if (!doc.contains("params") || !doc.at("params").is_string() || !isRobotName(doc.at("params")))
@@ -62,14 +63,17 @@ GaitRobot robotOf(const nlohmann::json& doc, const std::string& origin) {
   return r;
 }
 
-}  // namespace
-
 GaitFile parseGait(const nlohmann::json& doc, const std::string& origin) {
   if (!doc.is_object()) fail(origin, "<root>", "must be a JSON object");
   if (!doc.contains("format") || doc.at("format") != "fivelink-gait-v1")
     fail(origin, "format", "must be \"fivelink-gait-v1\"");
+  if (doc.contains("method") && doc.at("method") != "time_scale")
+    fail(origin, "method",
+         fmt::format("{} is not a time-scale gait (allowed here: \"time_scale\" or no key; an \"hzd\" gait "
+                     "is read by gait/hzd_gait_file.h, controller.type = \"hzd\")",
+                     doc.at("method").dump()));
   GaitFile g;
-  g.robot = robotOf(doc, origin);
+  g.robot = parseGaitRobot(doc, origin);
   if (doc.contains("stance_leg")) {
     const auto& v = doc.at("stance_leg");
     if (v == "left") g.stance = model::Leg::kLeft;

@@ -57,6 +57,11 @@ GaitFile parseGaitText(std::string_view text, const std::string& origin);
 /// Parses an already-read document (`origin` as for parseGaitText).
 GaitFile parseGait(const nlohmann::json& doc, const std::string& origin);
 
+/// The `robot` block ({name, file, hash}) of a gait document, or an older
+/// file's `params` (a robot name); a relative `file` is resolved against the
+/// folder of `origin`. Throws std::runtime_error naming the file and key.
+GaitRobot parseGaitRobot(const nlohmann::json& doc, const std::string& origin);
+
 /// Serialises `gait` plus its `record` blocks; `robot.file` is written as it is.
 nlohmann::json gaitToJson(const GaitFile& gait);
 /// Writes atomically (temporary file, then rename), with `robot.file`
