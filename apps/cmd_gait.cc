@@ -1,5 +1,6 @@
 // `fivelink gait optimize|analyze|front`: seed 002 stable-gait design (§3.2, eqs. (12)-(34))
 // and the front of actuator work against convergence rate (harness/gait_front.h).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,10 +14,15 @@
 #include "command_registry.h"
 #include "common/data_paths.h"
 #include "controllers/analytic_hybrid_sim.h"
+#include "controllers/hzd_hybrid_sim.h"
 #include "controllers/time_scale_tracker.h"
 #include "gait/gait_analysis.h"
 #include "gait/gait_file.h"
 #include "gait/gait_report.h"
+#include "gait/hzd_design.h"
+#include "gait/hzd_gait_file.h"
+#include "gait/hzd_report.h"
+#include "gait/hzd_zero_dynamics.h"
 #include "cli_options.h"
 #include "gait/inverse_kinematics.h"
 #include "gait/gait_design.h"
@@ -46,6 +52,11 @@ struct OptimizeArgs {
   /// Constraint margins (gait::OptimizeOptions; defaults are the dehghani design's).
   double mu_margin = 0.05, min_normal_force_frac = 0.2, min_forward = 0.5, clearance = 0.01,
          max_torso = 0.3;
+  /// --method hzd (gait/hzd_design.h): Bézier degree, speed target, start gait.
+  std::string method = "time_scale";
+  int degree = 6;
+  double speed = 0.0;
+  std::string start;
 };
 
 struct FrontArgs {
@@ -114,10 +125,72 @@ nlohmann::json hybridCheck(const model::FiveLinkModel& m, const gait::GaitFile& 
   return j;
 }
 
+/// The time-scale gait an HZD design starts from: --start, else the first (in
+/// name order) models/gaits/<robot>_step*.json designed for this robot.
+std::string hzdStartGait(const OptimizeArgs& args, const model::RobotDescription& robot) {
+  if (!args.start.empty()) return args.start;
+  const std::filesystem::path dir = fivelink::common::dataPath("models/gaits");
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind(robot.params.name + "_step", 0) == 0 && e.path().extension() == ".json") names.push_back(e.path().string());
+  }
+  std::sort(names.begin(), names.end());
+  for (const std::string& n : names) {
+    const gait::GaitFile g = gait::loadGaitFile(n);
+    if (gait::robotMismatch(g, n, robot).empty()) return n;
+  }
+  throw std::invalid_argument(fmt::format(
+      "gait optimize --method hzd: no time-scale gait {}/{}_step*.json of robot '{}' to start from; give --start GAIT.json",
+      dir.string(), robot.params.name, robot.params.name));
+}
+
+int runOptimizeHzd(const OptimizeArgs& args, const model::RobotDescription& robot) {
+  const std::string start_path = hzdStartGait(args, robot);
+  const gait::GaitFile start = gait::loadGaitFile(start_path);
+  const std::string mismatch = gait::robotMismatch(start, start_path, robot);
+  if (!mismatch.empty()) throw std::invalid_argument(fmt::format("gait optimize --start: {}", mismatch));
+  gait::HzdDesignOptions o;
+  o.degree = args.degree;
+  o.step = args.step;
+  o.speed = args.speed;
+  o.mu = args.mu;
+  o.mu_margin = args.mu_margin;
+  o.min_normal_force_frac = args.min_normal_force_frac;
+  o.clearance = args.clearance;
+  o.max_evals = args.max_evals;
+  o.torque_limit = robot.torque_limit;
+  o.max_delta_sq = args.max_delta_zeta_sq;
+  std::fprintf(stderr, "gait optimize --method hzd: %s (%s), degree %d, start %s, mu %g ...\n",
+               robot.params.name.c_str(), robot.path.c_str(), o.degree, start_path.c_str(), o.mu);
+  // Recorded relative to the data root when it is under it: the file does not depend on the checkout's place.
+  std::string recorded = start_path;
+  {
+    std::error_code ec;
+    const std::filesystem::path rel =
+        std::filesystem::relative(std::filesystem::absolute(start_path), fivelink::common::dataRoot(), ec);
+    if (!ec && !rel.empty() && rel.begin()->string() != "..") recorded = rel.generic_string();
+  }
+  const gait::HzdDesign d = gait::designHzdGait(robot, start, recorded, o);
+  gait::saveHzdGaitFile(args.out, d.file);
+  const gait::HzdAnalysis& a = d.analysis;
+  std::fprintf(stderr,
+               "gait optimize --method hzd: %s after %d evaluations (%.1f s): delta^2_zero = %.4f, zeta2-* = %.3f, "
+               "sigma+* = %.3f, step %.4f m, cost %.3f (start %.3f) N^2 m s, max violation %.2g -> %s\n",
+               d.status.c_str(), d.evaluations, d.seconds, a.delta_sq_zero, a.zeta2_minus_star, a.sigma_plus_star,
+               a.step_length, d.cost, d.start_cost, d.max_violation, args.out.c_str());
+  const auto failures = gait::hzdFailures(a, o.mu);
+  for (const auto& f : failures) std::fprintf(stderr, "gait optimize: FAILED %s\n", f.c_str());
+  return failures.empty() ? 0 : 3;
+}
+
 int runOptimize(OptimizeArgs args) {
   const model::RobotDescription robot = model::loadRobot(args.params);
   // Without --mu the design uses the robot's own ground: its sliding friction coefficient.
   if (!args.mu_given) args.mu = robot.friction[0];
+  if (args.method == "hzd") return runOptimizeHzd(args, robot);
+  if (args.degree != 6 || args.speed != 0.0 || !args.start.empty())
+    throw std::invalid_argument("gait optimize: --degree, --speed and --start need --method hzd");
   if (!(args.max_delta_zeta_sq > 0.0 && args.max_delta_zeta_sq < 1.0))
     throw std::invalid_argument(fmt::format(
         "gait optimize: --max-delta-zeta-sq = {} is outside (0, 1)", args.max_delta_zeta_sq));
@@ -199,8 +272,72 @@ model::RobotDescription analysisRobot(const AnalyzeArgs& args, const gait::GaitF
   return robot;
 }
 
+/// σ after each impact of the analytic hybrid simulation under the HZD law
+/// (exact model) started on the manifold at σ⁺ = factor·σ⁺*, next to the map's prediction.
+nlohmann::json hzdHybridCheck(const model::FiveLinkModel& m, const gait::HzdGaitFile& g,
+                              const gait::HzdAnalysis& a, double factor, int steps) {
+  nlohmann::json j;
+  j["sigma_plus_over_star"] = factor;
+  if (!a.exists) return j;
+  const controllers::HzdOutputLaw law(m, g.gait);
+  const gait::TrajectoryPoint p = g.gait.manifold(g.gait.thetaPlus());
+  const double sigma0 = factor * a.sigma_plus_star;
+  const double inertia = (m.chain(g.stance).massMatrix(p.q) * p.dq).sum();
+  controllers::HzdSimOptions opt;
+  opt.steps = steps;
+  opt.dt = 5e-4;
+  const auto r = controllers::simulateHzd(m, law, {p.q, p.dq * (sigma0 / inertia)}, g.stance, opt);
+  nlohmann::json sim = nlohmann::json::array(), pred = nlohmann::json::array();
+  double z2 = 0.5 * sigma0 * sigma0, max_rel = 0.0;
+  for (size_t k = 0; k < r.sigma_after.size(); ++k) {
+    z2 = a.delta_sq_zero * (z2 - a.v_zero_minus);
+    const double predicted = z2 > 0.0 ? std::sqrt(2.0 * z2) : std::nan("");
+    sim.push_back(r.sigma_after[k]);
+    pred.push_back(predicted);
+    max_rel = std::max(max_rel, std::abs(r.sigma_after[k] - predicted) / predicted);
+  }
+  j["ok"] = r.ok;
+  if (!r.ok) j["failure"] = r.failure;
+  j["sigma_plus_simulated"] = sim;
+  j["sigma_plus_predicted"] = pred;
+  j["max_rel_difference"] = max_rel;
+  return j;
+}
+
+int runAnalyzeHzd(const AnalyzeArgs& args, const nlohmann::json& doc) {
+  const gait::HzdGaitFile g = gait::parseHzdGait(doc, args.file);
+  const gait::GaitFile shell = gait::robotShell(g);
+  const model::RobotDescription robot = analysisRobot(args, shell);
+  const model::FiveLinkModel m(robot.params);
+  gait::HzdAnalysisOptions ao;
+  ao.panels = args.panels;
+  ao.mu = g.mu;
+  const gait::HzdAnalysis a = gait::analyzeHzdGait(m, g.gait, g.stance, ao);
+  nlohmann::json j = gait::hzdAnalysisJson(a, g.mu, args.tol);
+  j["file"] = args.file;
+  j["robot"] = {{"name", robot.params.name}, {"file", robot.path}, {"hash", model::robotHash(robot)}};
+  if (args.simulate > 0)
+    j["hybrid_sim"] = {{"from_0.8_sigma_plus_star", hzdHybridCheck(m, g, a, 0.8, args.simulate)},
+                       {"from_1.2_sigma_plus_star", hzdHybridCheck(m, g, a, 1.2, args.simulate)}};
+  if (args.json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << fmt::format("hzd gait {} (robot {}, {}; Bezier degree {})\n", args.file, robot.params.name,
+                             robot.path, g.gait.degree())
+              << gait::hzdAnalysisText(j);
+    if (j.contains("hybrid_sim"))
+      std::cout << fmt::format("  hybrid sim vs map  max relative |dsigma+| {} / {}\n",
+                               j["hybrid_sim"]["from_0.8_sigma_plus_star"].value("max_rel_difference", -1.0),
+                               j["hybrid_sim"]["from_1.2_sigma_plus_star"].value("max_rel_difference", -1.0));
+    for (const auto& f : j["failures"]) std::cout << "  FAILED: " << f.get<std::string>() << "\n";
+  }
+  return j["failures"].empty() ? 0 : 3;  // 3: a condition fails (docs/cli.md)
+}
+
 int runAnalyze(const AnalyzeArgs& args) {
-  const gait::GaitFile g = gait::loadGaitFile(args.file);
+  const nlohmann::json doc = gait::readGaitDocument(args.file);
+  if (gait::isHzdGaitDocument(doc)) return runAnalyzeHzd(args, doc);
+  const gait::GaitFile g = gait::parseGait(doc, args.file);
   const model::RobotDescription robot = analysisRobot(args, g);
   const bool seed002 = gait::isSeed002Robot(robot);
   const model::FiveLinkModel m(robot.params);
@@ -274,6 +411,13 @@ std::function<int()> setupGait(CLI::App& parent) {
   opt->add_option("--mu", oa->mu, "static friction coefficient, (0, 10]; default: the robot file's contact.friction[0]")
       ->each([oa](const std::string&) { oa->mu_given = true; });
   opt->add_option("--max-evals", oa->max_evals, "SLSQP evaluation limit")->capture_default_str();
+  opt->add_option("--method", oa->method, "time_scale (seed 002 law (40) gait) or hzd (Bezier virtual constraints)")
+      ->check(CLI::IsMember({"time_scale", "hzd"}))
+      ->capture_default_str();
+  opt->add_option("--degree", oa->degree, "hzd: Bezier degree M, [4, 12]")->capture_default_str();
+  opt->add_option("--speed", oa->speed, "hzd: walking speed (m/s), (0, 5], instead of --step");
+  opt->add_option("--start", oa->start,
+                  "hzd: the time-scale gait to fit first; default models/gaits/<robot>_step*.json");
   opt->add_option("--out", oa->out, "output gait file (.json)")->required();
   opt->add_option("--postures", oa->postures,
                   "posture file (TOML, gait/posture_spec.h); default models/gaits/table2_postures.toml");

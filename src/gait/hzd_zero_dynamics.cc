@@ -141,7 +141,7 @@ HzdAnalysis analyzeHzdGait(const model::FiveLinkModel& model, const HzdGait& g, 
   if (!(std::isfinite(a.zeta2_minus_star) && a.zeta2_minus_star > 0.0)) a.zeta2_minus_star = kNaN;
 
   // Friction and lift-off bounds on ζ2⁻: θ̇² = 2(δ²ζ2⁻ − V)/I² is affine in ζ2⁻, so is F.
-  double lo = a.delta_sq_zero > 0.0 ? a.v_max / a.delta_sq_zero : kInf, hi = kInf;
+  double lo = -kInf, hi = kInf;
   auto require_positive = [&](double c0, double c1) {  // c0 + ζ2⁻ c1 > 0
     if (c1 > 0.0) lo = std::max(lo, -c0 / c1);
     else if (c1 < 0.0) hi = std::min(hi, -c0 / c1);
@@ -158,11 +158,12 @@ HzdAnalysis analyzeHzdGait(const model::FiveLinkModel& model, const HzdGait& g, 
     require_positive(mu * f0.y() - f0.x(), mu * f1.y() - f1.x());
     require_positive(mu * f0.y() + f0.x(), mu * f1.y() + f1.x());
   }
-  a.domain_lo = lo;
+  a.friction_lo = lo;
+  a.domain_lo = std::max(lo, a.delta_sq_zero > 0.0 ? a.v_max / a.delta_sq_zero : kInf);
   a.domain_hi = hi;
-  a.map.friction_eta_lo = 2.0 * lo;
+  a.map.friction_eta_lo = 2.0 * lo;  // the map adds V_max/δ² itself (PoincareMap::domainLo)
   a.map.friction_eta_hi = 2.0 * hi;
-  a.star_in_domain = a.exists && a.zeta2_minus_star > lo && a.zeta2_minus_star < hi;
+  a.star_in_domain = a.exists && a.zeta2_minus_star > a.domain_lo && a.zeta2_minus_star < hi;
 
   a.min_interior_clearance = kInf;
   a.peak_clearance = -kInf;

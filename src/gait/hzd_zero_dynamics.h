@@ -61,6 +61,7 @@ struct HzdAnalysis {
   bool stable = false;               ///< 0 < δ² < 1
   double stability_margin = 0.0;     ///< ζ2⁺* − V_max = −(δ²/(1−δ²)V⁻ + V_max)
   double domain_lo = 0.0, domain_hi = 0.0;  ///< ζ2⁻ interval of the map (step completes, no slip, Fn > 0)
+  double friction_lo = 0.0;  ///< the lower end from friction and Fn > 0 alone (−inf when unbounded)
   bool star_in_domain = false;
   /// The same map in the variables of gait/poincare.h (η = 2ζ2⁻), for iterateMap().
   PoincareMap map;

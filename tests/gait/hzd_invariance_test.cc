@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include <Eigen/LU>
 
@@ -74,6 +75,8 @@ TEST(HzdInvariance, TheFitKeepsThePreImpactPostureOfTheTimeScaleGait) {
       const Vec5 q = f->source.trajectory.q(k / 50.0);
       worst = std::max(worst, f->gait.output(q).cwiseAbs().maxCoeff());
     }
+    std::printf("%s: the degree-6 fit is within %.2e rad of the time-scale gait\n", f->source.robot.name.c_str(),
+                worst);
     EXPECT_LT(worst, 0.02) << f->source.robot.name;
   }
 }

@@ -1,0 +1,114 @@
+// `fivelink gait optimize --method hzd` reproduces the committed HZD gaits
+// bit for bit, `gait analyze` accepts them, and bad HZD options exit 1 with
+// one line naming the option.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch() {
+  static const fs::path p = [] {
+    const fs::path d = fs::temp_directory_path() / ("fivelink_hzd_cli_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return p;
+}
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Result fivelink(const std::string& args) {
+  static int calls = 0;
+  ++calls;
+  const fs::path out = scratch() / ("call" + std::to_string(calls) + ".out");
+  const fs::path err = scratch() / ("call" + std::to_string(calls) + ".err");
+  const std::string cmd = std::string("'") + FIVELINK_BINARY + "' " + args + " >'" + out.string() + "' 2>'" +
+                          err.string() + "'";
+  const int status = std::system(cmd.c_str());
+  Result r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+/// The gait file with robot.file resolved against `folder` (it is written relative to the file's folder).
+nlohmann::json normalised(const fs::path& file) {
+  nlohmann::json j = nlohmann::json::parse(slurp(file));
+  const fs::path robot = file.parent_path() / j["robot"]["file"].get<std::string>();
+  j["robot"]["file"] = fs::weakly_canonical(robot).string();
+  return j;
+}
+
+class HzdDesign : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(HzdDesign, ReproducesTheCommittedGaitBitForBit) {
+  const std::string robot = GetParam();
+  const fs::path out = scratch() / (robot + "_hzd.json");
+  const auto t0 = std::chrono::steady_clock::now();
+  const Result r = fivelink("gait optimize --method hzd --robot " + robot + " --out '" + out.string() + "'");
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("%s: gait optimize --method hzd took %.1f s (the design's budget is 60 s on one core)\n",
+              robot.c_str(), seconds);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const fs::path committed = fs::path(FIVELINK_TEST_SOURCE_DIR) / "models/gaits" / (robot + "_hzd.json");
+  // Every number is written with round-trip precision, so equal JSON is equal doubles.
+  EXPECT_EQ(normalised(out), normalised(committed));
+  const Result a = fivelink("gait analyze '" + committed.string() + "' --json");
+  ASSERT_EQ(a.code, 0) << a.err << a.out;
+  const nlohmann::json j = nlohmann::json::parse(a.out);
+  EXPECT_TRUE(j["ok"].get<bool>());
+  EXPECT_EQ(j["method"], "hzd");
+  // The hybrid simulation from 0.8 and 1.2 σ⁺* agrees with the map (observed 1e-10 .. 5e-10).
+  EXPECT_LT(j["hybrid_sim"]["from_0.8_sigma_plus_star"]["max_rel_difference"].get<double>(), 1e-4);
+  EXPECT_LT(j["hybrid_sim"]["from_1.2_sigma_plus_star"]["max_rel_difference"].get<double>(), 1e-4);
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, HzdDesign, ::testing::Values("rabbit", "dehghani"));
+
+TEST(HzdDesignOptions, BadValuesExitOneNamingTheOption) {
+  struct Case {
+    const char* args;
+    const char* expect;
+  } cases[] = {
+      {"--degree 3", "--degree = 3 is outside [4, 12]"},
+      {"--step 0.3 --speed 0.5", "give --step or --speed, not both"},
+      {"--speed 9", "--speed = 9 is outside (0, 5] m/s"},
+      {"--start /nonexistent.json", "gait file /nonexistent.json: cannot open"},
+  };
+  for (const Case& c : cases) {
+    const Result r = fivelink(std::string("gait optimize --method hzd --robot rabbit ") + c.args + " --out '" +
+                              (scratch() / "bad.json").string() + "'");
+    EXPECT_EQ(r.code, 1) << c.args;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(scratch() / "bad.json"));
+  }
+  const Result r = fivelink("gait optimize --degree 5 --robot rabbit --out '" + (scratch() / "bad.json").string() + "'");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("--degree, --speed and --start need --method hzd"), std::string::npos) << r.err;
+}
+
+}  // namespace
