@@ -6,7 +6,7 @@ add_library(fivelink_controllers STATIC ${FIVELINK_CONTROLLER_SOURCES})
 # The files that register the built-in controller types. A type registered
 # from any other file (a user's own) runs the same, but the generated docs
 # and the tests' lists of known types keep to these (controller_registry.h).
-set_source_files_properties(builtin_controllers.cc pd_walker.cc
+set_source_files_properties(builtin_controllers.cc pd_walker.cc hzd_controller.cc
                             PROPERTIES COMPILE_DEFINITIONS FIVELINK_BUILTIN_CONTROLLER)
 target_include_directories(fivelink_controllers PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(fivelink_controllers PUBLIC fivelink_model fivelink_gait)

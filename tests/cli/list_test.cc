@@ -74,7 +74,7 @@ TEST(ListCommand, ControllersAreTheRegistryWithTheBuiltInsMarked) {
   const nlohmann::json list = listJson("controllers");
   const auto& registry = fivelink::controllers::controllerRegistry();
   ASSERT_EQ(list.size(), registry.size());
-  for (const std::string& name : {"dsp", "law40", "passive", "pd_walk", "posture_ct"}) {
+  for (const std::string& name : {"dsp", "hzd", "law40", "passive", "pd_walk", "posture_ct"}) {
     const nlohmann::json e = entryNamed(list, name);
     ASSERT_FALSE(e.is_null()) << name;
     EXPECT_TRUE(e.at("builtin").get<bool>()) << name;

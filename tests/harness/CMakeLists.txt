@@ -9,4 +9,6 @@ if(TARGET fivelink_harness)
             output_schema_test.cc gait_front_test.cc timestep_frontier_test.cc robot_keys_test.cc
             robustness_map_test.cc
     LIBS fivelink_harness)
+  # HZD walking on the rigid plant (scenarios/*_hzd.toml), 4 runs of 25 steps.
+  fivelink_add_test(hzd_walk_tests SOURCES hzd_walk_test.cc LIBS fivelink_harness)
 endif()

@@ -184,7 +184,7 @@ TEST(ScenarioErrors, UnknownControllerTypeListsTheTypes) {
                                                               "type = \"walkk\"\n");  // 5
   EXPECT_THAT(msg, AllOf(HasSubstr(path), HasSubstr("'controller.type' = \"walkk\""), HasSubstr("is not one of: ")));
   // Every built-in type is offered (a user's own registered type may be too).
-  for (const char* type : {"dsp", "law40", "passive", "pd_walk", "posture_ct"}) EXPECT_THAT(msg, HasSubstr(type));
+  for (const char* type : {"dsp", "hzd", "law40", "passive", "pd_walk", "posture_ct"}) EXPECT_THAT(msg, HasSubstr(type));
 }
 
 TEST(ScenarioErrors, UnknownControllerOptionNamesTheDottedKey) {

@@ -54,7 +54,7 @@ TEST(DocsGeneratedLists, EveryBuiltInIsListed) {
   const std::string robots = catalogMarkdown(CatalogKind::kRobots);
   for (const char* name : {"dehghani", "muwu2004", "rabbit"}) EXPECT_THAT(robots, HasSubstr("| `" + std::string(name) + "` |"));
   const std::string types = catalogMarkdown(CatalogKind::kControllers);
-  for (const char* name : {"dsp", "law40", "passive", "pd_walk", "posture_ct"})
+  for (const char* name : {"dsp", "hzd", "law40", "passive", "pd_walk", "posture_ct"})
     EXPECT_THAT(types, HasSubstr("| `" + std::string(name) + "` |"));
   const std::string kinds = catalogMarkdown(CatalogKind::kDisturbances);
   for (const char* name : {"push", "stairs", "slope", "rough", "sensor_noise", "quantization", "sensor_delay",

@@ -27,7 +27,7 @@ constexpr const char* kHead =
 // adds one) and is neither forbidden nor counted as built-in.
 TEST(ControllerRegistry, EveryBuiltInTypeRegistersItself) {
   EXPECT_THAT(controllers::builtinControllerTypes(),
-              ::testing::ElementsAre("dsp", "law40", "passive", "pd_walk", "posture_ct"));
+              ::testing::ElementsAre("dsp", "hzd", "law40", "passive", "pd_walk", "posture_ct"));
   for (const std::string& name : controllers::builtinControllerTypes())
     EXPECT_THAT(controllerTypes(), ::testing::Contains(name));
   const controllers::ControllerType* t = controllers::findControllerType("law40");
