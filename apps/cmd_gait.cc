@@ -54,7 +54,7 @@ struct OptimizeArgs {
          max_torso = 0.3;
   /// --method hzd (gait/hzd_design.h): Bézier degree, speed target, start gait.
   std::string method = "time_scale";
-  int degree = 6;
+  int degree = 7;
   double speed = 0.0;
   std::string start;
 };
@@ -189,7 +189,7 @@ int runOptimize(OptimizeArgs args) {
   // Without --mu the design uses the robot's own ground: its sliding friction coefficient.
   if (!args.mu_given) args.mu = robot.friction[0];
   if (args.method == "hzd") return runOptimizeHzd(args, robot);
-  if (args.degree != 6 || args.speed != 0.0 || !args.start.empty())
+  if (args.degree != 7 || args.speed != 0.0 || !args.start.empty())
     throw std::invalid_argument("gait optimize: --degree, --speed and --start need --method hzd");
   if (!(args.max_delta_zeta_sq > 0.0 && args.max_delta_zeta_sq < 1.0))
     throw std::invalid_argument(fmt::format(

@@ -28,7 +28,7 @@
 namespace fivelink::gait {
 
 struct HzdDesignOptions {
-  int degree = 6;             ///< Bézier degree M, [4, 12]
+  int degree = 7;             ///< Bézier degree M, [4, 12]
   double step = 0.0;          ///< step length L (m); 0 = the start gait's (unless speed is set)
   double speed = 0.0;         ///< walking speed V (m/s); 0 = not constrained
   double mu = 0.5;            ///< μ_s, (0, 10]

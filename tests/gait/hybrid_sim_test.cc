@@ -6,9 +6,11 @@
 #include <new>
 
 #include "controllers/analytic_hybrid_sim.h"
+#include "controllers/hzd_output_law.h"
 #include "controllers/time_scale_tracker.h"
 #include "gait/gait_dynamics.h"
 #include "gait_fixture.h"
+#include "hzd_fixture.h"
 
 // Counts heap allocations while `g_counting` is set (allocation-free check).
 static std::atomic<bool> g_counting{false};
@@ -78,6 +80,25 @@ TEST(TimeScaleTracker, StepDoesNotAllocate) {
   g_counting = true;
   double acc = 0.0;
   for (int i = 0; i < 100; ++i) acc += tracker.step(x, model::Leg::kLeft, {0.01 * i, 2.0}).sddot;
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_TRUE(std::isfinite(acc));
+}
+
+// The HZD law and the manifold look-up (the harness controller's control step) do not allocate either.
+TEST(HzdOutputLaw, StepDoesNotAllocate) {
+  const auto& f = gait::testing::fittedRabbit();
+  const HzdOutputLaw law(f.model, f.gait, {}, 50.0);
+  const gait::TrajectoryPoint p = f.gait.manifold(f.gait.thetaPlus());
+  model::ChainState x{p.q, p.dq * 1.5};
+  x.theta(2) += 0.01;
+  g_allocations = 0;
+  g_counting = true;
+  double acc = 0.0;
+  for (int i = 0; i < 100; ++i) {
+    acc += law.step(x, model::Leg::kLeft).tau_joint.sum();
+    acc += f.gait.manifold(f.gait.thetaPlus() + 0.001 * i).q.sum();
+  }
   g_counting = false;
   EXPECT_EQ(g_allocations.load(), 0);
   EXPECT_TRUE(std::isfinite(acc));

@@ -69,7 +69,8 @@ TEST(HzdInvariance, TheFitKeepsThePreImpactPostureOfTheTimeScaleGait) {
     const Vec5 q1 = f->source.trajectory.q(1.0);
     EXPECT_LT((f->gait.manifold(f->gait.thetaMinus()).q - q1).cwiseAbs().maxCoeff(), 1e-12);
     // The fit follows the time-scale curve: within 0.02 rad everywhere
-    // (observed 3e-3 rad at degree 6 for both gaits).
+    // (observed 5.9e-3 rad RABBIT, 1.3e-2 rad dehghani at degree 6; a fit
+    // that lost the curve, e.g. a wrong phase normalisation, is off by 0.1 rad).
     double worst = 0.0;
     for (int k = 0; k <= 50; ++k) {
       const Vec5 q = f->source.trajectory.q(k / 50.0);

@@ -26,7 +26,9 @@ TEST_P(HzdWalk, TwentyFiveStepsSettleAtTheFixedPoint) {
   const double offset = r.metrics["zeta0_offset"].get<double>();
   std::printf("%s: zeta0_offset %.5f, zeta0_predicted %.4f\n", GetParam(), offset,
               r.metrics["zeta0_predicted"].get<double>());
-  // The brief's bound: the converged σ⁺ within 2 % of the map's σ⁺*.
+  // The converged σ⁺ within 2 % of the map's σ⁺* (observed −0.27 % RABBIT,
+  // −0.67 % dehghani: the engine's impact lasts a few ms and the stance foot
+  // slides a little, where the map's impact is instantaneous and rigid).
   EXPECT_LT(std::abs(offset), 0.02);
 }
 
@@ -45,6 +47,7 @@ TEST_P(HzdWalk, FromEightTenthsTheStepsToConvergeAreTheMapsCount) {
   const gait::PredictedSteps p = gait::predictedSteps(a.map, 0.8, 0.02);
   std::printf("%s from 0.8: engine %d steps, map %d steps\n", GetParam(), engine, p.steps);
   ASSERT_GE(p.steps, 1);
+  // Observed: RABBIT 6 and 6, dehghani 11 and 11.
   EXPECT_LE(std::abs(engine - p.steps), 2);
 }
 

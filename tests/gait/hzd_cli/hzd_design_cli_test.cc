@@ -89,6 +89,22 @@ TEST_P(HzdDesign, ReproducesTheCommittedGaitBitForBit) {
 
 INSTANTIATE_TEST_SUITE_P(Robots, HzdDesign, ::testing::Values("rabbit", "dehghani"));
 
+TEST(HzdDesignOptions, StepAndSpeedTargetsReachTheGait) {
+  // --step moves the pre-impact posture to the new step length; --speed fixes
+  // L / T instead. The design holds them on its 40-panel grid; the analysis at
+  // 200 panels agrees to 1e-6 m on the step (geometry only) and 1e-3 m/s on
+  // the speed (the step time's quadrature differs between the grids).
+  const fs::path out = scratch() / "target.json";
+  Result r = fivelink("gait optimize --method hzd --robot rabbit --step 0.33 --out '" + out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  nlohmann::json p = nlohmann::json::parse(slurp(out))["predicted"];
+  EXPECT_NEAR(p["step_length"].get<double>(), 0.33, 1e-6);
+  r = fivelink("gait optimize --method hzd --robot rabbit --speed 0.55 --out '" + out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  p = nlohmann::json::parse(slurp(out))["predicted"];
+  EXPECT_NEAR(p["speed"].get<double>(), 0.55, 1e-3);
+}
+
 TEST(HzdDesignOptions, BadValuesExitOneNamingTheOption) {
   struct Case {
     const char* args;
