@@ -41,8 +41,8 @@ include(tests/sanitizers/sanitizers.cmake)
 include(fuzz/fuzzing.cmake)
 
 # Layers (README "Layout and layers"): model <- gait <- controllers; engine, render
-# <- harness <- apps. Only src/engine and src/render include MuJoCo.
-foreach(dir src/common src/config src/model src/gait controllers src/engine src/render src/harness apps)
+# <- harness (its sub-libraries) <- studies <- apps. Only src/engine and src/render include MuJoCo.
+foreach(dir src/common src/config src/model src/gait controllers src/engine src/render src/harness src/studies apps)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

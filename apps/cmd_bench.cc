@@ -3,15 +3,15 @@
 // <= 1 ms); sweep throughput with 1 and 2 jobs and their scaling (target >=
 // 0.9 x the CPUs used); the sweep-scale row (overhead per run outside the
 // runs, peak RSS at two run counts); the Python module's rows when it is
-// built (harness/python_bench.h). Machine output (--json) on stdout.
+// built (studies/python_bench.h). Machine output (--json) on stdout.
 #include <cstdio>
 #include <iostream>
 #include <memory>
 
 #include "command_registry.h"
-#include "harness/bench.h"
-#include "harness/python_bench.h"
-#include "harness/sweep.h"
+#include "studies/bench.h"
+#include "studies/python_bench.h"
+#include "harness/sweep/sweep.h"
 
 namespace {
 

@@ -22,7 +22,7 @@
 #include "gait/gait_design.h"
 #include "gait/optimize.h"
 #include "gait/posture_spec.h"
-#include "harness/gait_front.h"
+#include "studies/gait_front.h"
 #include "model/five_link_model.h"
 #include "model/params.h"
 #include "model/robot_file.h"

@@ -2,16 +2,16 @@
 // generated from the scenario key table and the registries). `--markdown`
 // prints the same (its older spelling). `--update-docs` rewrites, under the
 // data root (the source folder for build/fivelink), docs/scenarios.md and
-// every generated list in the docs (harness/catalog.h):
+// every generated list in the docs (studies/catalog.h):
 //   build/fivelink keys --update-docs
 #include <cstdio>
 #include <iostream>
 
 #include "command_registry.h"
 #include "common/data_paths.h"
-#include "harness/catalog.h"
-#include "harness/output_files.h"
-#include "harness/scenario_keys.h"
+#include "studies/catalog.h"
+#include "harness/output/output_files.h"
+#include "harness/config/scenario_keys.h"
 
 namespace {
 

@@ -1,6 +1,6 @@
 // `fivelink list robots|controllers|disturbances|scenarios|maps [--json]`:
 // what exists, one line each: name, where it comes from (built-in, a user's
-// own file, a file path) and its one-line summary (harness/catalog.h). A file
+// own file, a file path) and its one-line summary (studies/catalog.h). A file
 // that does not load is listed with its error, and the exit code is 1.
 #include <algorithm>
 #include <cstdio>
@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 
 #include "command_registry.h"
-#include "harness/catalog.h"
+#include "studies/catalog.h"
 
 namespace {
 

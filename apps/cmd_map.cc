@@ -1,5 +1,5 @@
 // `fivelink map MAP.toml --out DIR [--jobs N]`: one robustness map (a
-// two-axis sweep with a [map] table, harness/robustness_map.h): DIR/NAME/
+// two-axis sweep with a [map] table, studies/robustness_map.h): DIR/NAME/
 // (the sweep), DIR/NAME.json and DIR/NAME.png. `fivelink map --domain --out
 // DIR`: the Poincaré domain against the engine, DIR/poincare_domain.{json,png}.
 #include <cstdio>
@@ -7,10 +7,10 @@
 #include <memory>
 
 #include "command_registry.h"
-#include "harness/output_files.h"
-#include "harness/poincare_domain.h"
-#include "harness/robustness_map.h"
-#include "harness/sweep.h"
+#include "harness/output/output_files.h"
+#include "studies/poincare_domain.h"
+#include "studies/robustness_map.h"
+#include "harness/sweep/sweep.h"
 
 namespace {
 

@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "command_registry.h"
-#include "harness/merge.h"
+#include "harness/sweep/merge.h"
 
 namespace {
 

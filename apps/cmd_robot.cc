@@ -8,7 +8,7 @@
 #include "cli_options.h"
 #include "command_registry.h"
 #include "engine/mjcf_generator.h"
-#include "harness/output_files.h"
+#include "harness/output/output_files.h"
 #include "model/robot_file.h"
 
 namespace {

@@ -6,8 +6,8 @@
 #include <fmt/format.h>
 
 #include "command_registry.h"
-#include "harness/output_files.h"
-#include "harness/runner.h"
+#include "harness/output/output_files.h"
+#include "harness/run/runner.h"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "command_registry.h"
-#include "harness/sweep.h"
+#include "harness/sweep/sweep.h"
 
 namespace {
 

@@ -31,7 +31,7 @@ namespace fivelink::controllers {
 
 /// What a time-scale walking controller's builder hands the harness so that
 /// the harness can replay its start in the analytic hybrid simulation
-/// (harness/analytic_replay.h).
+/// (harness/metrics/analytic_replay.h).
 struct ReplaySpec {
   std::shared_ptr<const TimeScaleTracker> tracker;  ///< a copy of the controller's law
   model::ChainState x0;                             ///< pinned-chain start
@@ -68,7 +68,7 @@ enum class OptionType { kNumber, kInteger, kBool, kString, kNumberList };
 using OptionValue = std::variant<std::monostate, double, int64_t, bool, std::string, std::vector<double>>;
 
 /// One declared [controller.options] key: the same fields as a row of the
-/// scenario key table (harness/scenario_keys.h).
+/// scenario key table (harness/config/scenario_keys.h).
 struct OptionKey {
   std::string key;  ///< leaf name, e.g. "kp"
   OptionType type = OptionType::kNumber;

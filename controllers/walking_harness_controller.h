@@ -18,8 +18,8 @@
 ///    the engine step.
 /// The controller computes torques only. It exposes s, ṡ, the tracking error
 /// and q_d(s) as signals; ζ0 per step, convergence and the analytic replay
-/// are evaluated by the harness (src/harness/walking_metrics.h,
-/// src/harness/analytic_replay.h).
+/// are evaluated by the harness (src/harness/metrics/walking_metrics.h,
+/// src/harness/metrics/analytic_replay.h).
 #include <vector>
 
 #include "controllers/controller.h"

@@ -1,8 +1,8 @@
 // The scenario reader: TOML text -> parseScenario (every key of the key
 // table, cross-key rules, the resolved table).
 #include "fuzz_check.h"
-#include "harness/scenario.h"
-#include "harness/toml_reader.h"
+#include "harness/config/scenario.h"
+#include "harness/config/toml_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace fivelink;

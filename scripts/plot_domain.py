@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The Poincaré domain against the engine: python3 plot_domain.py DOMAIN.json OUT.png
 
-DOMAIN.json is written by `fivelink suite` (src/harness/poincare_domain.h).
+DOMAIN.json is written by `fivelink suite` (src/studies/poincare_domain.h).
 One row per ground: every evaluated start initial.zeta_scale (green dot:
 completed, red cross: fell), the measured boundaries (black ticks), and the
 domain `gait analyze` predicts (blue band, the same for every ground: the

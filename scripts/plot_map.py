@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """A robustness map's heat map: python3 plot_map.py MAP.json OUT.png
 
-MAP.json is written by `fivelink suite` (src/harness/robustness_map.h): the
+MAP.json is written by `fivelink suite` (src/studies/robustness_map.h): the
 x and y axes (each its dotted key, and the key's meaning and unit from the
 key tables), and per cell its status and steps_to_recover. A survival map
 colours survived cells green; a run that did not survive is drawn by how it

@@ -1,6 +1,6 @@
 """The gait front section of the report: OUT/gait_front/ (front.json, front.png, gaits/).
 
-front.json (src/harness/gait_front.h) lists `points`, one gait each, designed
+front.json (src/studies/gait_front.h) lists `points`, one gait each, designed
 with Δζ² ≤ C (eq. 22) for falling C, with Table 2's postures ("table2") or
 free ones ("free"), and walked on MuJoCo from 0.8 ζ0*. The section shows
 front.png, the answer (the cheapest gait converging within the named number

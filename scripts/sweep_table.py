@@ -7,7 +7,7 @@ one column.
 Reads results.csv and the summary.json `fivelink sweep` writes beside it.
 The "all runs" row is taken from summary.json as it stands (its
 status_counts.completed, "runs" and metrics.<METRIC>.p50 / .max, computed by the harness,
-src/harness/stats.cc). A per-group row cannot come from summary.json (it
+src/harness/sweep/stats.cc). A per-group row cannot come from summary.json (it
 holds the whole sweep only), so it is computed here by the same definition:
 the completed runs (status == "completed"), the finite values of the metric,
 numpy.percentile with its default method "linear" (Hyndman-Fan type 7, the

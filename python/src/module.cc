@@ -14,10 +14,10 @@
 
 #include <fmt/format.h>
 
-#include "harness/bench.h"
-#include "harness/runner.h"
-#include "harness/scenario.h"
-#include "harness/session.h"
+#include "studies/bench.h"
+#include "harness/run/runner.h"
+#include "harness/config/scenario.h"
+#include "harness/run/session.h"
 #include "model/five_link_model.h"
 #include "model/impact.h"
 #include "model/params.h"

@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "harness/session.h"
+#include "harness/run/session.h"
 
 namespace fivelink::python {
 namespace {

@@ -16,7 +16,7 @@
 
 #include "gait/gait_file.h"
 #include "gait/gait_start.h"
-#include "harness/file_paths.h"
+#include "harness/config/file_paths.h"
 #include "py_gait.h"
 
 namespace fivelink::python {

@@ -6,8 +6,8 @@
 
 #include <vector>
 
-#include "harness/runner.h"
-#include "harness/trace_recorder.h"
+#include "harness/run/runner.h"
+#include "harness/output/trace_recorder.h"
 
 namespace fivelink::python {
 

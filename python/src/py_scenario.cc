@@ -8,7 +8,7 @@
 #include <toml++/toml.h>
 
 #include "gait/gait_start.h"
-#include "harness/controller_factory.h"
+#include "harness/run/controller_factory.h"
 #include "py_controller.h"
 
 namespace fivelink::python {

@@ -6,8 +6,8 @@
 
 #include <string>
 
-#include "harness/scenario.h"
-#include "harness/session.h"
+#include "harness/config/scenario.h"
+#include "harness/run/session.h"
 
 namespace fivelink::python {
 

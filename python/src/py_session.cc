@@ -17,8 +17,8 @@
 #include <fmt/format.h>
 
 #include "engine/plant_physics.h"
-#include "harness/runner.h"
-#include "harness/sweep_spec.h"
+#include "harness/run/runner.h"
+#include "harness/sweep/sweep_spec.h"
 #include "py_controller.h"
 #include "py_result.h"
 #include "py_scenario.h"

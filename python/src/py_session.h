@@ -9,8 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "harness/scenario.h"
-#include "harness/session.h"
+#include "harness/config/scenario.h"
+#include "harness/run/session.h"
 
 namespace fivelink::python {
 

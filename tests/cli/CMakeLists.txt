@@ -4,7 +4,7 @@
 # keeps (docs/cli.md).
 if(TARGET fivelink AND TARGET fivelink_harness)
   fivelink_add_test(cli_tests SOURCES list_test.cc robot_mjcf_test.cc exit_codes_test.cc
-                    LIBS fivelink_harness nlohmann_json::nlohmann_json fmt::fmt)
+                    LIBS fivelink_harness fivelink_studies nlohmann_json::nlohmann_json fmt::fmt)
   target_compile_definitions(cli_tests PRIVATE FIVELINK_BINARY="$<TARGET_FILE:fivelink>")
   add_dependencies(cli_tests fivelink)
 endif()

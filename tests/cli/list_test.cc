@@ -16,9 +16,9 @@
 #include "cli/cli_run.h"
 #include "common/data_paths.h"
 #include "controllers/controller_registry.h"
-#include "harness/disturbance_spec.h"
-#include "harness/robustness_map.h"
-#include "harness/scenario.h"
+#include "harness/config/disturbance_spec.h"
+#include "studies/robustness_map.h"
+#include "harness/config/scenario.h"
 #include "model/robot_file.h"
 
 namespace {

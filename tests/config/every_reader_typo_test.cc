@@ -16,10 +16,10 @@
 
 #include "controllers/signal_quantities.h"
 #include "gait/posture_spec.h"
-#include "harness/controller_factory.h"
-#include "harness/robustness_map.h"
-#include "harness/scenario.h"
-#include "harness/sweep.h"
+#include "harness/config/controller_options.h"
+#include "studies/robustness_map.h"
+#include "harness/config/scenario.h"
+#include "harness/sweep/sweep.h"
 #include "model/robot_file.h"
 
 namespace fivelink::harness {

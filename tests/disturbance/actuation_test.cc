@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "disturbance_fixture.h"
-#include "harness/disturbance.h"
-#include "harness/plant_setup.h"
+#include "harness/disturbance/disturbance.h"
+#include "harness/run/plant_setup.h"
 
 namespace fivelink::harness::test {
 namespace {

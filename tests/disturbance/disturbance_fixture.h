@@ -4,8 +4,8 @@
 #include <limits>
 #include <string>
 
-#include "harness/scenario.h"
-#include "harness/session.h"
+#include "harness/config/scenario.h"
+#include "harness/run/session.h"
 #include "harness/harness_fixture.h"
 
 namespace fivelink::harness::test {

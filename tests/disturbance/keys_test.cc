@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "disturbance_fixture.h"
-#include "harness/sweep_spec.h"
+#include "harness/sweep/sweep_spec.h"
 
 namespace fivelink::harness::test {
 namespace {

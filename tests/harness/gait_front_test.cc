@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "harness/gait_front.h"
+#include "studies/gait_front.h"
 #include "harness/harness_fixture.h"
 
 namespace fivelink::harness::test {

@@ -8,7 +8,7 @@
 #include <set>
 #include <sstream>
 
-#include "harness/output_schema.h"
+#include "harness/output/output_schema.h"
 #include "harness_fixture.h"
 
 namespace fivelink::harness::test {

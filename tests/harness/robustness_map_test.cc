@@ -1,5 +1,5 @@
-// Robustness maps (harness/robustness_map.h) and the Poincaré domain against
-// the engine (harness/poincare_domain.h): map files are checked, every cell
+// Robustness maps (studies/robustness_map.h) and the Poincaré domain against
+// the engine (studies/poincare_domain.h): map files are checked, every cell
 // carries the steps_to_recover of its own run against the undisturbed
 // one, and the domain's boundaries bracket a change of survival.
 #include <gtest/gtest.h>
@@ -9,8 +9,8 @@
 
 #include "gait/steps_to_converge.h"
 #include "harness/harness_fixture.h"
-#include "harness/poincare_domain.h"
-#include "harness/robustness_map.h"
+#include "studies/poincare_domain.h"
+#include "studies/robustness_map.h"
 
 namespace fivelink::harness::test {
 namespace {

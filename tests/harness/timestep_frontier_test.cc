@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "harness/harness_fixture.h"
-#include "harness/session.h"
-#include "harness/timestep_frontier.h"
+#include "harness/run/session.h"
+#include "studies/timestep_frontier.h"
 
 namespace fivelink::harness::test {
 namespace {

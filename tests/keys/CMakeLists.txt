@@ -2,7 +2,7 @@
 # what the table generates; files without keys, path-rule errors, reruns of
 # scenario.resolved.toml from another folder, and an installed copy.
 if(TARGET fivelink_harness)
-  fivelink_add_test(keys_table_test SOURCES keys_docs_test.cc keys_table_test.cc LIBS fivelink_harness)
+  fivelink_add_test(keys_table_test SOURCES keys_docs_test.cc keys_table_test.cc LIBS fivelink_harness fivelink_studies)
 endif()
 if(TARGET fivelink)
   fivelink_add_test(keys_cli_test SOURCES keys_cli_test.cc LIBS nlohmann_json::nlohmann_json fmt::fmt)

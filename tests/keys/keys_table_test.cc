@@ -10,7 +10,7 @@
 
 #include <fmt/format.h>
 
-#include "harness/scenario_keys.h"
+#include "harness/config/scenario_keys.h"
 
 namespace fivelink::harness {
 namespace {

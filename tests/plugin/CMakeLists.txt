@@ -12,7 +12,7 @@ if(TARGET fivelink_harness)
                  ${CMAKE_SOURCE_DIR}/tests/harness/scenario_errors_test.cc
                  ${CMAKE_SOURCE_DIR}/tests/keys/keys_docs_test.cc)
   fivelink_sanitizer_options(plugin_user_type_tests)
-  target_link_libraries(plugin_user_type_tests PRIVATE fivelink_harness GTest::gtest GTest::gmock GTest::gtest_main)
+  target_link_libraries(plugin_user_type_tests PRIVATE fivelink_harness fivelink_studies GTest::gtest GTest::gmock GTest::gtest_main)
   target_include_directories(plugin_user_type_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/src
                                                             ${CMAKE_SOURCE_DIR})
   target_compile_definitions(plugin_user_type_tests PRIVATE FIVELINK_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

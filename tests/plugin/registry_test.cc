@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "controllers/controller_registry.h"
-#include "harness/controller_factory.h"
+#include "harness/config/controller_options.h"
 #include "harness/harness_fixture.h"
-#include "harness/scenario_keys.h"
+#include "harness/config/scenario_keys.h"
 
 namespace fivelink::harness::test {
 namespace {

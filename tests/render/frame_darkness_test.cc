@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "harness/scenario.h"
-#include "harness/session.h"
+#include "harness/config/scenario.h"
+#include "harness/run/session.h"
 #include "render/frame_caption.h"
 #include "render/offscreen_renderer.h"
 #include "render/png_io.h"

@@ -58,7 +58,7 @@ def shorten(doc):
 
 
 def front_point(postures, index, bound, dzeta_sq, work, torque, predicted, engine, note=""):
-    """One point of gait_front/front.json as src/harness/gait_front.h writes it (the keys the report reads)."""
+    """One point of gait_front/front.json as src/studies/gait_front.h writes it (the keys the report reads)."""
     tols = ("0.01", "0.02", "0.05")
     p = {"postures": postures, "index": index, "max_delta_zeta_sq": bound, "delta_zeta_sq": dzeta_sq,
          "work": work, "work_relative_to_min": work / 2.3009, "max_abs_torque": torque,

@@ -4,7 +4,7 @@ if(TARGET fivelink_harness)
   fivelink_add_test(sweep_test
     SOURCES sweep_spec_test.cc sweep_results_test.cc sweep_run_test.cc sweep_journal_test.cc bench_test.cc
             sweep_stream_test.cc
-    LIBS fivelink_harness)
+    LIBS fivelink_harness fivelink_studies)
   # Own executable: it replaces the global operator new/delete.
   fivelink_add_test(harness_alloc_test SOURCES alloc_test.cc LIBS fivelink_harness)
 endif()

@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <new>
 
-#include "harness/session.h"
+#include "harness/run/session.h"
 
 namespace {
 std::atomic<long> g_allocations{0};

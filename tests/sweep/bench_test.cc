@@ -3,7 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "harness/bench.h"
+#include "studies/bench.h"
 
 namespace fivelink::harness {
 namespace {

@@ -12,8 +12,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "harness/sweep.h"
-#include "harness/sweep_journal.h"
+#include "harness/sweep/sweep.h"
+#include "harness/sweep/sweep_journal.h"
 
 namespace fivelink::harness {
 namespace {

@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "harness/stats.h"
-#include "harness/sweep_results.h"
+#include "harness/sweep/stats.h"
+#include "harness/sweep/sweep_results.h"
 
 namespace fivelink::harness {
 namespace {

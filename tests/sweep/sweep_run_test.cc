@@ -13,8 +13,8 @@
 #include <sstream>
 #include <thread>
 
-#include "harness/merge.h"
-#include "harness/sweep.h"
+#include "harness/sweep/merge.h"
+#include "harness/sweep/sweep.h"
 
 namespace fivelink::harness {
 namespace {

@@ -10,8 +10,8 @@
 #include <fstream>
 #include <set>
 
-#include "harness/decimal_grid.h"
-#include "harness/sweep_spec.h"
+#include "harness/sweep/decimal_grid.h"
+#include "harness/sweep/sweep_spec.h"
 
 namespace fivelink::harness {
 namespace {

@@ -19,11 +19,11 @@
 #include <set>
 #include <sstream>
 
-#include "harness/csv_reader.h"
-#include "harness/merge.h"
-#include "harness/sweep.h"
-#include "harness/sweep_output_stream.h"
-#include "harness/sweep_statistics.h"
+#include "harness/sweep/csv_reader.h"
+#include "harness/sweep/merge.h"
+#include "harness/sweep/sweep.h"
+#include "harness/sweep/sweep_output_stream.h"
+#include "harness/sweep/sweep_statistics.h"
 
 namespace fivelink::harness {
 namespace {

@@ -1,0 +1,153 @@
+// Reading, checking and writing scenario keys through the key table.
+#include <map>
+
+#include <fmt/format.h>
+
+#include "config/key_suggestion.h"
+#include "harness/config/scenario_keys.h"
+#include "harness/config/toml_reader.h"
+
+namespace fivelink::harness {
+namespace {
+
+std::string parentOf(const std::string& dotted) {
+  const auto dot = dotted.rfind('.');
+  return dot == std::string::npos ? "" : dotted.substr(0, dot);
+}
+
+std::string leafOf(const std::string& dotted) {
+  const auto dot = dotted.rfind('.');
+  return dot == std::string::npos ? dotted : dotted.substr(dot + 1);
+}
+
+/// One TomlReader per (sub-)table, created on first use from its parent's.
+class ReaderTree {
+ public:
+  ReaderTree(const toml::table& root, const std::string& source) {
+    readers_.emplace("", TomlReader(root, source));
+  }
+  TomlReader& at(const std::string& prefix) {
+    auto it = readers_.find(prefix);
+    if (it != readers_.end()) return it->second;
+    TomlReader sub = at(parentOf(prefix)).sub(leafOf(prefix));
+    return readers_.emplace(prefix, std::move(sub)).first->second;
+  }
+  /// Unknown keys: the deepest tables first, so a typo names its full key.
+  void finish() const {
+    for (auto it = readers_.rbegin(); it != readers_.rend(); ++it) it->second.finish();
+  }
+
+ private:
+  std::map<std::string, TomlReader> readers_;
+};
+
+}  // namespace
+
+KeyRead readKey(const ScenarioKey& k, TomlReader& r, const std::string& leaf) {
+  KeyRead out;
+  out.given = r.has(leaf);
+  out.where = r.where(leaf);
+  out.source = r.source();
+  const bool optional = std::holds_alternative<std::monostate>(k.fallback);
+  if (optional && !out.given && k.type != KeyType::kTable) {
+    r.take(leaf);
+    return out;
+  }
+  switch (k.type) {
+    case KeyType::kNumber:
+      out.value = r.number(leaf, optional ? 0.0 : std::get<double>(k.fallback), k.lo, k.hi, k.unit, k.lo_open);
+      break;
+    case KeyType::kInteger:
+      out.value = r.integer64(leaf, optional ? 0 : std::get<int64_t>(k.fallback), static_cast<int64_t>(k.lo),
+                              static_cast<int64_t>(k.hi));
+      break;
+    case KeyType::kBool:
+      out.value = r.boolean(leaf, optional ? false : std::get<bool>(k.fallback));
+      break;
+    case KeyType::kString:
+    case KeyType::kPath:
+      out.value = r.string(leaf, optional ? "" : std::get<std::string>(k.fallback), k.allowed);
+      break;
+    case KeyType::kNumberList:
+      out.value = r.numbers(leaf, std::get<std::vector<double>>(k.fallback), k.count, k.lo, k.hi, k.unit);
+      break;
+    case KeyType::kTable:
+      if (const toml::table* t = r.rawTable(leaf)) {
+        out.value = *t;
+        for (const auto& [key, v] : *t) out.lines[std::string(key.str())] = v.source().begin.line;
+      }
+      break;
+  }
+  return out;
+}
+
+std::map<std::string, std::string> readScenarioKeys(const toml::table& table, const std::string& source,
+                                                    Scenario& s) {
+  ReaderTree tree(table, source);
+  std::map<std::string, std::string> given;
+  for (const ScenarioKey& k : scenarioKeys()) {
+    const KeyRead r = readKey(k, tree.at(parentOf(k.key)), leafOf(k.key));
+    if (r.given) given.emplace(k.key, r.where);
+    k.store(s, r);
+  }
+  s.disturbances = readDisturbances(tree.at(""));
+  tree.finish();
+  return given;
+}
+
+std::string scenarioKeySuggestion(const std::string& dotted) {
+  std::vector<std::string> names;
+  for (const ScenarioKey& k : scenarioKeys()) names.push_back(k.key);
+  return config::didYouMean(dotted, names);
+}
+
+const ScenarioKey* findScenarioKey(const std::string& dotted) {
+  for (const ScenarioKey& k : scenarioKeys()) {
+    if (k.key == dotted) return &k;
+    if (k.type == KeyType::kTable && dotted.rfind(k.key + ".", 0) == 0) return &k;
+  }
+  return nullptr;
+}
+
+const ScenarioKey& checkScenarioKey(const std::string& dotted, const toml::node& value,
+                                    const std::string& source, int line) {
+  const std::string at = line > 0 ? fmt::format("{}:{}", source, line) : source;
+  const ScenarioKey* k = findScenarioKey(dotted);
+  if (!k) throw ScenarioError(fmt::format("{}: unknown scenario key '{}'{}", at, dotted, scenarioKeySuggestion(dotted)));
+  if (k->type == KeyType::kTable && k->key != dotted) return *k;  // inside a free-form table
+  // A one-key copy read as the key's parent table, with the sweep file's line.
+  toml::table one;
+  value.visit([&](const auto& v) { one.insert(leafOf(dotted), v); });
+  const std::string parent = parentOf(dotted);
+  TomlReader r(one, source, parent.empty() ? "" : parent + ".",
+               {{leafOf(dotted), static_cast<uint32_t>(std::max(line, 0))}});
+  readKey(*k, r, leafOf(dotted));
+  return *k;
+}
+
+toml::table resolvedScenarioTable(const Scenario& s) {
+  toml::table out;
+  for (const ScenarioKey& k : scenarioKeys()) {
+    const KeyValue v = k.resolved(s);
+    std::visit(
+        [&](const auto& x) {
+          using T = std::decay_t<decltype(x)>;
+          if constexpr (std::is_same_v<T, std::monostate>) {
+            return;
+          } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+            toml::array a;
+            for (double d : x) a.push_back(d);
+            setKey(out, k.key, a);
+          } else if constexpr (std::is_same_v<T, toml::table>) {
+            setKey(out, k.key, x);
+          } else {
+            setKey(out, k.key, toml::value<T>(x));
+          }
+        },
+        v);
+  }
+  if (!s.disturbances.empty()) out.insert("disturbance", resolvedDisturbances(s.disturbances));
+  return out;
+}
+
+}  // namespace fivelink::harness

@@ -1,0 +1,69 @@
+#include "harness/disturbance/disturbance.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "harness/config/scenario.h"
+
+namespace fivelink::harness {
+
+DisturbanceRecord Disturbance::record() const {
+  DisturbanceRecord r;
+  r.kind = spec_.kind;
+  r.name = spec_.name;
+  r.values = spec_.values;
+  return r;
+}
+
+std::unique_ptr<Disturbance> makeDisturbance(const DisturbanceSpec& spec, const model::FiveLinkModel& truth) {
+  const DisturbanceKind* kind = findDisturbanceKind(spec.kind);
+  if (!kind) throw ScenarioError(fmt::format("{}: unknown disturbance kind '{}'", spec.where, spec.kind));
+  if (kind->family == "push") return makePush(spec);
+  if (kind->family == "terrain") return makeTerrain(spec);
+  if (kind->family == "sensing") return makeSensing(spec, truth);
+  return makeActuation(spec);
+}
+
+std::vector<std::unique_ptr<Disturbance>> makeDisturbances(const std::vector<DisturbanceSpec>& specs,
+                                                           const model::FiveLinkModel& truth) {
+  std::vector<std::unique_ptr<Disturbance>> out;
+  for (const DisturbanceSpec& s : specs) out.push_back(makeDisturbance(s, truth));
+  return out;
+}
+
+TerrainPlan terrainPlan(const std::vector<DisturbanceSpec>& specs, double start_x) {
+  TerrainPlan plan;
+  plan.start_x = start_x;
+  for (const DisturbanceSpec& s : specs) {
+    const DisturbanceKind* kind = findDisturbanceKind(s.kind);
+    if (kind && kind->family == "terrain") makeTerrain(s)->addTerrain(plan);
+  }
+  return plan;
+}
+
+namespace {
+/// The surface at x: (height, inclination).
+std::pair<double, double> surfaceAt(const TerrainPlan& p, double x) {
+  double h = p.ground_z, a = 0.0;
+  if (p.slope_angle) {
+    h = p.ground_z + (x - p.slope_x) * std::tan(*p.slope_angle);
+    a = *p.slope_angle;
+  }
+  for (const TerrainBox& b : p.boxes) {
+    const double run = b.length * std::cos(b.pitch);
+    const double top = b.z_top + (x - b.x_start) * std::tan(b.pitch);
+    if (x >= b.x_start && x < b.x_start + run && top >= h) {
+      h = top;
+      a = b.pitch;
+    }
+  }
+  return {h, a};
+}
+}  // namespace
+
+double TerrainPlan::heightAt(double x) const { return surfaceAt(*this, x).first; }
+double TerrainPlan::angleAt(double x) const { return surfaceAt(*this, x).second; }
+
+}  // namespace fivelink::harness

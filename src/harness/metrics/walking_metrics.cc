@@ -1,0 +1,95 @@
+#include "harness/metrics/walking_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fivelink::harness {
+
+WalkingMetrics::WalkingMetrics(const model::FiveLinkModel& truth, const ContactMetrics& contact,
+                               std::optional<double> zeta0_predicted, std::optional<double> stair_x,
+                               int phase_signal, int max_steps)
+    : truth_(truth), contact_(contact), zeta0_predicted_(zeta0_predicted), stair_x_(stair_x),
+      phase_signal_(phase_signal) {
+  const size_t n = max_steps > 0 ? static_cast<size_t>(max_steps) + 1 : 4096;
+  steps_.reserve(n);
+  zeta0_.reserve(n + 1);
+  s_at_touchdown_.reserve(n);
+}
+
+void WalkingMetrics::onStart(const StepSample& initial) {
+  const controllers::Observation& obs = *initial.obs;
+  zeta0_.push_back(truth_.floating(obs.state.stance).angularMomentumAbout(obs.state, obs.state.p_W_base));
+  step_start_t_ = initial.t;
+  step_start_x_ = (*initial.foot_W)[static_cast<int>(initial.stance)].x();
+}
+
+void WalkingMetrics::onStep(const StepSample& s) {
+  const ContactFlags& f = contact_.flags();
+  const auto& contacts = *s.contacts;
+  const int st = static_cast<int>(s.stance), sw = 1 - st;
+  for (int k = 0; k < 2; ++k) {
+    if (!f.loaded[k]) continue;
+    const double ratio = contacts[k].frictionRatio();
+    if (f.single_support)
+      current_.max_friction_ratio = std::max(current_.max_friction_ratio, ratio);
+    else
+      current_.max_friction_ratio_transfer = std::max(current_.max_friction_ratio_transfer, ratio);
+  }
+  const double h = (*s.foot_W)[sw].y() - (*s.foot_W)[st].y();
+  current_.peak_swing_height = std::max(current_.peak_swing_height, h);
+  if (f.settled && f.single_support)
+    current_.min_normal_force =
+        std::min(current_.min_normal_force, contacts[st].inContact() ? contacts[st].contact_normal : 0.0);
+  if (f.settled)
+    for (const engine::FootContact& fc : contacts)
+      current_.peak_normal_force = std::max(current_.peak_normal_force, fc.contact_normal);
+  for (int j = 0; j < 5; ++j) current_.peak_torque[j] = std::max(current_.peak_torque[j], std::abs((*s.tau)(j)));
+  current_.stance_slip_mm = contact_.currentSlipMm(s.stance);
+}
+
+void WalkingMetrics::onTouchdown(const TouchdownEvent& e) {
+  current_.t_touchdown = e.t;
+  current_.duration = e.t - step_start_t_;
+  current_.length = e.x_touchdown - step_start_x_;
+  current_.x_touchdown = e.x_touchdown;
+  steps_.push_back(current_);
+  current_ = StepRecord{};
+  step_start_t_ = e.t;
+  step_start_x_ = e.x_touchdown;
+  if (stair_x_ && stair_touchdown_ < 0 && e.x_touchdown >= *stair_x_) stair_touchdown_ = static_cast<int>(steps_.size());
+  if (phase_signal_ >= 0) s_at_touchdown_.push_back(e.signals[phase_signal_]);
+  const controllers::Observation& obs = *e.obs_new_stance;
+  zeta0_.push_back(truth_.floating(e.new_stance).angularMomentumAbout(obs.state, obs.state.p_W_base));
+}
+
+WalkingResult WalkingMetrics::result(bool fell) const {
+  WalkingResult r;
+  r.steps = steps_;
+  r.zeta0 = zeta0_;
+  r.s_at_touchdown = s_at_touchdown_;
+  r.zeta0_predicted = zeta0_predicted_;
+  // Converged = mean of the last 3 ζ0; steps_to_converge = the first index
+  // after which ζ0 stays within 2 % of it. Settled: the last 3 agree within
+  // 0.5 % (a drifting tail makes "converged" a moving target, and
+  // steps_to_converge is then null). Null with fewer than 3 touchdowns.
+  const size_t n = zeta0_.size();
+  if (n >= 4 && !fell) {
+    const double conv = (zeta0_[n - 1] + zeta0_[n - 2] + zeta0_[n - 3]) / 3.0;
+    const double lo = std::min({zeta0_[n - 1], zeta0_[n - 2], zeta0_[n - 3]});
+    const double hi = std::max({zeta0_[n - 1], zeta0_[n - 2], zeta0_[n - 3]});
+    r.zeta0_settled = hi - lo <= 0.005 * std::abs(conv);
+    r.zeta0_converged = conv;
+    if (zeta0_predicted_) r.zeta0_offset = (conv - *zeta0_predicted_) / *zeta0_predicted_;
+    const int k = r.zeta0_settled ? stepsToConverge(zeta0_, conv, 0.02) : -1;
+    if (k >= 0) r.steps_to_converge = k;
+  }
+  // The first touchdown past the stair edge: zeta0 index k_s.
+  // steps_to_reconverge counts touchdowns from it until ζ0 stays within 2 %
+  // of zeta0_converged (0 if it never left).
+  r.stair = stair_x_.has_value();
+  if (stair_touchdown_ > 0) r.stair_touchdown = stair_touchdown_;
+  if (stair_touchdown_ > 0 && r.steps_to_converge) r.steps_to_reconverge = std::max(0, *r.steps_to_converge - stair_touchdown_);
+  return r;
+}
+
+}  // namespace fivelink::harness

@@ -1,0 +1,79 @@
+#pragma once
+/// Walking metrics, evaluated by the harness from the engine's state: one
+/// record per step (duration, length, touchdown x, swing height, friction,
+/// normal force, slip, torque peaks), ζ0 just after every touchdown on the
+/// TRUE plant model (seed 002 eq. (24): ζ = angular momentum about the
+/// stance foot), its Poincaré prediction ζ0*, convergence and the stair's
+/// re-convergence.
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "gait/steps_to_converge.h"
+#include "harness/metrics/contact_metrics.h"
+#include "harness/core/step_observer.h"
+#include "model/five_link_model.h"
+
+namespace fivelink::harness {
+
+struct StepRecord {
+  double t_touchdown = 0.0, duration = 0.0, length = 0.0;
+  double x_touchdown = 0.0;        ///< world x of the foot that landed, m
+  double peak_swing_height = 0.0;  ///< m above the stance foot
+  /// Stance foot in single support (swing foot off the ground), after settle.
+  double max_friction_ratio = 0.0, min_normal_force = 1e300;
+  /// Either loaded foot while both feet touch the ground (the weight transfer
+  /// around a touchdown): the transfer at the step's start (the old stance
+  /// foot leaving, after the detection) and at its end (the new foot landing,
+  /// before the detection).
+  double max_friction_ratio_transfer = 0.0;
+  double stance_slip_mm = 0.0;
+  double peak_normal_force = 0.0;  ///< N, either foot (the touchdown impact peak), after settle
+  std::array<double, 5> peak_torque{};  ///< |τ| per joint (chain order of the step)
+};
+
+struct WalkingResult {
+  std::vector<StepRecord> steps;
+  /// zeta0[0]: the start; zeta0[k], k >= 1: just after touchdown k. Our sign
+  /// (forward rotation positive).
+  std::vector<double> zeta0;
+  std::vector<double> s_at_touchdown;  ///< the controller's phase at each touchdown (if it has one)
+  std::optional<double> zeta0_predicted;  ///< ζ0* of the gait's Poincaré map
+  /// Mean of the last 3 ζ0 (needs >= 3 touchdowns and no fall).
+  std::optional<double> zeta0_converged, zeta0_offset;
+  bool zeta0_settled = false;           ///< the last 3 ζ0 within 0.5 %
+  std::optional<int> steps_to_converge; ///< first index after which ζ0 stays within 2 %
+  bool stair = false;                   ///< the scenario has a stair
+  std::optional<int> stair_touchdown;   ///< first touchdown past the stair edge
+  std::optional<int> steps_to_reconverge;
+};
+
+/// The counting rule shared with the Poincaré prediction (gait/steps_to_converge.h).
+using gait::stepsToConverge;
+
+class WalkingMetrics final : public StepObserver {
+ public:
+  /// `truth`: the plant's own parameters (ζ0 is measured, not believed).
+  /// `stair_x`: x of the stair edge, or nullopt. `max_steps` sizes buffers.
+  WalkingMetrics(const model::FiveLinkModel& truth, const ContactMetrics& contact, std::optional<double> zeta0_predicted,
+                 std::optional<double> stair_x, int phase_signal, int max_steps);
+  void onStart(const StepSample& initial) override;
+  void onStep(const StepSample& sample) override;
+  void onTouchdown(const TouchdownEvent& event) override;
+  int touchdowns() const { return static_cast<int>(steps_.size()); }
+  /// `fell`: no convergence claim for a run that did not complete.
+  WalkingResult result(bool fell) const;
+
+ private:
+  const model::FiveLinkModel& truth_;  // owned by the session, which outlives its observers
+  const ContactMetrics& contact_;
+  std::optional<double> zeta0_predicted_, stair_x_;
+  int phase_signal_;  ///< index of the controller's phase signal, -1 if none
+  std::vector<StepRecord> steps_;
+  std::vector<double> zeta0_, s_at_touchdown_;
+  StepRecord current_;
+  double step_start_t_ = 0.0, step_start_x_ = 0.0;
+  int stair_touchdown_ = -1;
+};
+
+}  // namespace fivelink::harness

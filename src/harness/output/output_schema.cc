@@ -1,0 +1,120 @@
+#include "harness/output/output_schema.h"
+
+namespace fivelink::harness {
+
+const std::vector<SummaryKey>& summaryKeys() {
+  static const std::vector<SummaryKey> keys = {
+      {"scenario", "", "scenario name"},
+      {"status", "", "completed | fell | diverged | error"},
+      {"fall_category", "", "hip_low | torso_tilt | non_foot_contact; null unless status = fell"},
+      {"fall_detail", "", "the stop rule that fired, with the time and the measured values"},
+      {"error", "", "why a diverged or failed run stopped"},
+      {"plant_model_differences", "",
+       "only with plant.mjcf: where the MJCF's inertial data and geometry differ from plant.robot, "
+       "\"link quantity: robot -> mjcf\" (fivelink check-model); the harness evaluates with the MJCF's"},
+      {"duration_s", "s", "simulated time"},
+      {"steps", "", "touchdowns detected (walking); 0 otherwise"},
+      {"engine_steps", "", "mj_step calls"},
+      {"wall_time_s", "s", "wall time of the whole run: the sum of wall_time_per_phase_s"},
+      {"wall_time_per_phase_s", "s", "stepping (setup and loop), replay, outputs, plots, renders"},
+      {"real_time_factor_stepping", "", "duration_s / wall_time_per_phase_s.stepping"},
+      {"mu", "", "the ground's friction coefficient (the LuGre beta on Hunt-Crossley ground)"},
+      {"renders", "", "frames written and the stick diagram's path (--render)"},
+      {"disturbances", "", "the scenario's [[disturbance]] entries, in file order (absent without any)"},
+      {"disturbances[].kind", "", "push, stairs, slope, rough, sensor_noise, quantization, sensor_delay, "
+                                  "torque_limit, motor_lag, control_rate"},
+      {"disturbances[].name", "", "the entry's name (sweeps: disturbance.<name>.<key>)"},
+      {"disturbances[].keys", "", "every key of the entry with the value the run used (docs/scenarios.md)"},
+      {"disturbances[].applied", "",
+       "what it did: push started_at_s (-1: never), engine_steps_applied, impulse_x_Ns, impulse_z_Ns, "
+       "body_link (0 torso, 1 left thigh, 2 left shank, 3 right thigh, 4 right shank); torque_limit "
+       "joint_steps_clipped"},
+      {"plots_error", "", "set when scripts/plots.py failed"},
+      {"metrics.controller", "", "controller name"},
+      {"metrics.max_abs_torque", "N·m", "largest |ctrl| per actuator"},
+      {"metrics.chattering", "N·m/s", "total variation of the joint torques per second"},
+      {"metrics.min_normal_force", "N",
+       "per foot: smallest normal force where the foot should be on the ground (the stance foot in single "
+       "support; both feet in double support), after record.settle_time"},
+      {"metrics.min_normal_force_steady", "N", "as min_normal_force, skipping 5 ms after every contact event"},
+      {"metrics.mu", "", "as the top-level mu"},
+      {"metrics.max_friction_ratio", "", "largest |F_t|/F_n of a loaded foot (> 5 % of the weight)"},
+      {"metrics.max_friction_ratio_steady", "", "as max_friction_ratio, skipping 5 ms after every contact event"},
+      {"metrics.max_friction_ratio_single_support", "", "walking: largest |F_t|/F_n of the stance foot in single support"},
+      {"metrics.foot_slip_mm", "mm", "per foot: largest slip of the loaded contact point (rolling excluded)"},
+      {"metrics.foot_lift_mm", "mm", "double support, per foot: largest rise of the foot tip above its start"},
+      {"metrics.max_penetration_mm", "mm", "per foot: deepest penetration while loaded"},
+      {"metrics.mean_loaded_penetration_mm", "mm", "per foot: mean penetration while loaded"},
+      {"metrics.min_hip_height", "m", "lowest hip height above the lower foot"},
+      {"metrics.max_torso_deviation_rad", "rad", "largest |theta3|"},
+      {"metrics.max_abs_joint_error_rad", "rad", "largest |theta_d - theta| over the links"},
+      {"metrics.rms_joint_error_rad", "rad", "RMS of theta_d - theta (mean over the five links)"},
+      {"metrics.max_abs_error", "m or rad", "task space, per coordinate (x_h, y_h in m; theta3 in rad): largest |e|"},
+      {"metrics.rms_error", "m or rad", "task space, per coordinate: RMS of e"},
+      {"metrics.per_step[].t_touchdown", "s", "walking, one record per step: time of the touchdown that ends it"},
+      {"metrics.per_step[].x_touchdown", "m", "world x of the foot that landed"},
+      {"metrics.per_step[].duration", "s", "step duration"},
+      {"metrics.per_step[].length", "m", "x of the landing foot minus x of the previous one"},
+      {"metrics.per_step[].peak_swing_height", "m", "highest swing foot above the stance foot"},
+      {"metrics.per_step[].max_friction_ratio", "", "stance foot, single support"},
+      {"metrics.per_step[].max_friction_ratio_transfer", "", "either loaded foot while both touch the ground"},
+      {"metrics.per_step[].min_normal_force", "N", "stance foot, single support; null without a sample"},
+      {"metrics.per_step[].stance_slip_mm", "mm", "slip of the stance contact point in the step"},
+      {"metrics.per_step[].peak_normal_force", "N", "either foot (the touchdown impact peak)"},
+      {"metrics.per_step[].peak_torque", "N·m", "|tau| per joint role: stance_knee, stance_hip, swing_hip, swing_knee"},
+      {"metrics.per_step[].zeta0", "kg·m²/s", "zeta just after the touchdown that ends the step"},
+      {"metrics.per_step[].rms_tracking_error_rad", "rad", "RMS joint tracking error over the step"},
+      {"metrics.zeta0", "kg·m²/s",
+       "angular momentum about the stance foot on the plant's model: [0] at the start, [k] just after touchdown k; "
+       "forward rotation positive (seed 002 uses the opposite sign)"},
+      {"metrics.zeta0_predicted", "kg·m²/s", "fixed point zeta0* of the gait's Poincaré map"},
+      {"metrics.s_at_touchdown", "", "the controller's phase s at each touchdown"},
+      {"metrics.rms_tracking_error_per_step", "rad", "as per_step[].rms_tracking_error_rad"},
+      {"metrics.zeta0_converged", "kg·m²/s", "mean of the last 3 zeta0; null if fewer than 3 touchdowns or not completed"},
+      {"metrics.zeta0_offset", "", "(zeta0_converged - zeta0_predicted) / zeta0_predicted"},
+      {"metrics.steps_to_converge", "", "first zeta0 index after which zeta0 stays within 2 % of zeta0_converged"},
+      {"metrics.zeta0_settled", "", "the last 3 zeta0 agree within 0.5 %"},
+      {"metrics.stair_touchdown", "", "zeta0 index of the first touchdown past the stair edge"},
+      {"metrics.steps_to_reconverge", "", "steps_to_converge counted from stair_touchdown"},
+      {"metrics.zeta0_analytic", "kg·m²/s", "zeta0 of the analytic hybrid replay (seed 002 §5), same layout"},
+      {"metrics.zeta0_engine_vs_analytic_max_rel", "", "largest |zeta0 - zeta0_analytic| / |zeta0_analytic| over the steps"},
+      {"metrics.zeta0_engine_vs_analytic_steps_compared", "", "steps in that comparison"},
+      {"metrics.analytic_failure", "", "why the analytic replay stopped early"},
+      {"metrics.force_engine_vs_analytic", "N",
+       "per control step, max over the feet of |F_engine - F_(12b)| (Mu & Wu 2004 eq. (12b)): max_N, rms_N, "
+       "median_N, p99_N (0.25 N bins), steps_over_10N, steps_compared, steps_without_contact"},
+  };
+  static const std::vector<SummaryKey> all = [] {
+    // The walking keys are repeated at the top level of summary.json.
+    std::vector<SummaryKey> out = keys;
+    for (const char* k : {"zeta0", "zeta0_predicted", "zeta0_converged", "zeta0_offset", "steps_to_converge",
+                          "zeta0_engine_vs_analytic_max_rel", "zeta0_analytic", "per_step", "max_friction_ratio",
+                          "min_normal_force", "zeta0_settled", "steps_to_reconverge", "stair_touchdown"})
+      for (const SummaryKey& s : keys) {
+        const std::string from = std::string("metrics.") + k;
+        if (s.key == from || s.key.rfind(from + "[]", 0) == 0)
+          out.push_back({s.key.substr(8), s.unit, s.meaning + " (copy of " + s.key + ")"});
+      }
+    return out;
+  }();
+  return all;
+}
+
+nlohmann::json schemaJson(const std::vector<TraceColumn>& columns) {
+  nlohmann::json trace = nlohmann::json::array();
+  for (const TraceColumn& c : columns) {
+    nlohmann::json j = {{"column", c.name}, {"unit", c.unit}, {"quantity", c.quantity}, {"meaning", c.meaning}};
+    if (c.index) j["index"] = c.index;
+    if (!c.foot.empty()) j["foot"] = c.foot;
+    if (!c.axis.empty()) j["axis"] = c.axis;
+    if (!c.joint.empty()) j["joint"] = c.joint;
+    if (!c.coordinate.empty()) j["coordinate"] = c.coordinate;
+    trace.push_back(j);
+  }
+  nlohmann::json summary = nlohmann::json::array();
+  for (const SummaryKey& k : summaryKeys())
+    summary.push_back({{"key", k.key}, {"unit", k.unit}, {"meaning", k.meaning}});
+  return {{"schema_version", 1}, {"trace", trace}, {"summary", summary}};
+}
+
+}  // namespace fivelink::harness
