@@ -3,15 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <map>
-#include <mutex>
-#include <sstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
 #include "common/data_paths.h"
+#include "common/file_text_cache.h"
 #include "config/toml_reader.h"
 
 namespace fivelink::model {
@@ -243,24 +241,8 @@ RobotDescription loadRobot(const std::string& name_or_path) {
   // Read and checked once per process per file text: every run of a sweep
   // reads the same robot files, and the TOML parse was most of a run's set-up.
   // An edited file is read again; a bad file is never kept.
-  const std::string path = robotFilePath(name_or_path);
-  std::string text;
-  if (std::ifstream in(path, std::ios::binary); in) {
-    std::ostringstream all;
-    all << in.rdbuf();
-    text = all.str();
-  }
-  static std::mutex mutex;
-  static auto* cache = new std::map<std::string, std::pair<std::string, RobotDescription>>();  // lives until exit
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    const auto it = cache->find(path);
-    if (it != cache->end() && !text.empty() && it->second.first == text) return it->second.second;
-  }
-  RobotDescription robot = loadRobotFile(path);  // throws on a bad file
-  std::lock_guard<std::mutex> lock(mutex);
-  (*cache)[path] = {text, robot};
-  return robot;
+  static auto* cache = new common::FileTextCache<RobotDescription>();  // lives until exit
+  return cache->get(robotFilePath(name_or_path), [](const std::string& path) { return loadRobotFile(path); });
 }
 
 std::vector<std::string> robotNames() {

@@ -1,14 +1,12 @@
 #include "harness/run/controller_factory.h"
 
 #include <filesystem>
-#include <fstream>
-#include <map>
 #include <memory>
-#include <mutex>
-#include <sstream>
+#include <string>
 
 #include <fmt/format.h>
 
+#include "common/file_text_cache.h"
 #include "gait/gait_file.h"
 #include "gait/gait_robot.h"
 #include "harness/run/plant_setup.h"
@@ -23,23 +21,10 @@ namespace {
 /// text (a sweep's runs share one): the JSON parse is most of a walking run's
 /// setup otherwise. An edited file is read again.
 std::shared_ptr<const gait::GaitFile> cachedGaitFile(const std::string& path) {
-  std::string text;
-  if (std::ifstream in(path, std::ios::binary); in) {
-    std::ostringstream all;
-    all << in.rdbuf();
-    text = all.str();
-  }
-  static std::mutex mutex;
-  static auto* cache = new std::map<std::string, std::pair<std::string, std::shared_ptr<const gait::GaitFile>>>();
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    const auto it = cache->find(path);
-    if (it != cache->end() && !text.empty() && it->second.first == text) return it->second.second;
-  }
-  auto gait = std::make_shared<const gait::GaitFile>(gait::loadGaitFile(path));  // throws on a bad file
-  std::lock_guard<std::mutex> lock(mutex);
-  (*cache)[path] = {text, gait};
-  return gait;
+  static auto* cache = new common::FileTextCache<std::shared_ptr<const gait::GaitFile>>();  // lives until exit
+  return cache->get(path, [](const std::string& p) {
+    return std::make_shared<const gait::GaitFile>(gait::loadGaitFile(p));  // throws on a bad file
+  });
 }
 
 /// A gait runs only on the robot it was designed for: the controller's
