@@ -9,9 +9,9 @@
 #include <memory>
 
 #include "command_registry.h"
+#include "harness/sweep/sweep.h"
 #include "studies/bench.h"
 #include "studies/python_bench.h"
-#include "harness/sweep/sweep.h"
 
 namespace {
 

@@ -9,9 +9,9 @@
 
 #include "command_registry.h"
 #include "common/data_paths.h"
-#include "studies/catalog.h"
-#include "harness/output/output_files.h"
 #include "harness/config/scenario_keys.h"
+#include "harness/output/output_files.h"
+#include "studies/catalog.h"
 
 namespace {
 

@@ -8,9 +8,9 @@
 
 #include "command_registry.h"
 #include "harness/output/output_files.h"
+#include "harness/sweep/sweep.h"
 #include "studies/poincare_domain.h"
 #include "studies/robustness_map.h"
-#include "harness/sweep/sweep.h"
 
 namespace {
 

@@ -2,8 +2,8 @@
 // Carlo), the per-value checks of `fivelink sweep`, and the first and last
 // run's parameters and scenario.
 #include "fuzz_check.h"
-#include "harness/sweep/sweep_spec.h"
 #include "harness/config/toml_reader.h"
+#include "harness/sweep/sweep_spec.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace fivelink;

@@ -5,7 +5,7 @@
 #include <memory>
 
 #include <fmt/format.h>
-#include <toml++/toml.h>
+#include "config/toml_reader.h"
 
 #include "gait/gait_start.h"
 #include "harness/run/controller_factory.h"

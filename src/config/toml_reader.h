@@ -7,6 +7,9 @@
 /// Errors are ConfigError "FILE:LINE: key 'a.b' ..." naming the file, the
 /// line, the dotted key and the allowed range; an unknown key also names the
 /// nearest known key when one is close (config/key_suggestion.h).
+///
+/// This header is the one file that includes toml++: every other file sees
+/// a parsed file through the names below (config::Table, ...).
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -20,6 +23,13 @@
 #include "config/config_error.h"
 
 namespace fivelink::config {
+
+/// A parsed TOML table, value, array and typed value, as every layer sees them.
+using Table = toml::table;
+using Node = toml::node;
+using Array = toml::array;
+template <class T>
+using Value = toml::value<T>;
 
 class TomlReader {
  public:

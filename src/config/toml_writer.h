@@ -6,7 +6,7 @@
 /// are not bare ([A-Za-z0-9_-]+) are quoted.
 #include <string>
 
-#include <toml++/toml.h>
+#include "config/toml_reader.h"
 
 namespace fivelink::config {
 
@@ -15,6 +15,6 @@ namespace fivelink::config {
 std::string tomlNumber(double value);
 
 /// The whole table as a TOML document.
-std::string tomlText(const toml::table& table);
+std::string tomlText(const Table& table);
 
 }  // namespace fivelink::config

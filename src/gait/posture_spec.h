@@ -18,8 +18,8 @@
 #include <string>
 
 #include <Eigen/Dense>
-#include <toml++/toml.h>
 
+#include "config/toml_reader.h"
 #include "gait/inverse_kinematics.h"
 
 namespace fivelink::gait {
@@ -58,7 +58,7 @@ const char* postureBoundKey(PostureCoord c);
 
 /// Parses a posture table. Throws std::invalid_argument
 /// "SOURCE:LINE: key 'end.hip' ..." naming the key and the allowed range.
-PostureSpec parsePostureSpec(const toml::table& table, const std::string& source);
+PostureSpec parsePostureSpec(const config::Table& table, const std::string& source);
 /// Reads a posture file (TOML). Throws std::invalid_argument on a missing
 /// file, a syntax error or a bad key.
 PostureSpec loadPostureSpec(const std::string& path);

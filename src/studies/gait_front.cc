@@ -17,11 +17,11 @@
 #include "gait/gait_design.h"
 #include "gait/posture_spec.h"
 #include "gait/steps_to_converge.h"
-#include "harness/output/output_files.h"
-#include "harness/run/runner.h"
 #include "harness/config/scenario.h"
-#include "harness/sweep/sweep.h"
+#include "harness/output/output_files.h"
 #include "harness/output/plot_script.h"
+#include "harness/run/runner.h"
+#include "harness/sweep/sweep.h"
 
 namespace fs = std::filesystem;
 

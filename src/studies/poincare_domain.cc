@@ -14,13 +14,13 @@
 #include "gait/gait_file.h"
 #include "gait/gait_robot.h"
 #include "harness/config/file_paths.h"
-#include "harness/output/output_files.h"
-#include "harness/run/runner.h"
 #include "harness/config/scenario.h"
+#include "harness/output/output_files.h"
+#include "harness/output/plot_script.h"
+#include "harness/run/runner.h"
 #include "harness/sweep/sweep_spec.h"
 #include "model/five_link_model.h"
 #include "model/params.h"
-#include "harness/output/plot_script.h"
 
 namespace fivelink::harness {
 namespace fs = std::filesystem;

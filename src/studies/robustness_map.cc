@@ -12,11 +12,11 @@
 #include "common/data_paths.h"
 #include "gait/steps_to_converge.h"
 #include "harness/config/key_description.h"
+#include "harness/config/toml_reader.h"
 #include "harness/output/output_files.h"
+#include "harness/output/plot_script.h"
 #include "harness/run/runner.h"
 #include "harness/sweep/sweep.h"
-#include "harness/config/toml_reader.h"
-#include "harness/output/plot_script.h"
 
 namespace fivelink::harness {
 namespace fs = std::filesystem;

@@ -17,9 +17,9 @@
 #include "common/data_paths.h"
 #include "controllers/controller_registry.h"
 #include "harness/config/disturbance_spec.h"
-#include "studies/robustness_map.h"
 #include "harness/config/scenario.h"
 #include "model/robot_file.h"
+#include "studies/robustness_map.h"
 
 namespace {
 

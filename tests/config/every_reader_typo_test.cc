@@ -17,10 +17,10 @@
 #include "controllers/signal_quantities.h"
 #include "gait/posture_spec.h"
 #include "harness/config/controller_options.h"
-#include "studies/robustness_map.h"
 #include "harness/config/scenario.h"
 #include "harness/sweep/sweep.h"
 #include "model/robot_file.h"
+#include "studies/robustness_map.h"
 
 namespace fivelink::harness {
 namespace {

@@ -5,8 +5,8 @@
 #include <string>
 
 #include "harness/config/scenario.h"
-#include "harness/run/session.h"
 #include "harness/harness_fixture.h"
+#include "harness/run/session.h"
 
 namespace fivelink::harness::test {
 

@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "studies/gait_front.h"
 #include "harness/harness_fixture.h"
+#include "studies/gait_front.h"
 
 namespace fivelink::harness::test {
 namespace {

@@ -13,8 +13,8 @@
 #include <utility>
 #include <vector>
 
-#include "harness/run/runner.h"
 #include "harness/config/scenario.h"
+#include "harness/run/runner.h"
 
 namespace fivelink::harness::test {
 

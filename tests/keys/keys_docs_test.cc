@@ -9,8 +9,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "studies/catalog.h"
 #include "harness/config/scenario_keys.h"
+#include "studies/catalog.h"
 
 namespace fivelink::harness {
 namespace {

@@ -7,8 +7,8 @@
 
 #include "controllers/baseline_controllers.h"
 #include "controllers/controller_registry.h"
-#include "studies/catalog.h"
 #include "harness/config/scenario_keys.h"
+#include "studies/catalog.h"
 
 namespace fivelink::controllers {
 namespace {

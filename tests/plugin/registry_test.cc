@@ -7,8 +7,8 @@
 
 #include "controllers/controller_registry.h"
 #include "harness/config/controller_options.h"
-#include "harness/harness_fixture.h"
 #include "harness/config/scenario_keys.h"
+#include "harness/harness_fixture.h"
 
 namespace fivelink::harness::test {
 namespace {

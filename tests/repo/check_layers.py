@@ -5,7 +5,12 @@ docs/architecture.md prints it, and this check fails when the printed copy
 differs). Every C++ file under src/ and controllers/ is scanned; an include
 "a/b.h" names src/a/b.h or, failing that, a/b.h from the repository root,
 and belongs to the longest folder of the table that holds it. apps/,
-python/src/, tests/, bench/ and fuzz/ sit on top and are not scanned.
+python/src/, tests/, bench/ and fuzz/ sit on top and are not scanned for
+layers.
+
+One reader: toml++ (<toml++/...>) is included by src/config/toml_reader.h
+alone, in every C++ file of the repository (tests, apps and the Python
+module too); every other file reads TOML through src/config.
 
 Usage: check_layers.py ROOT | --self-test | --table
 (exit 0 clean, 1 findings, 2 usage)
@@ -45,6 +50,9 @@ LAYERS = [
                      "src/harness/run", "src/harness/sweep"]),
 ]
 SCANNED = ("src", "controllers")
+TOML_OWNER = "src/config/toml_reader.h"
+TOML_SCANNED = ("src", "controllers", "apps", "python/src", "tests", "bench", "fuzz", "examples")
+TOML_INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]toml\+\+/')
 SUFFIXES = (".h", ".hpp", ".cc", ".cpp")
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"')
 
@@ -96,6 +104,24 @@ def scan(root):
     return findings
 
 
+def toml_findings(root):
+    findings = []
+    for top in TOML_SCANNED:
+        for dirpath, dirnames, filenames in os.walk(os.path.join(root, top)):
+            dirnames[:] = sorted(d for d in dirnames if not d.startswith(".") and not d.startswith("build"))
+            for name in sorted(filenames):
+                if not name.endswith(SUFFIXES):
+                    continue
+                rel = os.path.relpath(os.path.join(dirpath, name), root).replace(os.sep, "/")
+                if rel == TOML_OWNER:
+                    continue
+                with open(os.path.join(root, rel), encoding="utf-8", errors="replace") as f:
+                    for n, line in enumerate(f, 1):
+                        if TOML_INCLUDE.match(line):
+                            findings.append(f"{rel}:{n}: includes toml++; read TOML through {TOML_OWNER}")
+    return findings
+
+
 def table_markdown():
     lines = ["| folder (low to high) | may include |", "| --- | --- |"]
     for folder, deps in LAYERS:
@@ -133,7 +159,15 @@ def self_test():
         found = scan(root)
         if len(found) != 1 or not found[0].startswith("src/harness/metrics/bad.cc:2:"):
             failures.append(f"a metric including a sweep header is not found as bad.cc:2: {found}")
-    print("self-test: " + ("finds an include of a higher layer" if not failures else "FAILED: " + "; ".join(failures)))
+        write(root, TOML_OWNER, "#include <toml++/toml.h>\n")
+        if toml_findings(root):
+            failures.append(f"the reader's own toml++ include is flagged: {toml_findings(root)}")
+        write(root, "tests/x/t.cc", "// a test\n#include <vector>\n#include <toml++/toml.h>\n")
+        found = toml_findings(root)
+        if len(found) != 1 or not found[0].startswith("tests/x/t.cc:3:"):
+            failures.append(f"a second toml++ include is not found as tests/x/t.cc:3: {found}")
+    print("self-test: " + ("finds an include of a higher layer and a second toml++ include" if not failures
+                           else "FAILED: " + "; ".join(failures)))
     return 1 if failures else 0
 
 
@@ -146,13 +180,13 @@ def main(argv):
     if len(argv) != 2 or not os.path.isdir(argv[1]):
         print(__doc__.strip().splitlines()[-2], file=sys.stderr)
         return 2
-    findings = scan(argv[1]) + docs_findings(argv[1])
+    findings = scan(argv[1]) + toml_findings(argv[1]) + docs_findings(argv[1])
     for f in findings:
         print(f)
     if findings:
-        print(f"{len(findings)} include(s) against the layer table")
+        print(f"{len(findings)} include(s) against the layer table or the one toml++ reader")
         return 1
-    print("layers: every include goes down the table")
+    print(f"layers: every include goes down the table; toml++ is included by {TOML_OWNER} alone")
     return 0
 
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include <toml++/toml.h>
+#include "config/toml_reader.h"
 
 #include "controllers/controller_registry.h"
 #include "harness/config/scenario.h"
@@ -33,6 +33,6 @@ controllers::Options resolveControllerOptions(const Scenario& s);
 /// resolved value (derived defaults that were not given are left out); the
 /// scenario's own table when the type is unknown or the options do not
 /// pass the check (buildController reports that).
-toml::table resolvedControllerOptions(const Scenario& s);
+config::Table resolvedControllerOptions(const Scenario& s);
 
 }  // namespace fivelink::harness

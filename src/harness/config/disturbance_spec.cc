@@ -9,9 +9,9 @@
 
 #include <fmt/format.h>
 
+#include "config/key_suggestion.h"
 #include "harness/config/file_paths.h"
 #include "harness/config/scenario.h"
-#include "config/key_suggestion.h"
 #include "harness/config/toml_reader.h"
 
 namespace fivelink::harness {

@@ -12,7 +12,7 @@
 #include <variant>
 #include <vector>
 
-#include <toml++/toml.h>
+#include "config/toml_reader.h"
 
 namespace fivelink::config {
 class TomlReader;
@@ -82,18 +82,18 @@ const DisturbanceKind* findDisturbanceKind(const std::string& kind);
 std::vector<DisturbanceSpec> readDisturbances(TomlReader& root);
 
 /// The resolved `[[disturbance]]` array (every value the run used).
-toml::array resolvedDisturbances(const std::vector<DisturbanceSpec>& specs);
+config::Array resolvedDisturbances(const std::vector<DisturbanceSpec>& specs);
 
 /// `disturbance.<name>.<key>` (the sweep form of a disturbance key).
 bool isDisturbanceKey(const std::string& dotted);
 /// Checks a sweep key `disturbance.<name>.<key>` against the base scenario's
 /// table: an entry with that name exists and its kind has that key. With a
 /// value, its type and range are checked too. Throws ScenarioError "AT: ...".
-void checkDisturbanceKey(const toml::table& base, const std::string& dotted, const toml::node* value,
+void checkDisturbanceKey(const config::Table& base, const std::string& dotted, const config::Node* value,
                          const std::string& at);
 /// Sets `disturbance.<name>.<key>` in a scenario table (the entry named
 /// <name>); throws ScenarioError when there is none.
-void setDisturbanceKey(toml::table& table, const std::string& dotted, const toml::node& value);
+void setDisturbanceKey(config::Table& table, const std::string& dotted, const config::Node& value);
 
 /// The `[[disturbance]]` part of docs/scenarios.md.
 std::string disturbanceKeysMarkdown();

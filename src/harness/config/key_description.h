@@ -5,7 +5,7 @@
 /// the keys of the base scenario's disturbance kind (disturbance_spec.h).
 #include <string>
 
-#include <toml++/toml.h>
+#include "config/toml_reader.h"
 
 namespace fivelink::harness {
 
@@ -18,6 +18,6 @@ struct KeyDescription {
 /// applied): a disturbance key `disturbance.<name>.<key>` is described by the
 /// kind of the entry named <name> ("push: force magnitude", "N"); a
 /// `controller.options.<key>` by the base's controller type.
-KeyDescription describeKey(const toml::table& base, const std::string& dotted);
+KeyDescription describeKey(const config::Table& base, const std::string& dotted);
 
 }  // namespace fivelink::harness

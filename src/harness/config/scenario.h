@@ -6,16 +6,15 @@
 /// "FILE:LINE: key 'a.b' = V is outside [lo, hi] unit"; a file without keys
 /// throws "FILE: no keys ...". Relative paths follow harness/file_paths.h.
 ///
-/// Loading goes through a toml::table so a sweep can set any dotted key
+/// Loading goes through a config::Table so a sweep can set any dotted key
 /// (setKey) before the scenario is parsed and validated.
 #include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
 
-#include <toml++/toml.h>
-
 #include "common/data_paths.h"
+#include "config/toml_reader.h"
 #include "engine/hunt_crossley.h"
 #include "harness/config/disturbance_spec.h"
 #include "harness/config/file_paths.h"
@@ -58,7 +57,7 @@ struct ControllerSpec {
   std::string type = "passive";        ///< passive | posture_ct | (paper controllers)
   std::string believed_robot;          ///< robot file name or path; defaults to plant.robot
   model::Mismatch mismatch;            ///< model (belief) factors (1+E), [0.2, 5]
-  toml::table options;                 ///< controller-specific keys, validated by the factory
+  config::Table options;                 ///< controller-specific keys, validated by the factory
   std::map<std::string, uint32_t> option_lines;  ///< source line of each option key
   std::string source;                  ///< file name, for error messages
   std::string type_where;              ///< "FILE:LINE: key 'controller.type'"
@@ -108,21 +107,21 @@ struct Scenario {
   StopSpec stop;
   RecordSpec record;
   std::vector<DisturbanceSpec> disturbances;  ///< [[disturbance]] entries, in file order
-  toml::table resolved;    ///< every key with its resolved value (paths absolute)
+  config::Table resolved;    ///< every key with its resolved value (paths absolute)
   /// Values given under a deprecated key name, by the key that replaces it:
   /// {"FILE:LINE: key 'old'", value} (read by the replacing key).
   std::map<std::string, std::pair<std::string, std::string>> alias_values;
 };
 
 /// Parse a scenario from a table (source = file name for messages).
-Scenario parseScenario(const toml::table& table, const std::string& source);
+Scenario parseScenario(const config::Table& table, const std::string& source);
 /// Read and parse a file (readTomlFile): toml syntax errors keep toml++'s
 /// text with FILE:LINE; a file without keys is an error.
-toml::table readToml(const std::string& path);
+config::Table readToml(const std::string& path);
 Scenario loadScenario(const std::string& path);
 /// Set a dotted key (e.g. "plant.scale.torso_mass") in a table, creating
 /// sub-tables; value is a TOML value (double, int, bool or string).
 /// `disturbance.<name>.<key>` sets the key of the [[disturbance]] entry named <name>.
-void setKey(toml::table& table, const std::string& dotted, const toml::node& value);
+void setKey(config::Table& table, const std::string& dotted, const config::Node& value);
 
 }  // namespace fivelink::harness

@@ -11,8 +11,7 @@
 #include <variant>
 #include <vector>
 
-#include <toml++/toml.h>
-
+#include "config/toml_reader.h"
 #include "harness/config/scenario.h"
 
 namespace fivelink::config {
@@ -35,7 +34,7 @@ enum class KeyType {
 
 /// A key's value; monostate = none (no fixed default, or not written).
 using KeyValue =
-    std::variant<std::monostate, double, int64_t, bool, std::string, std::vector<double>, toml::table>;
+    std::variant<std::monostate, double, int64_t, bool, std::string, std::vector<double>, config::Table>;
 
 /// One key as read from a scenario table, handed to ScenarioKey::store.
 struct KeyRead {
@@ -80,7 +79,7 @@ std::string scenarioKeySuggestion(const std::string& dotted);
 /// Reads every table key of `table` into `s` (store, in table order), then
 /// throws for the first key of the file that is not in the table. Returns
 /// the given keys, each with its "FILE:LINE: key 'a.b'".
-std::map<std::string, std::string> readScenarioKeys(const toml::table& table, const std::string& source,
+std::map<std::string, std::string> readScenarioKeys(const config::Table& table, const std::string& source,
                                        Scenario& s);
 
 /// Reads one key with `reader` (the reader of the key's parent table).
@@ -89,11 +88,11 @@ KeyRead readKey(const ScenarioKey& key, TomlReader& reader, const std::string& l
 /// Checks a value that a sweep file sets for `dotted` at `source`:`line`:
 /// the key must exist and the value must have its type and range. Throws
 /// ScenarioError "SOURCE:LINE: ...". Returns the key.
-const ScenarioKey& checkScenarioKey(const std::string& dotted, const toml::node& value,
+const ScenarioKey& checkScenarioKey(const std::string& dotted, const config::Node& value,
                                     const std::string& source, int line);
 
 /// scenario.resolved.toml: every key's resolved value, from the table.
-toml::table resolvedScenarioTable(const Scenario& s);
+config::Table resolvedScenarioTable(const Scenario& s);
 
 /// docs/scenarios.md, generated from the table plus the hand-written parts.
 std::string scenarioKeysMarkdown();

@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
-#include "harness/disturbance/disturbance.h"
 #include "harness/config/scenario.h"
+#include "harness/disturbance/disturbance.h"
 
 namespace fivelink::harness {
 namespace {

@@ -5,8 +5,8 @@
 /// keeps the extremes they watch (lowest hip, largest torso deviation).
 #include <string>
 
-#include "harness/core/run_status.h"
 #include "harness/config/scenario.h"
+#include "harness/core/run_status.h"
 #include "harness/core/step_observer.h"
 
 namespace fivelink::harness {

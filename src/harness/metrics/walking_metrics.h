@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "gait/steps_to_converge.h"
-#include "harness/metrics/contact_metrics.h"
 #include "harness/core/step_observer.h"
+#include "harness/metrics/contact_metrics.h"
 #include "model/five_link_model.h"
 
 namespace fivelink::harness {

@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "harness/config/disturbance_spec.h"
+#include "harness/core/run_status.h"
 #include "harness/metrics/analytic_replay.h"
 #include "harness/metrics/contact_metrics.h"
-#include "harness/config/disturbance_spec.h"
 #include "harness/metrics/dsp_force_check.h"
-#include "harness/core/run_status.h"
 #include "harness/metrics/stop_rules.h"
 #include "harness/metrics/tracking_metrics.h"
 #include "harness/metrics/walking_metrics.h"

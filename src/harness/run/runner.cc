@@ -12,10 +12,10 @@
 #include "config/toml_writer.h"
 #include "harness/output/output_files.h"
 #include "harness/output/output_schema.h"
+#include "harness/output/plot_script.h"
+#include "harness/output/summary_json.h"
 #include "harness/run/render_outputs.h"
 #include "harness/run/session.h"
-#include "harness/output/summary_json.h"
-#include "harness/output/plot_script.h"
 
 namespace fivelink::harness {
 namespace {

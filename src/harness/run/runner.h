@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "harness/output/run_summary.h"
 #include "harness/config/scenario.h"
+#include "harness/output/run_summary.h"
 #include "harness/run/session.h"
 
 namespace fivelink::harness {

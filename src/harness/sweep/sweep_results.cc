@@ -10,8 +10,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "harness/sweep/csv_reader.h"
 #include "harness/output/output_files.h"
+#include "harness/sweep/csv_reader.h"
 #include "harness/sweep/sweep_statistics.h"
 
 namespace fivelink::harness {

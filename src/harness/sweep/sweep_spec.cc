@@ -15,10 +15,10 @@
 #include <fmt/format.h>
 
 #include "harness/config/controller_options.h"
-#include "harness/sweep/decimal_grid.h"
 #include "harness/config/file_paths.h"
 #include "harness/config/scenario_keys.h"
 #include "harness/config/toml_reader.h"
+#include "harness/sweep/decimal_grid.h"
 
 namespace fivelink::harness {
 namespace {

@@ -38,7 +38,7 @@
 #include <variant>
 #include <vector>
 
-#include <toml++/toml.h>
+#include "config/toml_reader.h"
 
 #include "harness/config/scenario.h"
 
@@ -76,7 +76,7 @@ struct SweepSpec {
   std::string base_path;  ///< resolved path of the base scenario
   std::string name;
   uint64_t seed = 0;
-  toml::table base;       ///< base scenario table with [set] applied
+  config::Table base;       ///< base scenario table with [set] applied
   std::vector<std::string> set_keys;  ///< keys fixed by [set] (already in `base`)
   std::vector<SweepAxis> axes;
   int64_t mc_count = 0;   ///< 0 = no Monte Carlo
@@ -109,7 +109,7 @@ struct ShardSpec {
 /// rule of file_paths.h (the sweep file's folder, then the data root). Keys in
 /// [set], axes and Monte Carlo params are checked against the scenario key
 /// table at the sweep file's line. Throws SweepError.
-SweepSpec parseSweep(const toml::table& table, const std::string& source);
+SweepSpec parseSweep(const config::Table& table, const std::string& source);
 SweepSpec loadSweep(const std::string& path);
 
 /// splitmix64 finaliser (Steele, Lea, Flood 2014): a bijection on 64 bits.
@@ -124,7 +124,7 @@ SweepRun expandRun(const SweepSpec& spec, int64_t index);
 /// Indices of a shard in increasing order.
 std::vector<int64_t> shardIndices(const SweepSpec& spec, const ShardSpec& shard);
 /// The base table with the run's parameters set.
-toml::table runTable(const SweepSpec& spec, const SweepRun& run);
+config::Table runTable(const SweepSpec& spec, const SweepRun& run);
 /// runTable() parsed; a ScenarioError becomes a SweepError naming the sweep
 /// file, the run index, every parameter and its value.
 Scenario runScenarioOf(const SweepSpec& spec, const SweepRun& run);
@@ -142,6 +142,6 @@ void validateSweepRuns(const SweepSpec& spec, const std::vector<int64_t>& indice
 /// %lld, bools true/false, strings raw.
 std::string formatValue(const SweepValue& value);
 /// setKey() with the TOML node of `value`.
-void setValue(toml::table& table, const std::string& key, const SweepValue& value);
+void setValue(config::Table& table, const std::string& key, const SweepValue& value);
 
 }  // namespace fivelink::harness
