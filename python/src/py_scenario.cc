@@ -5,10 +5,10 @@
 #include <memory>
 
 #include <fmt/format.h>
-#include <toml++/toml.h>
+#include "config/toml_reader.h"
 
 #include "gait/gait_start.h"
-#include "harness/controller_factory.h"
+#include "harness/run/controller_factory.h"
 #include "py_controller.h"
 
 namespace fivelink::python {

@@ -4,9 +4,9 @@
 #include <limits>
 #include <string>
 
-#include "harness/scenario.h"
-#include "harness/session.h"
+#include "harness/config/scenario.h"
 #include "harness/harness_fixture.h"
+#include "harness/run/session.h"
 
 namespace fivelink::harness::test {
 
