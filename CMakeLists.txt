@@ -42,7 +42,7 @@ include(fuzz/fuzzing.cmake)
 
 # Layers (README "Layout and layers"): model <- gait <- controllers; engine, render
 # <- harness <- apps. Only src/engine and src/render include MuJoCo.
-foreach(dir src/common src/config src/model src/gait controllers src/engine src/render src/harness apps)
+foreach(dir src/common src/config src/model src/gait controllers src/engine src/render src/harness src/card apps)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
