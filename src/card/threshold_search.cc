@@ -14,8 +14,11 @@ SearchResult searchThreshold(const SearchSpec& spec, const std::function<bool(do
   auto clamp = [&](double v) { return snap(std::clamp(v, spec.lo, spec.hi)); };
   const double hardest = larger ? spec.hi : spec.lo;
   auto harder = [&](double v) { return clamp(larger ? v * 2.0 : v / 2.0); };
+  // Halving towards 0 ends at the resolution: below it, the undisturbed end.
+  const double floor = std::max(spec.abs_resolution, 1e-3 * std::abs(spec.start));
   auto easier = [&](double v) {
     const double e = larger ? v / 2.0 : v * 2.0;
+    if (larger && std::abs(e - spec.easiest) < floor) return spec.easiest;
     return harderThan(spec.harder, e, spec.easiest) ? clamp(e) : spec.easiest;
   };
   auto run = [&](double v, const char* role) {
@@ -53,7 +56,7 @@ SearchResult searchThreshold(const SearchSpec& spec, const std::function<bool(do
         r.resolved = true;
         break;
       }
-      if (!pass && width <= spec.abs_resolution) {
+      if (!pass && width <= std::max(spec.abs_resolution, spec.rel_resolution * std::abs(f))) {
         r.resolved = true;
         break;
       }
