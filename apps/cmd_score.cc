@@ -3,6 +3,7 @@
 // robustness card (card/card.h, docs/card.md): per family the threshold at
 // which the walk stops surviving; writes DIR/card.json, DIR/card.png and
 // DIR/families/NAME.toml, prints the table and its wall time.
+// `fivelink score --leaderboard --out DIR`: the leaderboard (card/leaderboard.h).
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -10,6 +11,7 @@
 #include <memory>
 
 #include "card/card.h"
+#include "card/leaderboard.h"
 #include "command_registry.h"
 #include "harness/output_files.h"
 #include "harness/sweep.h"
@@ -20,14 +22,17 @@ struct ScoreArgs {
   std::string scenario, out_dir, controller, reference;
   std::vector<std::string> families, sets;
   int jobs = 2;
-  bool no_plot = false;
+  bool no_plot = false, leaderboard = false;
 };
 
 std::function<int()> setupScore(CLI::App& parent) {
   auto args = std::make_shared<ScoreArgs>();
   auto* cmd = parent.add_subcommand(
       "score", "Robustness card: per disturbance family the threshold at which the walk stops surviving (docs/card.md)");
-  cmd->add_option("scenario", args->scenario, "base scenario (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("scenario", args->scenario, "base scenario (TOML)")->check(CLI::ExistingFile);
+  cmd->add_flag("--leaderboard", args->leaderboard,
+                "instead of SCENARIO: the leaderboard's cards (law40, pd_walk on dehghani and rabbit, the DSP "
+                "controller) and DIR/leaderboard.json");
   cmd->add_option("--out", args->out_dir, "output folder (card.json, card.png, families/)")->required();
   cmd->add_option("--controller", args->controller, "controller type instead of the scenario's (its default options)");
   cmd->add_option("--families", args->families, "families to score, comma-separated (default: all)")->delimiter(',');
@@ -39,6 +44,24 @@ std::function<int()> setupScore(CLI::App& parent) {
   return [args]() {
     using namespace fivelink;
     const auto t0 = std::chrono::steady_clock::now();
+    if (args->leaderboard == !args->scenario.empty()) {
+      std::fprintf(stderr, "fivelink score: give a scenario or --leaderboard (not both)\n");
+      return cli::kExitUsage;
+    }
+    if (args->leaderboard) {
+      card::LeaderboardOptions lo;
+      lo.entries = card::defaultLeaderboardEntries();
+      lo.out_dir = args->out_dir;
+      lo.jobs = args->jobs;
+      lo.plot = !args->no_plot;
+      harness::tuneAllocatorForSweeps();
+      const nlohmann::json lb = card::runLeaderboard(lo);
+      std::cout << card::leaderboardMarkdown(lb);
+      std::printf("leaderboard: %zu cards in %.1f s wall on %d jobs -> %s/leaderboard.json\n", lb["rows"].size(),
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), args->jobs,
+                  args->out_dir.c_str());
+      return cli::kExitSuccess;
+    }
     card::CardOptions o;
     o.scenario = args->scenario;
     o.controller_type = args->controller;

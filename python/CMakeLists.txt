@@ -15,7 +15,7 @@ pybind11_add_module(fivelink_python_core MODULE ${FIVELINK_PY_CORE_SOURCES})
 set_target_properties(fivelink_python_core PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${FIVELINK_PY_DIR})
 target_include_directories(fivelink_python_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(fivelink_python_core PRIVATE fivelink_harness fivelink_model fmt::fmt)
+target_link_libraries(fivelink_python_core PRIVATE fivelink_harness fivelink_card fivelink_model fmt::fmt)
 
 # Pure-Python files, copied at build time; _paths.py says where the data
 # folder and the fivelink program are (the build tree here, the install

@@ -56,13 +56,14 @@ from ._core import (  # noqa: E402,F401
     ScenarioError,
     joint_torque_map,
     robot_names,
+    score,
 )
 from . import _core  # noqa: E402
 from ._results import RunResult, pandas_available, read_results_table  # noqa: E402,F401
 
 __all__ = ["Robot", "Observation", "ScenarioError", "RunResult", "SweepResult", "Session", "Gait",
            "PythonController", "joint_torque_map", "robot_names", "run", "sweep", "bench_step", "program",
-           "pandas_available", "DICT_SCENARIO_NAME"]
+           "pandas_available", "DICT_SCENARIO_NAME", "score"]
 
 
 class PythonController:

@@ -21,6 +21,7 @@
 #include "model/five_link_model.h"
 #include "model/impact.h"
 #include "model/params.h"
+#include "py_card.h"
 #include "py_controller.h"
 #include "py_gait.h"
 #include "py_result.h"
@@ -296,6 +297,7 @@ PYBIND11_MODULE(_core, m) {
   bindModel(m);
   python::bindGait(m);
   python::bindSession(m);
+  python::bindCard(m);
   m.attr("DICT_SCENARIO_NAME") = python::kDictScenarioName;
   m.def("run", &run, py::arg("scenario"), py::arg("controller") = py::none(), py::arg("out") = "",
         py::arg("plots") = false, py::arg("render") = false, py::arg("trace") = true);

@@ -68,7 +68,8 @@ bool setsKey(const CardOptions& o, const std::string& key) {
 std::vector<const Family*> selected(const CardOptions& o) {
   std::vector<const Family*> out;
   if (o.families.empty()) {
-    for (const Family& f : cardFamilies()) out.push_back(&f);
+    for (const Family& f : cardFamilies())
+      if (f.in_default) out.push_back(&f);
     return out;
   }
   for (const std::string& name : o.families) {
@@ -265,8 +266,19 @@ ProbeOutcome runProbe(const toml::table& table, const KeyValues& keys, const std
     p.reason = p.status + (r.fall_detail.empty() ? r.error : ": " + r.fall_detail);
     return p;
   }
-  if (!r.walking || !r.walk) {  // no touchdowns to count: a completed run survives
-    p.survived = true;
+  if (!r.walking || !r.walk) {
+    // No touchdowns to count: one double support, held when no foot lifted
+    // or slipped more than kDoubleSupportHoldMm (where the run measures it).
+    for (const char* what : {"foot_lift_mm", "foot_slip_mm"})
+      for (const char* foot : {"left", "right"}) {
+        const nlohmann::json* v = r.metrics.contains(what) && r.metrics[what].is_object() && r.metrics[what].contains(foot)
+                                      ? &r.metrics[what][foot]
+                                      : nullptr;
+        if (v && v->is_number() && v->get<double>() > kDoubleSupportHoldMm && p.reason.empty())
+          p.reason = fmt::format("{}.{} = {:.3g} mm > {} mm: the double support was not held", what, foot,
+                                 v->get<double>(), kDoubleSupportHoldMm);
+      }
+    p.survived = p.reason.empty();
     return p;
   }
   if (need > 0 && r.steps < need) {

@@ -50,6 +50,28 @@ Family push(bool forward) {
   return f;
 }
 
+/// A push inside one double support (no touchdowns to count from).
+Family pushDsp() {
+  Family f;
+  f.name = "push_dsp_forward";
+  f.meaning = "impulse of a 10 ms forward push on the torso, 0.02 s into the double support";
+  f.unit = "N s";
+  f.swept = "disturbance.push.magnitude";
+  f.search = {Harder::kLarger, 0.5, 0.0, 100.0, 0.0, 0.05, 0.01, {}};
+  f.entries = {{"push", "push",
+                {{"magnitude", 0.0},
+                 {"direction_deg", 0.0},
+                 {"duration", 0.01},
+                 {"body", std::string("torso")},
+                 {"start", 0.02}}}};
+  f.undisturbed = {{"disturbance.push.magnitude", 0.0}};
+  f.keys = [](double v, const toml::table& t) {
+    return KeyValues{{"disturbance.push.magnitude", v / numberOr(t, "disturbance.push.duration", 0.01)}};
+  };
+  f.in_default = false;
+  return f;
+}
+
 Family step(bool up) {
   Family f;
   f.name = up ? "step_up" : "step_down";
@@ -204,7 +226,7 @@ std::optional<double> numberAt(const toml::table& table, const std::string& dott
 const std::vector<Family>& cardFamilies() {
   static const std::vector<Family> all = {push(true),  push(false), step(true),  step(false), slope(true),
                                           slope(false), delay(),    noise(),     torque(),    lag(),
-                                          mass(true),  mass(false), friction(), soft()};
+                                          mass(true),  mass(false), friction(), soft(), pushDsp()};
   return all;
 }
 

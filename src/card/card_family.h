@@ -57,6 +57,9 @@ struct Family {
   /// The stair families: the riser goes where touchdown 3 of the undisturbed
   /// walk lands unless plant.step.x_start is set with --set.
   bool riser_from_walk = false;
+  /// Part of a card without --families (false: the double-support push,
+  /// which only a double-support controller's card names).
+  bool in_default = true;
 };
 
 /// Every family, in the card's order.
@@ -67,6 +70,10 @@ const Family* findFamily(const std::string& name);
 /// The number at a dotted key of a scenario table (`disturbance.<name>.<key>`
 /// addresses the entry named <name>); nullopt if absent or not a number.
 std::optional<double> numberAt(const toml::table& table, const std::string& dotted);
+
+/// A run without touchdowns (one double support) holds it when each foot
+/// lifts and slips at most this much (mm; the double-support push map's limits).
+inline constexpr double kDoubleSupportHoldMm = 2.0;
 
 /// Sensor noise: the rate σ is this many times the angle σ (rad/s per rad).
 inline constexpr double kNoiseRateRatio = 10.0;

@@ -4,6 +4,6 @@
 # files, and each family against the robustness map of its own axis.
 if(TARGET fivelink_card)
   fivelink_add_test(card_tests
-    SOURCES threshold_search_test.cc card_rerun_test.cc card_map_test.cc card_input_test.cc
+    SOURCES threshold_search_test.cc card_rerun_test.cc card_map_test.cc card_input_test.cc leaderboard_test.cc
     LIBS fivelink_card)
 endif()

@@ -14,7 +14,7 @@ if(FIVELINK_PYTHON)
   if(FIVELINK_SANITIZE)
     set(sanitizer_env ";LD_PRELOAD=${FIVELINK_ASAN_RUNTIME};ASAN_OPTIONS=detect_leaks=0")
   endif()
-  foreach(name model runs twin install session env boundary doctests bench)
+  foreach(name model runs twin install session env boundary doctests bench card)
     add_test(NAME python_${name}
              COMMAND ${py} ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py
              WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
