@@ -7,3 +7,9 @@ if(TARGET fivelink_card)
     SOURCES threshold_search_test.cc card_rerun_test.cc card_map_test.cc card_input_test.cc leaderboard_test.cc
     LIBS fivelink_card)
 endif()
+# The command line end to end (runs the built `fivelink`).
+if(TARGET fivelink AND TARGET fivelink_card)
+  fivelink_add_test(score_cli_tests SOURCES score_cli_test.cc)
+  target_compile_definitions(score_cli_tests PRIVATE FIVELINK_BINARY="$<TARGET_FILE:fivelink>")
+  add_dependencies(score_cli_tests fivelink)
+endif()
