@@ -45,9 +45,12 @@ LAYERS = [
     ("src/harness/sweep", ["src/common", "src/config", "src/model", "src/gait", "controllers", "src/engine",
                            "src/harness/config", "src/harness/core", "src/harness/metrics",
                            "src/harness/output", "src/harness/run"]),
+    ("src/card", ["src/common", "src/config", "src/model", "src/gait", "controllers", "src/engine",
+                  "src/harness/config", "src/harness/core", "src/harness/metrics", "src/harness/output",
+                  "src/harness/run", "src/harness/sweep"]),
     ("src/studies", ["src/common", "src/config", "src/model", "src/gait", "controllers", "src/engine",
                      "src/harness/config", "src/harness/core", "src/harness/metrics", "src/harness/output",
-                     "src/harness/run", "src/harness/sweep"]),
+                     "src/harness/run", "src/harness/sweep", "src/card"]),
 ]
 SCANNED = ("src", "controllers")
 TOML_OWNER = "src/config/toml_reader.h"
