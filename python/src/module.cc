@@ -22,6 +22,7 @@
 #include "model/impact.h"
 #include "model/params.h"
 #include "py_controller.h"
+#include "py_doubles.h"
 #include "py_gait.h"
 #include "py_result.h"
 #include "py_scenario.h"
@@ -33,7 +34,8 @@ using model::Vec2;
 using model::Vec5;
 
 /// A 5-vector argument: any sequence of 5 numbers; a contiguous float64
-/// numpy array is read directly (the per-step path of Python controllers).
+/// numpy array or a list or tuple of floats is read directly, without
+/// allocation (the per-step path of Python controllers).
 struct In5 {
   Vec5 v;
   operator const Vec5&() const { return v; }
@@ -44,13 +46,7 @@ template <>
 struct type_caster<In5> {
   PYBIND11_TYPE_CASTER(In5, const_name("numpy.ndarray[float64[5]]"));
   bool load(handle src, bool) {
-    if (array_t<double>::check_(src)) {
-      const auto* a = array_proxy(src.ptr());
-      if ((a->flags & npy_api::NPY_ARRAY_C_CONTIGUOUS_) && a->nd == 1 && a->dimensions[0] == 5) {
-        std::memcpy(value.v.data(), a->data, 5 * sizeof(double));
-        return true;
-      }
-    }
+    if (fivelink::python::readDoublesFast(src.ptr(), value.v.data(), 5)) return true;
     const auto arr = array_t<double, array::c_style | array::forcecast>::ensure(src);
     if (!arr || arr.size() != 5) return false;
     std::memcpy(value.v.data(), arr.data(), 5 * sizeof(double));
@@ -61,9 +57,12 @@ struct type_caster<In5> {
 
 namespace {
 
-/// A 5-vector result as a new float64 array (one allocation; the Eigen
-/// caster's copy-then-wrap costs more on the per-step path).
-py::array_t<double> out5(const Vec5& v) { return py::array_t<double>(5, v.data()); }
+/// A 5-vector result: a new float64 array (one allocation; the Eigen
+/// caster's copy-then-wrap costs more on the per-step path), or written into
+/// the caller's `out` array (none).
+py::object out5(const Vec5& v, const py::object& out, const char* function) {
+  return python::result5(v, out, function);
+}
 
 // ---------------------------------------------------------------- model
 
@@ -152,37 +151,45 @@ void bindModel(py::module_& m) {
           "mass_matrix", [](const Robot& r, const In5& th) { return r.chain().massMatrix(th); },
           py::arg("theta"), "D(theta), 5 x 5, kg m^2 (seed 000 (A1))")
       .def(
-          "coriolis", [](const Robot& r, const In5& th, const In5& dth) { return out5(r.chain().coriolis(th, dth)); },
-          py::arg("theta"), py::arg("dtheta"), "C(theta, dtheta) dtheta, N m (A2)")
+          "coriolis",
+          [](const Robot& r, const In5& th, const In5& dth, const py::object& out) {
+            return out5(r.chain().coriolis(th, dth), out, "coriolis");
+          },
+          py::arg("theta"), py::arg("dtheta"), py::arg("out") = py::none(), "C(theta, dtheta) dtheta, N m (A2)")
       .def(
           "coriolis_matrix",
           [](const Robot& r, const In5& th, const In5& dth) { return r.chain().coriolisMatrix(th, dth); },
           py::arg("theta"), py::arg("dtheta"), "C(theta, dtheta), 5 x 5")
       .def(
-          "gravity", [](const Robot& r, const In5& th) { return out5(r.chain().gravityVector(th)); }, py::arg("theta"),
-          "G(theta), N m (A3, sign per docs/conventions.md)")
+          "gravity",
+          [](const Robot& r, const In5& th, const py::object& out) {
+            return out5(r.chain().gravityVector(th), out, "gravity");
+          },
+          py::arg("theta"), py::arg("out") = py::none(), "G(theta), N m (A3, sign per docs/conventions.md)")
       .def(
           "bias",
-          [](const Robot& r, const In5& th, const In5& dth) {
+          [](const Robot& r, const In5& th, const In5& dth, const py::object& out) {
             const model::ChainModel& ch = r.chain();
-            return out5(ch.coriolis(th, dth) + ch.gravityVector(th));
+            return out5(ch.coriolis(th, dth) + ch.gravityVector(th), out, "bias");
           },
-          py::arg("theta"), py::arg("dtheta"),
+          py::arg("theta"), py::arg("dtheta"), py::arg("out") = py::none(),
           "C(theta, dtheta) dtheta + G(theta), N m: D theta_ddot + bias = tau_gen")
       .def(
           "inverse_dynamics",
-          [](const Robot& r, const In5& th, const In5& dth, const In5& ddth) {
+          [](const Robot& r, const In5& th, const In5& dth, const In5& ddth, const py::object& out) {
             const model::ChainModel& ch = r.chain();
-            return out5(ch.massMatrix(th) * ddth.v + ch.coriolis(th, dth) + ch.gravityVector(th));
+            return out5(ch.massMatrix(th) * ddth.v + ch.coriolis(th, dth) + ch.gravityVector(th), out,
+                        "inverse_dynamics");
           },
-          py::arg("theta"), py::arg("dtheta"), py::arg("ddtheta"),
-          "tau_gen = D(theta) ddtheta + C dtheta + G, N m (generalised forces on absolute angles)")
+          py::arg("theta"), py::arg("dtheta"), py::arg("ddtheta"), py::arg("out") = py::none(),
+          "tau_gen = D(theta) ddtheta + C dtheta + G, N m (generalised forces on absolute angles); "
+          "with out (a float64 array of 5), written there and out returned, without allocation")
       .def(
           "forward_dynamics",
-          [](const Robot& r, const In5& th, const In5& dth, const In5& tau) {
-            return out5(r.chain().forwardDynamics(th, dth, tau));
+          [](const Robot& r, const In5& th, const In5& dth, const In5& tau, const py::object& out) {
+            return out5(r.chain().forwardDynamics(th, dth, tau), out, "forward_dynamics");
           },
-          py::arg("theta"), py::arg("dtheta"), py::arg("tau_gen"), "theta_ddot = D^-1 (tau_gen - C dtheta - G)")
+          py::arg("theta"), py::arg("dtheta"), py::arg("tau_gen"), py::arg("out") = py::none(), "theta_ddot = D^-1 (tau_gen - C dtheta - G)")
       .def(
           "kinetic_energy",
           [](const Robot& r, const In5& th, const In5& dth) { return r.chain().kineticEnergy(th, dth); },

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "harness/session.h"
+#include "py_doubles.h"
 
 namespace fivelink::python {
 namespace {
@@ -169,6 +170,7 @@ void PyController::readStance() { stance_ = legFrom(self_.attr("stance")(), "con
 void PyController::readSignals() {
   if (signal_info_.empty()) return;
   const py::object values = signal_values_();
+  if (readDoublesFast(values.ptr(), signal_buffer_.data(), static_cast<py::ssize_t>(signal_buffer_.size()))) return;
   const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(values);
   if (!a || a.size() != static_cast<py::ssize_t>(signal_buffer_.size()))
     throw harness::ControllerError(
@@ -214,13 +216,9 @@ void PyController::compute(const controllers::Observation& obs, double dt, model
     PyObject* args[] = {view(obs).ptr(), dtObject(dt)};
     const py::object out = py::reinterpret_steal<py::object>(PyObject_Vectorcall(compute_.ptr(), args, 2, nullptr));
     if (!out) throw py::error_already_set();
-    PyObject* p = out.ptr();
-    const bool fast = py::isinstance<py::array_t<double>>(out) && py::detail::array_proxy(p)->nd == 1 &&
-                      py::detail::array_proxy(p)->dimensions[0] == 5 &&
-                      (py::detail::array_proxy(p)->flags & py::detail::npy_api::NPY_ARRAY_C_CONTIGUOUS_);
-    if (fast) {
-      std::memcpy(tau_joint.data(), py::detail::array_proxy(p)->data, 5 * sizeof(double));
-    } else {
+    // A float64 array or a list or tuple of 5 floats is read in place; the
+    // rest goes through numpy, which also says what is wrong.
+    if (!readDoublesFast(out.ptr(), tau_joint.data(), 5)) {
       if (out.is_none()) badTorques("TypeError", "None");
       const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(out);
       if (!a) {

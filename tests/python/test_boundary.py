@@ -59,6 +59,7 @@ class ComputeReturns(unittest.TestCase):
 
     def test_nan(self):
         self.check(np.array([0.0, np.nan, 0.0, 0.0, 0.0]), "non-finite torque")
+        self.check([0.0, float("inf"), 0.0, 0.0, 0.0], "non-finite torque")
 
     def test_not_numbers(self):
         self.check("abcde", "returned a str ('abcde')")

@@ -61,6 +61,32 @@ class ModelTest(unittest.TestCase):
         np.testing.assert_allclose(fivelink.Robot("dehghani").relabel(back["theta"], back["dtheta"])["theta"],
                                    post["theta"], atol=1e-12)
 
+    def test_out_and_sequences(self):
+        # out= gets the same numbers as a new array and is returned itself;
+        # lists and tuples of floats (or ints) are read like arrays.
+        r = fivelink.Robot("muwu2004")
+        th, dth, dd = np.array(THETA), np.array(DTHETA), np.array([0.5, -0.25, 1.0, 2.0, -1.0])
+        calls = {"inverse_dynamics": (th, dth, dd), "bias": (th, dth), "coriolis": (th, dth),
+                 "gravity": (th,), "forward_dynamics": (th, dth, dd)}
+        for name, args in calls.items():
+            with self.subTest(function=name):
+                f = getattr(r, name)
+                fresh = f(*args)
+                out = np.full(5, np.nan)
+                self.assertIs(f(*args, out), out)
+                np.testing.assert_array_equal(out, fresh)
+                self.assertIs(f(*args, out=out), out)
+                np.testing.assert_array_equal(f(*[list(a) for a in args]), fresh)
+                np.testing.assert_array_equal(f(*[tuple(a.tolist()) for a in args]), fresh)
+                for bad in (np.zeros(4), np.zeros(5, dtype=np.float32), np.zeros(10)[::2], [0.0] * 5):
+                    with self.assertRaisesRegex(TypeError, f"{name}: out must be a writeable"):
+                        f(*args, bad)
+                frozen = np.zeros(5)
+                frozen.flags.writeable = False
+                with self.assertRaises(TypeError):
+                    f(*args, frozen)
+        np.testing.assert_array_equal(r.gravity([0, 0, 0, 3, 3]), r.gravity(np.array([0.0, 0.0, 0.0, 3.0, 3.0])))
+
     def test_bad_input(self):
         with self.assertRaises(Exception):
             fivelink.Robot("nosuch")
