@@ -57,7 +57,7 @@ ModelPtr compileModelCopyFromText(const std::string& xml, const std::string& lab
   std::lock_guard<std::mutex> lock(g_text_mutex);
   ModelPtr& entry = textCache()[xml];
   if (!entry) entry = compileModelFromText(xml, label);
-  return copyModel(entry.get());
+  return copyModelSharingTextures(entry.get());  // the cached model lives until exit
 }
 
 }  // namespace fivelink::engine

@@ -1,6 +1,7 @@
 #include "engine/mujoco_runtime.h"
 
 #include <atomic>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -8,6 +9,7 @@
 #include <sstream>
 
 #include <fmt/format.h>
+#include <mujoco/mjxmacro.h>
 #include <mujoco/mujoco.h>
 
 #include "common/data_paths.h"
@@ -92,11 +94,63 @@ ModelPtr loadModel(const std::string& path) {
   return ModelPtr(m);
 }
 
+namespace {
+
+bool texturesOutsideBuffer(const mjModel* m) {
+  const auto* begin = static_cast<const mjtByte*>(m->buffer);
+  return m->ntexdata > 0 && (m->tex_rgb < begin || m->tex_rgb >= begin + m->nbuffer);
+}
+
+/// The copy of copyModel(): every array of `m` copied into a buffer of the
+/// copy's own, except the texture pixels, which it points to in `m`.
+/// Allocated as mj_deleteModel frees it (mju_malloc: the struct and one
+/// buffer). The arrays are laid out as MuJoCo's own (in mjxmacro.h order,
+/// each at an 8-byte boundary).
+mjModel* copySharingTextures(const mjModel* m) {
+  MJMODEL_POINTERS_PREAMBLE(m)
+  auto padded = [](size_t bytes) { return (bytes + 7) / 8 * 8; };
+  size_t total = 0;
+#define X(type, name, nr, nc)                                                                               \
+  if (static_cast<const void*>(&m->name) != static_cast<const void*>(&m->tex_rgb))                          \
+    total += padded(sizeof(type) * static_cast<size_t>(m->nr) * static_cast<size_t>(nc));
+  MJMODEL_POINTERS
+#undef X
+  auto* out = static_cast<mjModel*>(mju_malloc(sizeof(mjModel)));
+  if (!out) throw std::runtime_error("copyModel: out of memory");
+  *out = *m;  // sizes, options, visual and statistics; the pointers are set below
+  out->buffer = mju_malloc(total);
+  if (!out->buffer) {
+    mju_free(out);
+    throw std::runtime_error("copyModel: out of memory");
+  }
+  out->nbuffer = static_cast<int>(total);
+  auto* at = static_cast<char*>(out->buffer);
+#define X(type, name, nr, nc)                                                                               \
+  if (static_cast<const void*>(&m->name) != static_cast<const void*>(&m->tex_rgb)) {                        \
+    const size_t bytes = sizeof(type) * static_cast<size_t>(m->nr) * static_cast<size_t>(nc);               \
+    out->name = reinterpret_cast<type*>(at);                                                                \
+    if (bytes) std::memcpy(at, m->name, bytes);                                                             \
+    at += padded(bytes);                                                                                    \
+  }
+  MJMODEL_POINTERS
+#undef X
+  out->tex_rgb = m->tex_rgb;
+  return out;
+}
+
+}  // namespace
+
 ModelPtr copyModel(const mjModel* m) {
   ensureMujocoRuntime();
+  if (texturesOutsideBuffer(m)) return ModelPtr(copySharingTextures(m));
   mjModel* out = mj_copyModel(nullptr, m);
   if (!out) throw std::runtime_error("mj_copyModel failed");
   return ModelPtr(out);
+}
+
+ModelPtr copyModelSharingTextures(const mjModel* m) {
+  ensureMujocoRuntime();
+  return ModelPtr(copySharingTextures(m));
 }
 
 namespace {
@@ -134,7 +188,7 @@ ModelPtr loadModelCopy(const std::string& path) {
     entry.text = text.str();
     g_compiled.fetch_add(1);
   }
-  return copyModel(entry.model.get());
+  return copyModelSharingTextures(entry.model.get());  // the cached model lives until exit
 }
 
 long compiledModelCount() { return g_compiled.load(); }

@@ -53,13 +53,24 @@ std::string oneLineMujocoText(const std::string& text);
 /// failure (missing file, XML syntax, compile error).
 ModelPtr loadModel(const std::string& path);
 
-/// Deep copy of a compiled model (mj_copyModel).
+/// Copy of a compiled model, bit for bit in every array. A model whose
+/// texture pixels (tex_rgb) are shared with a model kept until exit (a copy
+/// made by loadModelCopy() or compileModelCopyFromText(), or a copy of one)
+/// is copied sharing them too; any other model is copied whole
+/// (mj_copyModel). Never pass a model that shares its pixels to
+/// mj_copyModel, which copies one buffer of the whole model's size.
 ModelPtr copyModel(const mjModel_* m);
+/// A copy of `m` that points to m's texture pixels instead of copying them
+/// (a 512 x 512 checker is 0.79 MB of a 0.8 MB plant model; the simulation
+/// never reads them and nothing edits them, the renderer uploads them). `m`
+/// must outlive the copy and every copy made of it.
+ModelPtr copyModelSharingTextures(const mjModel_* m);
 
 /// A private copy of the compiled model of `path`. Each distinct file (path,
 /// size, modification time and contents) is compiled once per process
 /// (mj_loadXML, which MuJoCo 2.2 serialises behind a global lock) and kept
-/// read-only; every call returns its own mj_copyModel of it, so callers may
+/// read-only until exit; every call returns its own copy of it
+/// (copyModelSharingTextures: all but the texture pixels), so callers may
 /// edit the copy freely. A copy simulates bit for bit like a fresh load.
 /// Thread-safe. Errors as loadModel().
 ModelPtr loadModelCopy(const std::string& path);

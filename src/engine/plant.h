@@ -73,7 +73,7 @@ class Plant {
   /// MJCF with extra terrain boxes); `path` stands for the file in messages.
   Plant(ModelPtr model, std::string path, std::string name);
 
-  Plant(const Plant& other);             ///< deep copy: mj_copyModel + mj_copyData
+  Plant(const Plant& other);             ///< deep copy: engine::copyModel + mj_copyData
   Plant& operator=(const Plant&) = delete;
   Plant(Plant&&) noexcept = default;
   Plant& operator=(Plant&&) noexcept = default;

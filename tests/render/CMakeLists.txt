@@ -3,7 +3,7 @@
 # runs of the fivelink binary.
 fivelink_add_test(render_tests
   SOURCES offscreen_renderer_test.cc stick_diagram_test.cc png_frames_test.cc run_renders_test.cc
-          plot_script_test.cc snapshot_renders_test.cc
+          plot_script_test.cc snapshot_renders_test.cc shared_texture_render_test.cc
   LIBS fivelink_render mujoco::mujoco)
 
 # Debian's python3 carries python3-matplotlib; a python3 earlier on PATH
