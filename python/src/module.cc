@@ -57,9 +57,10 @@ struct type_caster<In5> {
 
 namespace {
 
-/// A 5-vector result: a new float64 array (one allocation; the Eigen
-/// caster's copy-then-wrap costs more on the per-step path), or written into
-/// the caller's `out` array (none).
+/// A 5-vector result: a new float64 array when `out` is None (one
+/// allocation; the Eigen caster's copy-then-wrap costs more on the per-step
+/// path), else written into `out`, a writeable float64 array of 5, and
+/// `out` returned (no allocation).
 py::object out5(const Vec5& v, const py::object& out, const char* function) {
   return python::result5(v, out, function);
 }

@@ -150,6 +150,7 @@ ModelPtr copyModel(const mjModel* m) {
 
 ModelPtr copyModelSharingTextures(const mjModel* m) {
   ensureMujocoRuntime();
+  if (m->ntexdata == 0) return copyModel(m);  // no pixels to share: MuJoCo's own copy
   return ModelPtr(copySharingTextures(m));
 }
 

@@ -63,7 +63,8 @@ ModelPtr copyModel(const mjModel_* m);
 /// A copy of `m` that points to m's texture pixels instead of copying them
 /// (a 512 x 512 checker is 0.79 MB of a 0.8 MB plant model; the simulation
 /// never reads them and nothing edits them, the renderer uploads them). `m`
-/// must outlive the copy and every copy made of it.
+/// must outlive the copy and every copy made of it. A model without textures
+/// is copied whole.
 ModelPtr copyModelSharingTextures(const mjModel_* m);
 
 /// A private copy of the compiled model of `path`. Each distinct file (path,

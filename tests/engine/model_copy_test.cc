@@ -87,6 +87,25 @@ TEST_F(ModelCopyTest, CopiesOfAPlantShareThePixelsAndOutliveIt) {
   EXPECT_EQ(shared->tex_rgb, pixels);
 }
 
+TEST_F(ModelCopyTest, ModelWithoutTexturesIsCopiedWhole) {
+  std::string xml = engine::generateMjcf(model::loadRobot("dehghani"), "rigid");
+  const size_t tex = xml.find("<texture ");
+  ASSERT_NE(tex, std::string::npos);
+  xml.erase(tex, xml.find('\n', tex) - tex);
+  const size_t attr = xml.find(" texture=\"grid\"");
+  ASSERT_NE(attr, std::string::npos);
+  xml.erase(attr, std::strlen(" texture=\"grid\""));
+  const ModelPtr fresh = engine::compileModelFromText(xml, "no texture");
+  ASSERT_EQ(fresh->ntexdata, 0);
+  const ModelPtr copy = engine::compileModelCopyFromText(xml, "no texture");
+  expectSameModel(copy.get(), fresh.get(), "cached copy without textures");
+  const ModelPtr again = engine::copyModel(copy.get());
+  expectSameModel(again.get(), fresh.get(), "copy of that copy");
+  const Plant plant(engine::compileModelCopyFromText(xml, "no texture"), "no texture", "");
+  const Plant plant_copy(plant);
+  expectSameModel(plant_copy.model(), fresh.get(), "plant copy");
+}
+
 TEST_F(ModelCopyTest, SharedPixelsSimulateLikeTheCompiledModel) {
   Plant plant = Plant::fromNamed("dehghani", "rigid");
   plant.setState(onOneLeg(model::Leg::kLeft, plant.footRadius()));
