@@ -399,7 +399,7 @@ nlohmann::json scoreCard(const CardOptions& o) {
     const fs::path json_path = dir / "card.json";
     harness::writeJsonAtomic(json_path.string(), card);
     if (o.plot) {
-      const int rc = render::runPlotScript(json_path, true, common::dataPath("scripts/plot_card.py"),
+      const int rc = harness::runPlotScript(json_path, true, common::dataPath("scripts/plot_card.py"),
                                            {(dir / "card.png").string()});
       card["png"] = rc == 0 ? (dir / "card.png").string() : "";
     }
