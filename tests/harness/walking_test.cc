@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -94,6 +95,28 @@ TEST(Walking, NominalSixStepsMatchTheAnalyticReplay) {
   EXPECT_LT(m["max_friction_ratio_single_support"].get<double>(), 0.5);
   for (size_t k = 0; k < per_step.size(); ++k)
     EXPECT_LT(per_step[k]["max_friction_ratio_transfer"].get<double>(), 0.5) << k;
+
+  // Actuator work per step, ∫ Σ|τ_j ω_j| dt on the plant, against the gait
+  // design's ∫ Σ|ω'_j u_j| ds of the same gait (models/gaits/dehghani_step035.json,
+  // predicted.actuator_work = 3.57 J): observed 3.69 J over 25 steps. The
+  // engine's impacts last a few ms and law (40) corrects the drift of the
+  // fixed point (-1.7 %), so 10 % is the band; a missing joint, a wrong sign
+  // of ω or a wrong dt is off by more than 20 %.
+  double work = 0.0;
+  for (const auto& st : per_step) work += st["actuator_work"].get<double>();
+  const double mean_work = work / static_cast<double>(per_step.size());
+  EXPECT_NEAR(m["actuator_work_per_step"].get<double>(), mean_work, 1e-12);
+  EXPECT_NEAR(mean_work, 3.57, 0.1 * 3.57);
+  // Cost of transport = Σ work / (m g Σ length): the weight it implies is
+  // the robot's full weight, 147 N (15 kg), to the rounding of the file.
+  double length = 0.0, peak = 0.0;
+  for (const auto& st : per_step) {
+    length += st["length"].get<double>();
+    for (const char* j : {"stance_knee", "stance_hip", "swing_hip", "swing_knee"})
+      peak = std::max(peak, st["peak_torque"][j].get<double>());
+  }
+  EXPECT_NEAR(work / (m["cost_of_transport"].get<double>() * length), 147.15, 0.5);
+  EXPECT_EQ(m["peak_torque"].get<double>(), peak);
 }
 
 // A late touchdown (a down-step lands after s = 1) continues q_d(s) past 1

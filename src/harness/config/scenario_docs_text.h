@@ -184,6 +184,7 @@ splits it (stepping, replay, outputs, plots, renders). The walking keys
 | `zeta0` | ζ0 = B⊥Dθ̇ about the stance foot: [0] the start, [k] just after touchdown k |
 | `zeta0_predicted` | the gait's Poincaré fixed point ζ0* (`fivelink gait analyze`) |
 | `zeta0_converged`, `zeta0_offset` | mean of the last 3 ζ0, and (converged − predicted)/predicted; null if the run did not complete or has < 3 touchdowns |
+| `actuator_work_per_step`, `cost_of_transport`, `peak_torque` | over the walked steps: mean `per_step[].actuator_work` (J), Σ work / (m g Σ length) with m the plant's mass, the largest \|τ\| of any joint (N·m); null without a step |
 | `zeta0_settled` | the last 3 ζ0 agree within 0.5 % |
 | `steps_to_converge` | first index after which ζ0 stays within 2 % of `zeta0_converged`; null if not settled |
 | `stair_touchdown`, `steps_to_reconverge` | with a step: the ζ0 index of the first touchdown past the edge, and the touchdowns from it until ζ0 stays within 2 % |
@@ -191,7 +192,7 @@ splits it (stepping, replay, outputs, plots, renders). The walking keys
 | `max_friction_ratio` | over the run: \|F_t\|/F_n in the contact frames of a loaded foot (> 5 % of the weight), after `settle_time`; `metrics` adds `max_friction_ratio_single_support` and `max_friction_ratio_steady` (5 ms after a contact event left out) |
 | `min_normal_force` | per foot: the stance foot in single support when walking, both feet in double support (DSP); `metrics` adds `min_normal_force_steady` |
 | `mu` | the ground's friction coefficient (LuGre β on Hunt-Crossley) |
-| `per_step[k]` | the step ending at touchdown k+1: `t_touchdown`, `x_touchdown` (world x of the foot that landed), `duration`, `length`, `zeta0` (= zeta0[k+1]), `peak_swing_height`, `max_friction_ratio` (single support), `max_friction_ratio_transfer` (both feet down), `min_normal_force` (single support), `stance_slip_mm` (of the contact point), `peak_normal_force`, `peak_torque` (by role), `rms_tracking_error_rad` |
+| `per_step[k]` | the step ending at touchdown k+1: `t_touchdown`, `x_touchdown` (world x of the foot that landed), `duration`, `length`, `zeta0` (= zeta0[k+1]), `peak_swing_height`, `max_friction_ratio` (single support), `max_friction_ratio_transfer` (both feet down), `min_normal_force` (single support), `stance_slip_mm` (of the contact point), `peak_normal_force`, `peak_torque` (by role), `actuator_work` (J, Σ over the joints of ∫ \|τ ω\| dt), `rms_tracking_error_rad` |
 )md";
 
 }  // namespace fivelink::harness::docs_text

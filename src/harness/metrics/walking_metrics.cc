@@ -9,7 +9,7 @@ WalkingMetrics::WalkingMetrics(const model::FiveLinkModel& truth, const ContactM
                                std::optional<double> zeta0_predicted, std::optional<double> stair_x,
                                int phase_signal, int max_steps)
     : truth_(truth), contact_(contact), zeta0_predicted_(zeta0_predicted), stair_x_(stair_x),
-      phase_signal_(phase_signal) {
+      phase_signal_(phase_signal), joint_map_(model::jointTorqueMap()) {
   const size_t n = max_steps > 0 ? static_cast<size_t>(max_steps) + 1 : 4096;
   steps_.reserve(n);
   zeta0_.reserve(n + 1);
@@ -20,6 +20,7 @@ void WalkingMetrics::onStart(const StepSample& initial) {
   const controllers::Observation& obs = *initial.obs;
   zeta0_.push_back(truth_.floating(obs.state.stance).angularMomentumAbout(obs.state, obs.state.p_W_base));
   step_start_t_ = initial.t;
+  last_t_ = initial.t;
   step_start_x_ = (*initial.foot_W)[static_cast<int>(initial.stance)].x();
 }
 
@@ -44,6 +45,10 @@ void WalkingMetrics::onStep(const StepSample& s) {
     for (const engine::FootContact& fc : contacts)
       current_.peak_normal_force = std::max(current_.peak_normal_force, fc.contact_normal);
   for (int j = 0; j < 5; ++j) current_.peak_torque[j] = std::max(current_.peak_torque[j], std::abs((*s.tau)(j)));
+  // Actuator power Σ_j |τ_j ω_j|, ω = Sᵀθ̇, held over the step just taken.
+  const model::Vec5 omega = joint_map_.transpose() * s.obs->state.dtheta;
+  current_.actuator_work += (omega.array() * s.tau->array()).abs().sum() * (s.t - last_t_);
+  last_t_ = s.t;
   current_.stance_slip_mm = contact_.currentSlipMm(s.stance);
 }
 
@@ -89,6 +94,18 @@ WalkingResult WalkingMetrics::result(bool fell) const {
   r.stair = stair_x_.has_value();
   if (stair_touchdown_ > 0) r.stair_touchdown = stair_touchdown_;
   if (stair_touchdown_ > 0 && r.steps_to_converge) r.steps_to_reconverge = std::max(0, *r.steps_to_converge - stair_touchdown_);
+  if (!steps_.empty()) {
+    double work = 0.0, length = 0.0, peak = 0.0;
+    for (const StepRecord& st : steps_) {
+      work += st.actuator_work;
+      length += st.length;
+      for (double p : st.peak_torque) peak = std::max(peak, p);
+    }
+    r.actuator_work_per_step = work / static_cast<double>(steps_.size());
+    const double weight = truth_.chain(model::Leg::kLeft).totalMass() * truth_.params().gravity;
+    if (length > 0.0) r.cost_of_transport = work / (weight * length);
+    r.peak_torque = peak;
+  }
   return r;
 }
 

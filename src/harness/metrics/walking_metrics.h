@@ -30,6 +30,10 @@ struct StepRecord {
   double stance_slip_mm = 0.0;
   double peak_normal_force = 0.0;  ///< N, either foot (the touchdown impact peak), after settle
   std::array<double, 5> peak_torque{};  ///< |τ| per joint (chain order of the step)
+  /// J: ∫ Σ_j |τ_j ω_j| dt over the step, ω = Sᵀθ̇ the joint rates
+  /// (S = model::jointTorqueMap()), the positive and negative work of every
+  /// actuator counted (the gait design's actuator work, measured on the plant).
+  double actuator_work = 0.0;
 };
 
 struct WalkingResult {
@@ -46,6 +50,10 @@ struct WalkingResult {
   bool stair = false;                   ///< the scenario has a stair
   std::optional<int> stair_touchdown;   ///< first touchdown past the stair edge
   std::optional<int> steps_to_reconverge;
+  /// Over the walked steps (none: nullopt): mean actuator work per step (J),
+  /// cost of transport Σ work / (m g Σ length) (1, m the plant's total
+  /// mass), the largest |τ| of any joint in any step (N·m).
+  std::optional<double> actuator_work_per_step, cost_of_transport, peak_torque;
 };
 
 /// The counting rule shared with the Poincaré prediction (gait/steps_to_converge.h).
@@ -73,6 +81,8 @@ class WalkingMetrics final : public StepObserver {
   std::vector<double> zeta0_, s_at_touchdown_;
   StepRecord current_;
   double step_start_t_ = 0.0, step_start_x_ = 0.0;
+  double last_t_ = 0.0;  ///< time of the last sample (the work's dt)
+  model::Mat5 joint_map_;  ///< S of model::jointTorqueMap()
   int stair_touchdown_ = -1;
 };
 

@@ -32,6 +32,7 @@ json perStep(const WalkingResult& w, const TrackingResult& t) {
                                       {"stance_hip", s.peak_torque[2]},
                                       {"swing_hip", s.peak_torque[3]},
                                       {"swing_knee", s.peak_torque[4]}}},
+                     {"actuator_work", s.actuator_work},
                      {"zeta0", k + 1 < w.zeta0.size() ? json(w.zeta0[k + 1]) : json()},
                      {"rms_tracking_error_rad",
                       k < t.rms_joint_error_per_step.size() ? json(t.rms_joint_error_per_step[k]) : json()}});
@@ -49,6 +50,9 @@ void addWalking(json& m, const WalkingResult& w, const TrackingResult& t) {
   m["zeta0_offset"] = orNull(w.zeta0_offset);
   m["steps_to_converge"] = orNull(w.steps_to_converge);
   m["zeta0_settled"] = w.zeta0_settled;
+  m["actuator_work_per_step"] = orNull(w.actuator_work_per_step);
+  m["cost_of_transport"] = orNull(w.cost_of_transport);
+  m["peak_torque"] = orNull(w.peak_torque);
   if (w.stair) {
     m["stair_touchdown"] = orNull(w.stair_touchdown);
     m["steps_to_reconverge"] = orNull(w.steps_to_reconverge);
