@@ -16,6 +16,7 @@ sys.path.insert(0, os.path.join(ROOT, "scripts"))
 
 import report_claims  # noqa: E402
 import report_docs_check  # noqa: E402
+import report_hzd  # noqa: E402
 from report_format import sig  # noqa: E402
 
 
@@ -128,7 +129,7 @@ class Claims(unittest.TestCase):
 
     def test_repository_claims_file_loads(self):
         papers, claims = report_claims.load_claims(os.path.join(ROOT, "docs", "claims.toml"))
-        self.assertEqual(set(papers), {"seed000", "seed002", "rabbit2003"})
+        self.assertEqual(set(papers), {"seed000", "seed002", "rabbit2003", "hzd2003"})
         self.assertGreaterEqual(sum(c["paper"] == "seed000" for c in claims), 5)
         self.assertGreaterEqual(sum(c["paper"] == "seed002" for c in claims), 5)
         self.assertGreaterEqual(sum(c["paper"] == "rabbit2003" for c in claims), 5)
@@ -182,6 +183,26 @@ class DocsNumbers(unittest.TestCase):
             pts[1]["by_tol"]["0.02"] = 5
             write(os.path.join(out, "front", "front.json"), json.dumps({"points": pts, "answer": {"rel": 2.917}}))
             self.assertEqual(len(report_docs_check.check(root, out)[2]), 2)
+
+
+class HzdComparison(unittest.TestCase):
+    def test_card_counts_follow_each_columns_direction(self):
+        def row(ctrl, robot, push, torque):
+            return {"controller": ctrl, "robot": robot,
+                    "cells": {"push": {"threshold": push}, "torque": {"threshold": torque}}}
+        lb = {"columns": [{"family": "push", "harder": "larger"}, {"family": "torque", "harder": "smaller"}],
+              "rows": [row("law40", "r", 6.0, 70.0), row("hzd", "r", 3.0, 8.0), row("hzd", "other", 9.0, 1.0)]}
+        # law (40) survives the larger push, HZD the smaller torque limit; the other robot's row is not compared.
+        self.assertEqual(report_hzd.card_counts(lb, "r"), {"law40": 1, "hzd": 1, "tie": 0})
+        lb["rows"][1]["cells"]["torque"]["threshold"] = 70.0
+        self.assertEqual(report_hzd.card_counts(lb, "r"), {"law40": 1, "hzd": 0, "tie": 1})
+        self.assertIsNone(report_hzd.card_counts(lb, "other"))
+
+    def test_speed_and_mean_step_from_the_steps(self):
+        s = {"metrics": {"per_step": [{"length": 0.3, "duration": 0.5}, {"length": 0.4, "duration": 0.5}]}}
+        self.assertAlmostEqual(report_hzd.walk_value(s, "step_length_mean"), 0.35)
+        self.assertAlmostEqual(report_hzd.walk_value(s, "speed"), 0.7)
+        self.assertIsNone(report_hzd.walk_value({"metrics": {}}, "speed"))
 
 
 if __name__ == "__main__":
