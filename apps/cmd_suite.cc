@@ -22,6 +22,7 @@ std::function<int()> setupSuite(CLI::App& app) {
   sub->add_flag("--no-sweeps", args->no_sweeps, "Skip scenarios/suite_sweeps/*.toml");
   sub->add_flag("--no-maps", args->no_maps, "Skip the robustness maps (scenarios/suite_maps/*.toml) and the Poincare domain");
   sub->add_flag("--no-front", args->no_front, "Skip the gait front (DIR/gait_front/front.json)");
+  sub->add_flag("--no-cards", args->no_cards, "Skip the leaderboard of robustness cards (DIR/cards/)");
   sub->add_option("--jobs", args->jobs, "Worker threads for the sweeps")->check(CLI::Range(1, 256));
   return [args]() { return fivelink::harness::runSuite(*args); };
 }

@@ -20,6 +20,12 @@ from what `fivelink suite` wrote there:
   (OUT_DIR/maps/NAME.png next to OUT_DIR/maps/NAME/);
 - the gait front (OUT_DIR/gait_front, scripts/report_front.py): front.png and
   a table of its points with units;
+- the robustness leaderboard (OUT_DIR/cards, scripts/report_cards.py): the
+  table of controllers × families, the best of each column marked, each row
+  and cell linking to its card, and every card.png;
+- law (40) against HZD (scripts/report_hzd.py): peak torque, work, cost of
+  transport, the maps' rates, the fixed point's offset, the stair and soft
+  runs and the cards, side by side;
 - every other folder or JSON file under OUT_DIR as a generic section
   (its JSON flattened to a table, its PNGs, links to the rest);
 - the papers' claims (docs/claims.toml, scripts/report_claims.py), each
@@ -46,9 +52,11 @@ import urllib.parse
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
+import report_cards  # noqa: E402
 import report_claims  # noqa: E402
 import report_docs_check  # noqa: E402
 import report_front  # noqa: E402
+import report_hzd  # noqa: E402
 import report_views  # noqa: E402
 from report_format import esc, plain, sig, with_unit  # noqa: E402
 
@@ -600,9 +608,11 @@ def build(out_dir, claims_path, docs_root, views_path):
     order = [r.get("scenario") for r in suite if isinstance(r, dict) and r.get("scenario")] \
         if isinstance(suite, list) else []
     runs, sweeps, extras = [], [], []
+    cards_dir = os.path.join(out_dir, report_cards.CARDS)
+    cards_html = report_cards.cards_section(out_dir, cards_dir, href, rel) if report_cards.is_cards(cards_dir) else ""
     for entry in sorted(os.listdir(out_dir)):
         p = os.path.join(out_dir, entry)
-        if entry in NOT_OUTPUTS:
+        if entry in NOT_OUTPUTS or (cards_html and entry == report_cards.CARDS):
             continue
         if os.path.isdir(p) and is_run_dir(p):
             s = read_json(os.path.join(p, "summary.json"))
@@ -625,9 +635,14 @@ def build(out_dir, claims_path, docs_root, views_path):
     views = report_views.load_views(views_path)
     claims_html, results = claims_section(out_dir, claims_path)
     docs_html, bad = docs_section(out_dir, docs_root)
+    hzd_html = report_hzd.hzd_section(out_dir, href)
     counts = {s: sum(1 for r in runs if r["status"] == s) for s in sorted({r["status"] for r in runs})}
     nav = ["<nav><h2>Contents</h2><ul>", '<li><a href="#suite">suite table</a></li>',
            '<li><a href="#claims">papers\' claims</a></li>', '<li><a href="#docs">docs numbers</a></li>']
+    if hzd_html:
+        nav.append('<li><a href="#hzd">law (40) against HZD</a></li>')
+    if cards_html:
+        nav.append('<li><a href="#leaderboard">robustness leaderboard</a></li>')
     nav += [f'<li><a href="#run-{esc(r["name"])}">{esc(r["name"])}</a></li>' for r in runs]
     nav += [f'<li><a href="#sweep-{esc(os.path.basename(d))}">sweep {esc(os.path.basename(d))}</a></li>' for d in sweeps]
     nav += [f'<li><a href="#extra-{esc(rel(out_dir, e).replace("/", "-"))}">{esc(rel(out_dir, e))}</a></li>' for e in extras]
@@ -637,8 +652,12 @@ def build(out_dir, claims_path, docs_root, views_path):
             "<p>" + ", ".join(f"{n} {status_badge(s)}" for s, n in counts.items()) + f" of {len(runs)} runs.</p>",
             suite_table(out_dir, runs), "</section>",
             f'<section id="claims"><h2>The papers\' claims</h2>{claims_html}</section>',
-            f'<section id="docs"><h2>Docs numbers against this run</h2>{docs_html}</section>',
-            '<section id="runs"><h2>Runs</h2>', *[run_card(out_dir, r) for r in runs], "</section>"]
+            f'<section id="docs"><h2>Docs numbers against this run</h2>{docs_html}</section>']
+    if hzd_html:
+        body.append(f'<section id="hzd"><h2>Law (40) against HZD</h2>{hzd_html}</section>')
+    if cards_html:
+        body += ['<section id="cards"><h2>Robustness cards</h2>', cards_html, "</section>"]
+    body += ['<section id="runs"><h2>Runs</h2>', *[run_card(out_dir, r) for r in runs], "</section>"]
     if sweeps:
         body += ['<section id="sweeps"><h2>Sweeps</h2>', *[sweep_section(out_dir, d, views) for d in sweeps], "</section>"]
     if extras:

@@ -1,6 +1,7 @@
 // The main job (studies/suite.h): the scenario runs, the ground-force
 // comparisons, the long sweeps, the maps and the Poincaré domain, the gait
-// front, the timestep frontier, then the table, suite.json and the report.
+// front, the timestep frontier, the leaderboard of robustness cards, then
+// the table, suite.json and the report.
 #include "studies/suite.h"
 
 #include <algorithm>
@@ -16,6 +17,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "card/leaderboard.h"
 #include "common/data_paths.h"
 #include "harness/output/output_files.h"
 #include "harness/output/plot_script.h"
@@ -254,6 +256,53 @@ void runSuiteTimestepFrontier(const SuiteOptions& o, SuiteTable& t) {
   t.timing += fmt::format("  {:<40} {:>8.1f} s\n", "timestep frontier", frontier.wall_s);
 }
 
+/// The main job's walking cards run 20 steps (a card's own default is 30):
+/// the seven cards of 30 steps take about as long as the rest of the main
+/// job's 15 minutes allows twice over (docs/card.md "Leaderboard"); a push
+/// after touchdown 3 still leaves 17 touchdowns to re-converge.
+constexpr const char* kSuiteCardSteps = "20";
+constexpr const char* kSuiteCardDuration = "17";  // s: 20 steps of at most 0.85 s
+
+/// The leaderboard entries of the main job: the default ones
+/// (card::defaultLeaderboardEntries) and HZD on dehghani and rabbit, each
+/// scored on its own undisturbed walk (scenarios/*_hzd.toml); the walking
+/// entries with kSuiteCardSteps steps.
+std::vector<card::LeaderboardEntry> suiteLeaderboardEntries() {
+  std::vector<card::LeaderboardEntry> entries = card::defaultLeaderboardEntries();
+  // HZD next to law (40): the walking rows, before the double-support row.
+  const auto dsp = std::find_if(entries.begin(), entries.end(),
+                                [](const card::LeaderboardEntry& e) { return e.group != "walking"; });
+  const std::vector<card::LeaderboardEntry> hzd = {
+      {"hzd", "dehghani", "scenarios/dehghani_hzd.toml", "", {}, {}, {}},
+      {"hzd", "rabbit", "scenarios/rabbit_hzd.toml", "", {}, {}, {}},
+  };
+  entries.insert(dsp, hzd.begin(), hzd.end());
+  for (card::LeaderboardEntry& e : entries)
+    if (e.group == "walking") {
+      e.sets.emplace_back("stop.max_steps", kSuiteCardSteps);
+      e.sets.emplace_back("stop.duration", kSuiteCardDuration);
+    }
+  return entries;
+}
+
+/// The robustness cards of every controller-robot entry and their
+/// leaderboard (docs/card.md) into OUT/cards: leaderboard.json,
+/// leaderboard.md and one card folder each.
+void runSuiteCards(const SuiteOptions& o, SuiteTable& t) {
+  if (!o.quiet) std::fprintf(stderr, "suite: robustness cards ...\n");
+  const auto t0 = Clock::now();
+  card::LeaderboardOptions lo;
+  lo.entries = suiteLeaderboardEntries();
+  lo.out_dir = (fs::path(o.out) / "cards").string();
+  lo.jobs = o.jobs;
+  const nlohmann::json lb = card::runLeaderboard(lo);
+  const double wall_s = seconds(t0);
+  t.text += "\nleaderboard (" + lo.out_dir + "/leaderboard.md)\n" + card::leaderboardMarkdown(lb);
+  t.timing += fmt::format("  {:<40} {:>8.1f} s\n", "robustness cards", wall_s);
+  t.rows.push_back({{"name", "leaderboard"}, {"kind", "cards"}, {"out_dir", lo.out_dir},
+                    {"rows", lb["rows"].size()}, {"wall_s", wall_s}});
+}
+
 /// suite.json, suite.txt and the printed table, then the report a person
 /// reads: OUT/index.html (scripts/report.py) and its path. 1 when the
 /// report fails.
@@ -292,6 +341,7 @@ int runSuite(SuiteOptions o) {
   runSuiteMaps(o, t);
   if (!o.no_front) runSuiteGaitFront(o, t);
   if (!o.no_sweeps) runSuiteTimestepFrontier(o, t);
+  if (!o.no_cards) runSuiteCards(o, t);
   return writeSuiteReport(o, t_scenarios, t);
 }
 

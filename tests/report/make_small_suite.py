@@ -1,15 +1,19 @@
 #!/usr/bin/env python3
 """A small main job for the report tests: make_small_suite.py FIVELINK SOURCE_ROOT WORK_DIR.
 
-Writes WORK_DIR/scenarios/: short copies of four suite scenarios (the same
+Writes WORK_DIR/scenarios/: short copies of five suite scenarios (the same
 names, so the claims that read them apply: at most 3 steps / 3 s each) and
 suite_sweeps/dehghani_friction_sweep.toml (2 runs of 2 steps over
 plant.friction = 0.5, 1.0). Runs `FIVELINK suite --scenarios WORK_DIR/scenarios
---out WORK_DIR/out` (which writes WORK_DIR/out/index.html), then adds what
+--out WORK_DIR/out --no-cards` (which writes WORK_DIR/out/index.html), then adds what
 later parts of the main job will write, so the page shows each kind: a
-walk.gif in one run folder, a map.png in the sweep folder, and an extra
-gait front WORK_DIR/out/gait_front/ (front.json of three points, front.png); and writes the report again
-with scripts/report.py. Exit status of the first failing step.
+walk.gif in one run folder, a map.png in the sweep folder, an extra
+gait front WORK_DIR/out/gait_front/ (front.json of three points, front.png),
+and a leaderboard WORK_DIR/out/cards/ of two rows (leaderboard.json in the
+schema of src/card/leaderboard.h, each card's card.json and card.png); and
+writes the report again with scripts/report.py, then checks the gait front,
+the leaderboard and the law (40) against HZD sections. Exit status of the
+first failing step.
 """
 import json
 import os
@@ -18,7 +22,7 @@ import subprocess
 import sys
 import tomllib
 
-SCENARIOS = ("dehghani_nominal", "dehghani_stair20", "muwu_dsp_nominal", "baseline_dehghani_collapse")
+SCENARIOS = ("dehghani_nominal", "dehghani_stair20", "muwu_dsp_nominal", "baseline_dehghani_collapse", "dehghani_hzd")
 
 
 def toml_value(v):
@@ -114,7 +118,8 @@ def main(argv):
             f.write(toml_dump(doc) + "\n")
     with open(os.path.join(scen, "suite_sweeps", "dehghani_friction_sweep.toml"), "w") as f:
         f.write(TINY_SWEEP)
-    rc = subprocess.call([fivelink, "suite", "--scenarios", scen, "--out", out, "--jobs", "2", "--quiet"])
+    rc = subprocess.call([fivelink, "suite", "--scenarios", scen, "--out", out, "--jobs", "2", "--quiet",
+                          "--no-cards"])
     if rc != 0:
         print(f"make_small_suite.py: fivelink suite exited with {rc}")
         return rc
@@ -133,10 +138,85 @@ def main(argv):
     with open(os.path.join(out, "gait_front", "front.json"), "w") as f:
         json.dump(FRONT, f)
     shutil.copy(os.path.join(out, "dehghani_nominal", "stick.png"), os.path.join(out, "gait_front", "front.png"))
+    write_leaderboard(out, os.path.join(out, "dehghani_nominal", "stick.png"))
     rc = subprocess.call(["/usr/bin/python3", os.path.join(root, "scripts", "report.py"), out])
     if rc != 0:
         return rc
-    return check_front(os.path.join(out, "index.html"))
+    index = os.path.join(out, "index.html")
+    return check_front(index) or check_leaderboard(index) or check_hzd(index)
+
+
+def lb_cell(threshold, best, card, whole=False, monotone=True):
+    return {"threshold": threshold, "monotone": monotone, "whole_range_survived": whole, "note": "",
+            "best": best, "card": card}
+
+
+# Two rows of a leaderboard (values of a main job's, shortened): a best cell in
+# each row, a family the whole range of which survived, a non-monotone one.
+LEADERBOARD = {
+    "schema": "fivelink-leaderboard/1", "reference": {"controller": "law40", "robot": "dehghani"},
+    "columns": [{"family": "push_forward", "unit": "N·s", "harder": "larger", "threshold_is": "largest survived"},
+                {"family": "torque_limit", "unit": "N·m", "harder": "smaller", "threshold_is": "smallest survived"}],
+    "rows": [{"controller": "law40", "robot": "dehghani", "scenario": "scenarios/dehghani_nominal.toml",
+              "card": "law40_dehghani/card.json", "group": "walking", "wall_s": 40.0,
+              "cells": {"push_forward": lb_cell(6.25, True, "law40_dehghani/card.json"),
+                        "torque_limit": lb_cell(70.0, False, "law40_dehghani/card.json", monotone=False)}},
+             {"controller": "hzd", "robot": "dehghani", "scenario": "scenarios/dehghani_hzd.toml",
+              "card": "hzd_dehghani/card.json", "group": "walking", "wall_s": 50.0,
+              "cells": {"push_forward": lb_cell(3.5, False, "hzd_dehghani/card.json"),
+                        "torque_limit": lb_cell(8.0, True, "hzd_dehghani/card.json", whole=True)}}],
+    "best": {"push_forward": [0], "torque_limit": [1]}, "wall_s": 90.0, "jobs": 2,
+}
+
+
+def write_leaderboard(out, png):
+    cards = os.path.join(out, "cards")
+    for r in LEADERBOARD["rows"]:
+        d = os.path.join(cards, os.path.dirname(r["card"]))
+        os.makedirs(d, exist_ok=True)
+        with open(os.path.join(d, "card.json"), "w") as f:
+            json.dump({"controller": r["controller"], "robot": r["robot"], "families": []}, f)
+        shutil.copy(png, os.path.join(d, "card.png"))
+    with open(os.path.join(cards, "leaderboard.json"), "w") as f:
+        json.dump(LEADERBOARD, f)
+    with open(os.path.join(cards, "leaderboard.md"), "w") as f:
+        f.write("| controller | robot |\n")
+
+
+def check_leaderboard(index):
+    """The leaderboard shows as its own section: one row per entry, each row linking to its card.json and
+    card.png, each cell to its card.json, the best cell of each column marked, every card.png shown."""
+    with open(index, encoding="utf-8") as f:
+        page = f.read()
+    want = ['id="leaderboard"', '<table class="leaderboard">', '<a href="cards/law40_dehghani/card.json">card.json</a>',
+            '<a href="cards/hzd_dehghani/card.png">card.png</a>', '<img src="cards/law40_dehghani/card.png"',
+            '<img src="cards/hzd_dehghani/card.png"', "<strong>6.25 ★</strong>", "<strong>≥ 8 ★</strong>", "70 !",
+            '<a href="cards/leaderboard.json">leaderboard.json</a>', 'href="#leaderboard"']
+    missing = [w for w in want if w not in page]
+    rows, best = page.count('<tr class="lb-row"'), page.count('data-best="1"')
+    cell_links = page.count('<a href="cards/hzd_dehghani/card.json">')
+    if missing or rows != 2 or best != 2 or cell_links != 3:
+        print(f"make_small_suite.py: {index}: leaderboard section wrong: missing {missing}, {rows} rows, "
+              f"{best} best cells, {cell_links} links to the HZD card (want 2, 2, 3)")
+        return 1
+    return 0
+
+
+def check_hzd(index):
+    """The law (40) against HZD section: its table with both dehghani walks' numbers, the stair row with both
+    runs, the cards row from the leaderboard (law (40) survives the push further, HZD the torque limit)."""
+    with open(index, encoding="utf-8") as f:
+        page = f.read()
+    want = ['id="hzd"', '<table class="hzd-compare">', 'data-run="dehghani_hzd" data-key="metrics.peak_torque"',
+            'data-run="dehghani_nominal" data-key="metrics.cost_of_transport"',
+            'data-run="dehghani_hzd" data-key="map_rate">0.808<', 'data-run="dehghani_nominal" data-key="map_rate">0.811<',
+            '<table class="hzd-disturbed">', '<a href="dehghani_stair20/summary.json">completed',
+            'data-card="law40_dehghani">1 family', 'data-card="hzd_dehghani">1 family']
+    missing = [w for w in want if w not in page]
+    if missing:
+        print(f"make_small_suite.py: {index}: law (40) against HZD section wrong: missing {missing}")
+        return 1
+    return 0
 
 
 def check_front(index):
