@@ -256,17 +256,11 @@ void runSuiteTimestepFrontier(const SuiteOptions& o, SuiteTable& t) {
   t.timing += fmt::format("  {:<40} {:>8.1f} s\n", "timestep frontier", frontier.wall_s);
 }
 
-/// The main job's walking cards run 20 steps (a card's own default is 30):
-/// the seven cards of 30 steps take about as long as the rest of the main
-/// job's 15 minutes allows twice over (docs/card.md "Leaderboard"); a push
-/// after touchdown 3 still leaves 17 touchdowns to re-converge.
-constexpr const char* kSuiteCardSteps = "20";
-constexpr const char* kSuiteCardDuration = "17";  // s: 20 steps of at most 0.85 s
-
 /// The leaderboard entries of the main job: the default ones
 /// (card::defaultLeaderboardEntries) and HZD on dehghani and rabbit, each
-/// scored on its own undisturbed walk (scenarios/*_hzd.toml); the walking
-/// entries with kSuiteCardSteps steps.
+/// scored on its own undisturbed walk (scenarios/*_hzd.toml), every card of
+/// the card's own 30 steps (docs/card.md "Leaderboard": 20 steps changed
+/// the thresholds, not only the time).
 std::vector<card::LeaderboardEntry> suiteLeaderboardEntries() {
   std::vector<card::LeaderboardEntry> entries = card::defaultLeaderboardEntries();
   // HZD next to law (40): the walking rows, before the double-support row.
@@ -277,11 +271,6 @@ std::vector<card::LeaderboardEntry> suiteLeaderboardEntries() {
       {"hzd", "rabbit", "scenarios/rabbit_hzd.toml", "", {}, {}, {}},
   };
   entries.insert(dsp, hzd.begin(), hzd.end());
-  for (card::LeaderboardEntry& e : entries)
-    if (e.group == "walking") {
-      e.sets.emplace_back("stop.max_steps", kSuiteCardSteps);
-      e.sets.emplace_back("stop.duration", kSuiteCardDuration);
-    }
   return entries;
 }
 
