@@ -143,5 +143,12 @@ TEST(RobotFile, UnknownNameListsTheKnownOnes) {
   EXPECT_EQ(robotFilePath("some/where.toml"), "some/where.toml");  // a path is used as written
 }
 
+TEST(RobotFile, AnExtraKeyIsRejectedWithItsLineAndTheAllowedKeys) {
+  const fs::path p = edited("extra", "inertia = 0.027 ", "inertia = 0.027\ncolour = 3 ");
+  EXPECT_THAT(errorOf(p), AllOf(HasSubstr("unknown key 'thigh.colour'"),
+                                HasSubstr(":" + std::to_string(lineOf(p, "colour = 3")) + ":"),
+                                HasSubstr("inertia")));
+}
+
 }  // namespace
 }  // namespace fivelink::model
