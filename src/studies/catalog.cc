@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "common/data_paths.h"
+#include "common/toml_files.h"
 #include "controllers/controller_registry.h"
 #include "harness/config/disturbance_spec.h"
 #include "harness/config/scenario.h"
@@ -49,12 +50,7 @@ std::string disturbanceSummary(const DisturbanceKind& k) {
 
 /// The .toml files directly in `dir`, sorted; none when it is not a folder.
 std::vector<fs::path> tomlFiles(const fs::path& dir) {
-  std::vector<fs::path> files;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir, ec))
-    if (e.is_regular_file() && e.path().extension() == ".toml") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
-  return files;
+  return fs::is_directory(dir) ? common::tomlFilesIn(dir) : std::vector<fs::path>{};
 }
 
 std::vector<CatalogEntry> robots() {
@@ -73,7 +69,7 @@ std::vector<CatalogEntry> robots() {
   return out;
 }
 
-std::vector<CatalogEntry> controllerTypes() {
+std::vector<CatalogEntry> controllerEntries() {
   std::vector<CatalogEntry> out;
   for (const auto& [name, type] : controllers::controllerRegistry()) {
     CatalogEntry e;
@@ -166,7 +162,7 @@ std::optional<CatalogKind> catalogKindOf(const std::string& name) {
 std::vector<CatalogEntry> catalogEntries(CatalogKind kind) {
   switch (kind) {
     case CatalogKind::kRobots: return robots();
-    case CatalogKind::kControllers: return controllerTypes();
+    case CatalogKind::kControllers: return controllerEntries();
     case CatalogKind::kDisturbances: return disturbanceKindEntries();
     case CatalogKind::kScenarios: return scenarios();
     case CatalogKind::kMaps: return maps();
@@ -201,7 +197,7 @@ std::string catalogMarkdown(CatalogKind kind) {
       return md;
     case CatalogKind::kControllers:
       md = "| `controller.type` | registered in | summary |\n| --- | --- | --- |\n";
-      for (const CatalogEntry& e : controllerTypes())
+      for (const CatalogEntry& e : controllerEntries())
         if (e.builtin)
           md += fmt::format("| `{}` | `controllers/{}` | {} |\n", e.name,
                             controllers::findControllerType(e.name)->source_file, markdownCell(e.summary));

@@ -19,6 +19,7 @@
 
 #include "card/leaderboard.h"
 #include "common/data_paths.h"
+#include "common/toml_files.h"
 #include "harness/output/output_files.h"
 #include "harness/output/plot_script.h"
 #include "harness/run/runner.h"
@@ -77,15 +78,6 @@ struct SuiteTable {
   int errors = 0;                          ///< runs that ended in an error
   std::map<std::string, size_t> row_of;    ///< scenario name -> row
 };
-
-/// The *.toml files of `dir`, sorted.
-std::vector<fs::path> tomlFiles(const fs::path& dir) {
-  std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.is_regular_file() && e.path().extension() == ".toml") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
-  return files;
-}
 
 /// Every file parsed first, so that a bad file stops the main job before
 /// anything runs; the ones with `suite = true`.
@@ -166,7 +158,7 @@ void runGroundForceComparisons(const std::vector<std::pair<std::string, std::str
 void runSuiteSweeps(const SuiteOptions& o, SuiteTable& t) {
   const fs::path sweep_dir = fs::path(o.scenarios) / "suite_sweeps";
   std::vector<fs::path> sweeps;
-  if (fs::is_directory(sweep_dir)) sweeps = tomlFiles(sweep_dir);
+  if (fs::is_directory(sweep_dir)) sweeps = common::tomlFilesIn(sweep_dir);
   if (sweeps.empty() || o.no_sweeps) return;
   t.text += fmt::format("\n{:<34} {:>6} {:>9} {:>6} {:>8} {:>6} {:>8} {:>9} {:>8}  {}\n", "sweep", "runs",
                         "completed", "fell", "diverged", "error", "settled", "survival", "wall [s]", "results");
@@ -202,7 +194,7 @@ void runSuiteSweeps(const SuiteOptions& o, SuiteTable& t) {
 void runSuiteMaps(const SuiteOptions& o, SuiteTable& t) {
   const fs::path map_dir = fs::path(o.scenarios) / "suite_maps";
   if (o.no_sweeps || o.no_maps || !fs::is_directory(map_dir)) return;
-  const std::vector<fs::path> maps = tomlFiles(map_dir);
+  const std::vector<fs::path> maps = common::tomlFilesIn(map_dir);
   const std::string maps_out = (fs::path(o.out) / "maps").string();
   ensureDirectory(maps_out);
   if (!maps.empty()) t.text += "\n" + mapTableHeader();
@@ -316,7 +308,7 @@ int writeSuiteReport(const SuiteOptions& o, Clock::time_point t_scenarios, Suite
 
 int runSuite(SuiteOptions o) {
   if (o.scenarios.empty()) o.scenarios = common::dataPath("scenarios").string();
-  const std::vector<fs::path> files = tomlFiles(o.scenarios);
+  const std::vector<fs::path> files = common::tomlFilesIn(o.scenarios);
   ensureDirectory(o.out);
   SuiteTable t;
   t.text = fmt::format("{:<34} {:>10} {:>9} {:>6} {:>8}  {}\n", "scenario", "status", "sim [s]", "steps",
