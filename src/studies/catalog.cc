@@ -25,23 +25,10 @@ std::string oneLine(std::string text) {
   return text;
 }
 
-/// One line per built-in disturbance kind. A kind not named here is
-/// summarised by the start of its docs paragraph, up to the first '(', ':' or ';'.
+/// A kind's one line: its registered summary, or the start of its docs
+/// paragraph, up to the first '(', ':' or ';'.
 std::string disturbanceSummary(const DisturbanceKind& k) {
-  static const std::map<std::string, std::string> kLines = {
-      {"push", "a force on one body for a while, from a time or a touchdown"},
-      {"stairs", "a flight of box steps up or down, evenly spaced or at given positions"},
-      {"slope", "the ground tilted up or down from a point after a flat run-in"},
-      {"rough", "blocks of random height on the ground over a stretch, seeded"},
-      {"sensor_noise", "Gaussian noise on every measured link angle and rate, seeded"},
-      {"quantization", "measured link angles rounded to an encoder's resolution"},
-      {"sensor_delay", "the controller sees the measurement of a few control updates ago"},
-      {"torque_limit", "every joint torque clipped, per joint role"},
-      {"motor_lag", "first-order motors between the commanded and the applied torque"},
-      {"control_rate", "the controller runs at its own rate, its torque held between updates"},
-  };
-  const auto it = kLines.find(k.kind);
-  if (it != kLines.end()) return it->second;
+  if (!k.summary.empty()) return oneLine(k.summary);
   std::string s = k.meaning.substr(0, k.meaning.find_first_of("(:;"));
   while (!s.empty() && (s.back() == ' ' || s.back() == ',')) s.pop_back();
   return oneLine(s);
@@ -91,7 +78,8 @@ std::vector<CatalogEntry> disturbanceKindEntries() {
   for (const DisturbanceKind& k : disturbanceKinds()) {
     CatalogEntry e;
     e.name = k.kind;
-    e.source = "built-in";
+    e.builtin = k.builtin;
+    e.source = k.builtin ? "built-in" : fmt::format("user ({})", k.source_file);
     e.summary = fmt::format("{}: {}", k.family, disturbanceSummary(k));
     out.push_back(std::move(e));
   }
@@ -209,7 +197,7 @@ std::string catalogMarkdown(CatalogKind kind) {
     case CatalogKind::kDisturbances:
       md = "| `kind` | family: what it does |\n| --- | --- |\n";
       for (const CatalogEntry& e : disturbanceKindEntries())
-        md += fmt::format("| `{}` | {} |\n", e.name, markdownCell(e.summary));
+        if (e.builtin) md += fmt::format("| `{}` | {} |\n", e.name, markdownCell(e.summary));
       return md;
     case CatalogKind::kScenarios:
     case CatalogKind::kMaps:

@@ -24,7 +24,7 @@ std::optional<CatalogKind> catalogKindOf(const std::string& name);
 struct CatalogEntry {
   std::string name;
   std::string source;   ///< "built-in (FILE.cc)", "user (FILE.cc)" or the file's path
-  bool builtin = true;  ///< false: a controller type registered from a user's own file
+  bool builtin = true;  ///< false: a controller type or disturbance kind registered from a user's own file
   std::string summary;  ///< one line
   std::optional<bool> suite;  ///< scenarios: part of `fivelink suite`
   std::string problem;        ///< non-empty: the file does not load (the one-line error)

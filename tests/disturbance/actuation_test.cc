@@ -75,8 +75,7 @@ TEST(ActuationTest, TorqueNeverExceedsTheLimit) {
 
 TEST(ActuationTest, MotorLagStepResponseIsOneMinusExp) {
   const Scenario s = nominalWith("[[disturbance]]\nkind = \"motor_lag\"\ntime_constant = 0.01\n");
-  const model::FiveLinkModel truth = truthModel(s);
-  auto lag = makeDisturbance(s.disturbances.at(0), truth);
+  auto lag = makeDisturbance(s.disturbances.at(0));
   const double dt = 0.00025;
   for (int n = 1; n <= 200; ++n) {
     model::Vec5 tau;

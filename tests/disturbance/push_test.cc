@@ -13,31 +13,6 @@
 namespace fivelink::harness::test {
 namespace {
 
-struct Balance {
-  model::Vec2 unexplained = model::Vec2::Zero();  ///< M Δv − Σ dt (F_ground + M g), N s
-  model::Vec2 pushed = model::Vec2::Zero();       ///< Σ dt F_push read back from the plant, N s
-};
-
-/// Steps `session` from t0 to t1 and balances the momentum over that window.
-Balance balance(Session& session, double t0, double t1) {
-  while (session.plant().time() < t0 - 1e-12) EXPECT_TRUE(session.step());
-  engine::Plant before(session.plant());
-  const model::Vec2 p0 = before.linearMomentum();
-  const double m = session.plant().totalMass(), dt = session.plant().timestep();
-  Balance b;
-  model::Vec2 external = model::Vec2::Zero();
-  while (session.plant().time() < t1 - 1e-12) {
-    // The push force set for this step is read after it (it is held over the step).
-    EXPECT_TRUE(session.step());
-    for (int l = 0; l < 5; ++l) b.pushed += session.plant().externalForce(static_cast<engine::Link>(l)) * dt;
-    external += dt * (session.contacts()[0].force_W + session.contacts()[1].force_W +
-                      model::Vec2(0.0, -9.81 * m));
-  }
-  engine::Plant after(session.plant());
-  b.unexplained = after.linearMomentum() - p0 - external;
-  return b;
-}
-
 /// Returns the link the push acted on (from the summary).
 int expectImpulse(const Scenario& s, const model::Vec2& impulse) {
   Session session(s, false, false);

@@ -82,17 +82,33 @@ TEST(DocsGeneratedLists, AStaleBlockIsRewrittenAndABrokenOneNamesItsLine) {
   }
 }
 
-TEST(DocsExtendingMd, NamesEveryProjectHeaderItsExampleIncludes) {
-  const std::string page = readPage(kSource / "docs/extending.md");
-  std::istringstream example(readPage(kSource / "controllers/pd_walker.cc"));
+/// The project headers (#include "...") of an example file; each must be named on the page.
+int expectHeadersNamed(const std::string& page, const std::string& example_file) {
+  std::istringstream example(readPage(kSource / example_file));
   int headers = 0;
   for (std::string line; std::getline(example, line);) {
-    if (line.rfind("#include \"", 0) != 0) continue;  // <...>: the standard library and Eigen
+    if (line.rfind("#include \"", 0) != 0) continue;  // <...>: the standard library, Eigen, fmt
     const std::string header = line.substr(10, line.find('"', 10) - 10);
-    EXPECT_THAT(page, HasSubstr("`" + header + "`")) << "docs/extending.md does not name " << header;
+    EXPECT_THAT(page, HasSubstr("`" + header + "`")) << "docs/extending.md does not name " << header
+                                                       << " (included by " << example_file << ")";
     ++headers;
   }
-  EXPECT_GE(headers, 3);
+  return headers;
+}
+
+TEST(DocsExtendingMd, NamesEveryProjectHeaderItsExampleIncludes) {
+  const std::string page = readPage(kSource / "docs/extending.md");
+  EXPECT_GE(expectHeadersNamed(page, "controllers/pd_walker.cc"), 3);
+}
+
+TEST(DocsExtendingMd, NamesEveryProjectHeaderItsDisturbanceExampleIncludesAndItsRegistration) {
+  const std::string page = readPage(kSource / "docs/extending.md");
+  EXPECT_GE(expectHeadersNamed(page, "tests/plugin/user_disturbance_kind.cc"), 2);
+  // The page shows the example's registration line as the file has it.
+  const std::string example = readPage(kSource / "tests/plugin/user_disturbance_kind.cc");
+  const std::string line = "FIVELINK_REGISTER_DISTURBANCE(SteadyForce, steadyForceKind());";
+  EXPECT_THAT(example, HasSubstr(line));
+  EXPECT_THAT(page, HasSubstr(line));
 }
 
 }  // namespace

@@ -1,10 +1,9 @@
 #pragma once
 /// `[[disturbance]]` entries of a scenario: each has a `kind`, a `name`
 /// (default: the kind; unique in the file) and the keys its kind declares,
-/// all applied by the harness and unknown to the controller. The key table of
-/// every kind (type, unit, range, default, meaning) is declared once here: the
-/// parser, the sweep checks of `disturbance.<name>.<key>`, the resolved
-/// scenario and docs/scenarios.md read it.
+/// all applied by the harness and unknown to the controller. Each kind's key
+/// table and rules are registered with it (disturbance_kind.h); the entries
+/// are read, checked and written back through them here.
 #include <map>
 #include <set>
 #include <string>
@@ -13,6 +12,7 @@
 #include <vector>
 
 #include "config/toml_reader.h"
+#include "harness/config/disturbance_kind.h"
 
 namespace fivelink::config {
 class TomlReader;
@@ -21,9 +21,6 @@ class TomlReader;
 namespace fivelink::harness {
 
 using config::TomlReader;
-
-/// A value of one disturbance key.
-using DisturbanceValue = std::variant<double, int64_t, std::string, std::vector<double>>;
 
 struct DisturbanceSpec {
   std::string kind, name;
@@ -49,36 +46,11 @@ struct DisturbanceRecord {
   std::vector<std::pair<std::string, double>> applied;   ///< measured: e.g. push start and impulse
 };
 
-enum class DisturbanceKeyType { kNumber, kInteger, kString, kNumberList };
-
-struct DisturbanceKey {
-  std::string key;
-  DisturbanceKeyType type = DisturbanceKeyType::kNumber;
-  double lo = 0.0, hi = 0.0;
-  bool lo_open = false;
-  std::string unit;
-  std::vector<std::string> allowed;  ///< kString: the allowed values
-  bool has_default = false;
-  DisturbanceValue fallback = 0.0;
-  std::string default_doc;           ///< docs text when there is no plain default
-  std::string meaning;
-};
-
-struct DisturbanceKind {
-  std::string kind;
-  std::string family;   ///< push | terrain | sensing | actuation
-  std::string meaning;  ///< one paragraph for the docs
-  std::vector<DisturbanceKey> keys;
-};
-
-/// Every kind, in docs order.
-const std::vector<DisturbanceKind>& disturbanceKinds();
-const DisturbanceKind* findDisturbanceKind(const std::string& kind);
-
 /// Reads the `[[disturbance]]` array of the scenario's root table (marks it
 /// read). Throws ScenarioError "FILE:LINE: key 'disturbance[i].k' ..." for
-/// an unknown kind or key, a wrong type, a value out of range or a rule
-/// between keys.
+/// an unknown kind (listing the registered kinds) or key, a wrong type, a
+/// value out of range, a rule between keys or more entries of a kind than it
+/// allows.
 std::vector<DisturbanceSpec> readDisturbances(TomlReader& root);
 
 /// The resolved `[[disturbance]]` array (every value the run used).
@@ -94,8 +66,5 @@ void checkDisturbanceKey(const config::Table& base, const std::string& dotted, c
 /// Sets `disturbance.<name>.<key>` in a scenario table (the entry named
 /// <name>); throws ScenarioError when there is none.
 void setDisturbanceKey(config::Table& table, const std::string& dotted, const config::Node& value);
-
-/// The `[[disturbance]]` part of docs/scenarios.md.
-std::string disturbanceKeysMarkdown();
 
 }  // namespace fivelink::harness

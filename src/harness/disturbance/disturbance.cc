@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "harness/config/scenario.h"
+#include "harness/disturbance/disturbance_registry.h"
 
 namespace fivelink::harness {
 
@@ -17,29 +18,24 @@ DisturbanceRecord Disturbance::record() const {
   return r;
 }
 
-std::unique_ptr<Disturbance> makeDisturbance(const DisturbanceSpec& spec, const model::FiveLinkModel& truth) {
-  const DisturbanceKind* kind = findDisturbanceKind(spec.kind);
-  if (!kind) throw ScenarioError(fmt::format("{}: unknown disturbance kind '{}'", spec.where, spec.kind));
-  if (kind->family == "push") return makePush(spec);
-  if (kind->family == "terrain") return makeTerrain(spec);
-  if (kind->family == "sensing") return makeSensing(spec, truth);
-  return makeActuation(spec);
+std::unique_ptr<Disturbance> makeDisturbance(const DisturbanceSpec& spec) {
+  const DisturbanceFactory make = findDisturbanceFactory(spec.kind);
+  if (!make)
+    throw ScenarioError(fmt::format("{}: unknown disturbance kind '{}' (registered: {})", spec.where, spec.kind,
+                                    fmt::join(disturbanceKindNames(), ", ")));
+  return make(spec);
 }
 
-std::vector<std::unique_ptr<Disturbance>> makeDisturbances(const std::vector<DisturbanceSpec>& specs,
-                                                           const model::FiveLinkModel& truth) {
+std::vector<std::unique_ptr<Disturbance>> makeDisturbances(const std::vector<DisturbanceSpec>& specs) {
   std::vector<std::unique_ptr<Disturbance>> out;
-  for (const DisturbanceSpec& s : specs) out.push_back(makeDisturbance(s, truth));
+  for (const DisturbanceSpec& s : specs) out.push_back(makeDisturbance(s));
   return out;
 }
 
 TerrainPlan terrainPlan(const std::vector<DisturbanceSpec>& specs, double start_x) {
   TerrainPlan plan;
   plan.start_x = start_x;
-  for (const DisturbanceSpec& s : specs) {
-    const DisturbanceKind* kind = findDisturbanceKind(s.kind);
-    if (kind && kind->family == "terrain") makeTerrain(s)->addTerrain(plan);
-  }
+  for (const DisturbanceSpec& s : specs) makeDisturbance(s)->addTerrain(plan);
   return plan;
 }
 

@@ -1,5 +1,6 @@
 // Actuation kinds: torque_limit (saturation), motor_lag (first-order motors)
-// and control_rate (zero-order hold of a slower controller).
+// and control_rate (zero-order hold of a slower controller): their keys,
+// rules, run-time classes and registrations.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -7,7 +8,7 @@
 #include <fmt/format.h>
 
 #include "harness/config/scenario.h"
-#include "harness/disturbance/disturbance.h"
+#include "harness/disturbance/disturbance_registry.h"
 
 namespace fivelink::harness {
 namespace {
@@ -45,6 +46,25 @@ class TorqueLimit final : public Disturbance {
   long clipped_ = 0;
 };
 
+DisturbanceKind torqueLimitKind() {
+  return DisturbanceKind{
+      .kind = "torque_limit",
+      .family = "actuation",
+      .summary = "every joint torque clipped, per joint role",
+      .meaning = "every joint torque clipped to ±limit (in file order with motor_lag); hip, knee, ankle "
+                 "override it per joint role; at least one of the four is needed",
+      .keys = {numberKey("limit", 0.0, 10000.0, "N m", "every joint", std::nullopt, true, "none"),
+               numberKey("hip", 0.0, 10000.0, "N m", "hip joints", std::nullopt, true, "`limit`"),
+               numberKey("knee", 0.0, 10000.0, "N m", "knee joints", std::nullopt, true, "`limit`"),
+               numberKey("ankle", 0.0, 10000.0, "N m", "stance ankle (robots with ankles)", std::nullopt, true,
+                         "`limit`")},
+      .rules = [](DisturbanceSpec& d) {
+        auto given = [&](const char* k) { return d.given.count(k) > 0; };
+        requireRule(given("limit") || given("hip") || given("knee") || given("ankle"),
+                    fmt::format("{}: needs 'limit' or one of 'hip', 'knee', 'ankle'", d.where));
+      }};
+}
+
 class MotorLag final : public Disturbance {
  public:
   explicit MotorLag(const DisturbanceSpec& s) : Disturbance(s), tc_(s.number("time_constant")) {}
@@ -68,10 +88,20 @@ class MotorLag final : public Disturbance {
   std::array<std::array<double, 3>, 2> state_{};  ///< [leg][role], N·m
 };
 
+DisturbanceKind motorLagKind() {
+  return DisturbanceKind{
+      .kind = "motor_lag",
+      .family = "actuation",
+      .summary = "first-order motors between the commanded and the applied torque",
+      .meaning = "first-order motors, τ̇ = (τ_cmd − τ)/T, exact per engine step: "
+                 "τ ← τ_cmd + (τ − τ_cmd)·exp(−dt/T), per physical joint",
+      .keys = {numberKey("time_constant", 0.0, 1.0, "s", "T", 0.005, true)}};
+}
+
 class ControlRate final : public Disturbance {
  public:
   explicit ControlRate(const DisturbanceSpec& s) : Disturbance(s), rate_(s.number("rate_hz")) {}
-  void prepare(const engine::Plant& plant) override {
+  void prepare(const engine::Plant& plant, const model::FiveLinkModel&) override {
     const double engine_rate = 1.0 / plant.timestep();
     const double n = engine_rate / rate_;
     steps_ = static_cast<int>(std::lround(n));
@@ -87,12 +117,22 @@ class ControlRate final : public Disturbance {
   int steps_ = 1;
 };
 
+DisturbanceKind controlRateKind() {
+  return DisturbanceKind{
+      .kind = "control_rate",
+      .family = "actuation",
+      .summary = "the controller runs at its own rate, its torque held between updates",
+      .meaning = "the controller runs at rate_hz and its torque is held (zero-order hold) "
+                 "between updates; rate_hz must divide the engine rate 1/plant.timestep; "
+                 "compute() gets the control period as dt. At most one entry",
+      .keys = {numberKey("rate_hz", 0.0, 100000.0, "Hz", "controller rate", 1000.0, true)},
+      .max_entries = 1};
+}
+
 }  // namespace
 
-std::unique_ptr<Disturbance> makeActuation(const DisturbanceSpec& spec) {
-  if (spec.kind == "torque_limit") return std::make_unique<TorqueLimit>(spec);
-  if (spec.kind == "motor_lag") return std::make_unique<MotorLag>(spec);
-  return std::make_unique<ControlRate>(spec);
-}
+FIVELINK_REGISTER_DISTURBANCE(TorqueLimit, torqueLimitKind());
+FIVELINK_REGISTER_DISTURBANCE(MotorLag, motorLagKind());
+FIVELINK_REGISTER_DISTURBANCE(ControlRate, controlRateKind());
 
 }  // namespace fivelink::harness

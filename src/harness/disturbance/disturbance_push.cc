@@ -1,8 +1,11 @@
 // kind = "push": a force on one body at its centre of mass, for a duration,
-// through engine::Plant::setExternalForce (xfrc_applied).
+// through engine::Plant::setExternalForce (xfrc_applied): its keys, their
+// rules, the run-time class and its registration.
 #include <cmath>
 
-#include "harness/disturbance/disturbance.h"
+#include <fmt/format.h>
+
+#include "harness/disturbance/disturbance_registry.h"
 
 namespace fivelink::harness {
 namespace {
@@ -89,8 +92,56 @@ class Push final : public Disturbance {
   engine::Link link_ = engine::Link::kTorso;
 };
 
+/// Either a start time or a touchdown count; after a touchdown either a delay or a phase.
+void pushRules(DisturbanceSpec& d) {
+  auto given = [&](const char* k) { return d.given.count(k) > 0; };
+  requireRule(!(given("start") && given("after_touchdown")),
+              fmt::format("{}: give either 'start' or 'after_touchdown', not both", d.whereOf("after_touchdown")));
+  if (given("after_touchdown")) {
+    requireRule(!(given("delay") && given("phase")),
+                fmt::format("{}: give either 'delay' or 'phase' after the touchdown, not both", d.whereOf("phase")));
+    if (!given("phase") && !given("delay")) d.values["delay"] = 0.0;
+  } else {
+    for (const char* k : {"delay", "phase"})
+      requireRule(!given(k), fmt::format("{} needs 'after_touchdown'", d.whereOf(k)));
+    if (!given("start")) d.values["start"] = 1.0;
+  }
+}
+
+DisturbanceKind pushKind() {
+  return DisturbanceKind{
+      .kind = "push",
+      .family = "push",
+      .summary = "a force on one body for a while, from a time or a touchdown",
+      .meaning = "a force on one body at its centre of mass for `duration`, through "
+                 "xfrc_applied (added to the Hunt-Crossley ground's own force on a shank). It "
+                 "starts at `start`, or `after_touchdown` = k touchdowns observed by the harness "
+                 "(a foot other than the last stance foot loaded > 20 N for 3 engine steps after "
+                 "10 ms unloaded) plus `delay` s or `phase` × the duration of the step that "
+                 "touchdown ended (its start: the previous touchdown, or t = 0)",
+      .keys = {numberKey("magnitude", 0.0, 10000.0, "N", "force magnitude", 50.0),
+               numberKey("direction_deg", -360.0, 360.0, "deg", "sagittal direction: 0 forward, 90 up", 0.0),
+               numberKey("duration", 0.0, 10.0, "s", "how long the force acts", 0.1, true),
+               stringKey("body",
+                         {"torso", "left_thigh", "left_shank", "right_thigh", "right_shank", "stance_shank",
+                          "swing_shank"},
+                         "torso",
+                         "the pushed body; stance_/swing_shank by the harness's own touchdowns at the push's "
+                         "start"),
+               numberKey("start", 0.0, 600.0, "s", "start time since the run began", std::nullopt, false,
+                         "1 unless `after_touchdown`"),
+               integerKey("after_touchdown", 1, 10000, "start after the k-th touchdown the harness observes",
+                          std::nullopt, "none"),
+               numberKey("delay", 0.0, 10.0, "s", "with `after_touchdown`: seconds after it", std::nullopt, false,
+                         "0 with `after_touchdown`"),
+               numberKey("phase", 0.0, 1.0, "(fraction)",
+                         "with `after_touchdown`, instead of `delay`: the fraction of the step it ended",
+                         std::nullopt, false, "none")},
+      .rules = pushRules};
+}
+
 }  // namespace
 
-std::unique_ptr<Disturbance> makePush(const DisturbanceSpec& spec) { return std::make_unique<Push>(spec); }
+FIVELINK_REGISTER_DISTURBANCE(Push, pushKind());
 
 }  // namespace fivelink::harness

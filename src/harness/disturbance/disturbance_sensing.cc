@@ -1,10 +1,11 @@
 // Sensing kinds: sensor_noise, quantization and sensor_delay act on the
-// observation the controller gets (the evaluators keep the true one).
+// observation the controller gets (the evaluators keep the true one): their
+// keys, run-time classes and registrations.
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
-#include "harness/disturbance/disturbance.h"
+#include "harness/disturbance/disturbance_registry.h"
 #include "model/impact.h"
 
 namespace fivelink::harness {
@@ -45,6 +46,18 @@ class SensorNoise final : public Disturbance {
   Uniform rng_;
 };
 
+DisturbanceKind sensorNoiseKind() {
+  return DisturbanceKind{
+      .kind = "sensor_noise",
+      .family = "sensing",
+      .summary = "Gaussian noise on every measured link angle and rate, seeded",
+      .meaning = "Gaussian noise on every measured link angle θ and rate θ̇ the controller "
+                 "sees (seeded splitmix64 + Box–Muller, a new draw per control update)",
+      .keys = {numberKey("angle_std", 0.0, 0.5, "rad", "σ of the angle noise", 0.001),
+               numberKey("velocity_std", 0.0, 50.0, "rad/s", "σ of the rate noise", 0.01),
+               integerKey("seed", 0, 2147483647, "noise seed", 1)}};
+}
+
 class Quantization final : public Disturbance {
  public:
   explicit Quantization(const DisturbanceSpec& s)
@@ -57,11 +70,22 @@ class Quantization final : public Disturbance {
   double step_;
 };
 
+DisturbanceKind quantizationKind() {
+  return DisturbanceKind{
+      .kind = "quantization",
+      .family = "sensing",
+      .summary = "measured link angles rounded to an encoder's resolution",
+      .meaning = "every measured link angle θ rounded to the nearest multiple of "
+                 "2π/counts_per_rev (an encoder); rates are left as measured",
+      .keys = {integerKey("counts_per_rev", 4, 1 << 24, "encoder counts per revolution", 4096)}};
+}
+
 class SensorDelay final : public Disturbance {
  public:
-  SensorDelay(const DisturbanceSpec& s, const model::FiveLinkModel& truth)
-      : Disturbance(s), truth_(truth), periods_(static_cast<int>(s.integer("periods"))),
-        ring_(static_cast<size_t>(periods_) + 1) {}
+  explicit SensorDelay(const DisturbanceSpec& s)
+      : Disturbance(s), periods_(static_cast<int>(s.integer("periods"))), ring_(static_cast<size_t>(periods_) + 1) {}
+  /// A delayed state across a touchdown is relabelled with the plant's own model.
+  void prepare(const engine::Plant&, const model::FiveLinkModel& truth) override { truth_ = &truth; }
   /// Returns the observation of `periods` updates ago (the first one until
   /// that many have been seen); the time stays the current one.
   void sense(controllers::Observation& obs) override {
@@ -73,22 +97,32 @@ class SensorDelay final : public Disturbance {
     const model::Leg stance = obs.state.stance;
     obs = ring_[static_cast<size_t>(back) % n];
     obs.t = t;
-    if (obs.state.stance != stance) obs.state = model::relabel(obs.state, truth_);
+    if (obs.state.stance != stance) obs.state = model::relabel(obs.state, *truth_);
   }
 
  private:
-  const model::FiveLinkModel& truth_;
+  const model::FiveLinkModel* truth_ = nullptr;
   int periods_;
   std::vector<controllers::Observation> ring_;
   long written_ = 0;
 };
 
+DisturbanceKind sensorDelayKind() {
+  return DisturbanceKind{
+      .kind = "sensor_delay",
+      .family = "sensing",
+      .summary = "the controller sees the measurement of a few control updates ago",
+      .meaning = "the controller sees the measurement of `periods` control updates ago "
+                 "(θ, θ̇, hip, foot forces; a delayed state across a touchdown is relabelled "
+                 "onto the current stance leg); the first update repeats the initial state",
+      .keys = {integerKey("periods", 0, 1000,
+                          "delay in control periods (one period = one engine step without control_rate)", 1)}};
+}
+
 }  // namespace
 
-std::unique_ptr<Disturbance> makeSensing(const DisturbanceSpec& spec, const model::FiveLinkModel& truth) {
-  if (spec.kind == "sensor_noise") return std::make_unique<SensorNoise>(spec);
-  if (spec.kind == "quantization") return std::make_unique<Quantization>(spec);
-  return std::make_unique<SensorDelay>(spec, truth);
-}
+FIVELINK_REGISTER_DISTURBANCE(SensorNoise, sensorNoiseKind());
+FIVELINK_REGISTER_DISTURBANCE(Quantization, quantizationKind());
+FIVELINK_REGISTER_DISTURBANCE(SensorDelay, sensorDelayKind());
 
 }  // namespace fivelink::harness

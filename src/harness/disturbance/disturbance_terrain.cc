@@ -1,10 +1,13 @@
 // Terrain kinds: stairs, slope and rough ground, as boxes and the ground
-// plane of a TerrainPlan (plant_setup.cc builds them in MuJoCo).
+// plane of a TerrainPlan (plant_setup.cc builds them in MuJoCo): their keys,
+// rules, run-time classes and registrations.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 
-#include "harness/disturbance/disturbance.h"
+#include <fmt/format.h>
+
+#include "harness/disturbance/disturbance_registry.h"
 
 namespace fivelink::harness {
 namespace {
@@ -51,6 +54,47 @@ class Stairs final : public Disturbance {
   }
 };
 
+/// Positions and heights together, instead of the regular flight; positions increasing.
+void stairsRules(DisturbanceSpec& d) {
+  auto given = [&](const char* k) { return d.given.count(k) > 0; };
+  requireRule(given("positions") == given("heights"),
+              fmt::format("{}: 'positions' and 'heights' go together", d.where));
+  if (given("positions")) {
+    for (const char* k : {"x_start", "height", "tread", "count"})
+      requireRule(!given(k), fmt::format("{}: give 'positions' and 'heights' or the regular flight, not both",
+                                         d.whereOf(k)));
+    for (const char* k : {"x_start", "height", "tread", "count"}) d.values.erase(k);
+    const auto& p = d.list("positions");
+    requireRule(p.size() == d.list("heights").size(),
+                fmt::format("{}: {} heights for {} positions", d.whereOf("heights"), d.list("heights").size(),
+                            p.size()));
+    for (size_t i = 1; i < p.size(); ++i)
+      requireRule(p[i] > p[i - 1], fmt::format("{} must increase (position {} is {}, after {})",
+                                               d.whereOf("positions"), i, p[i], p[i - 1]));
+  } else {
+    requireRule(d.number("height") != 0.0, fmt::format("{} = 0 is no stair", d.whereOf("height")));
+  }
+}
+
+DisturbanceKind stairsKind() {
+  return DisturbanceKind{
+      .kind = "stairs",
+      .family = "terrain",
+      .summary = "a flight of box steps up or down, evenly spaced or at given positions",
+      .meaning = "a flight of box steps (MuJoCo boxes): `count` risers of `height` every "
+                 "`tread` from `x_start`, or one riser at each of `positions` up to the tread "
+                 "height of `heights`; the last tread runs on for 20 m. A flight down (heights "
+                 "< 0) lowers the ground plane and starts the robot on a platform at 0",
+      .keys = {numberKey("x_start", -5.0, 50.0, "m", "the first riser", 0.5),
+               numberKey("height", -0.1, 0.1, "m", "rise per step (< 0: down)", 0.02),
+               numberKey("tread", 0.0, 5.0, "m", "tread length", 0.4, true),
+               integerKey("count", 1, 100, "number of steps", 3),
+               numberListKey("positions", -5.0, 100.0, "m",
+                             "riser x, increasing (with `heights`, instead of the four above)"),
+               numberListKey("heights", -1.0, 1.0, "m", "tread height after each riser")},
+      .rules = stairsRules};
+}
+
 class Slope final : public Disturbance {
  public:
   using Disturbance::Disturbance;
@@ -73,6 +117,22 @@ class Slope final : public Disturbance {
     }
   }
 };
+
+DisturbanceKind slopeKind() {
+  return DisturbanceKind{
+      .kind = "slope",
+      .family = "terrain",
+      .summary = "the ground tilted up or down from a point after a flat run-in",
+      .meaning = "a slope from (x_start, 0) after a flat run-in (a box whose top is z = 0): "
+                 "uphill (> 0) the ground plane tilted (its geom_quat) through that point, "
+                 "downhill (a plane cannot end) a 30 m box pitched by the angle, over the plane "
+                 "lowered below it",
+      .keys = {numberKey("angle_deg", -20.0, 20.0, "deg", "inclination, uphill in +x > 0", 2.0),
+               numberKey("x_start", -5.0, 50.0, "m", "where the slope crosses z = 0", 0.0)},
+      .rules = [](DisturbanceSpec& d) {
+        requireRule(d.number("angle_deg") != 0.0, fmt::format("{} = 0 is flat ground", d.whereOf("angle_deg")));
+      }};
+}
 
 class Rough final : public Disturbance {
  public:
@@ -100,12 +160,37 @@ class Rough final : public Disturbance {
   }
 };
 
+/// Either half-normal or uniform heights; half-normal of 0.005 m by default.
+void roughRules(DisturbanceSpec& d) {
+  auto given = [&](const char* k) { return d.given.count(k) > 0; };
+  requireRule(!(given("height_std") && given("max_height")),
+              fmt::format("{}: give either 'height_std' or 'max_height'", d.whereOf("max_height")));
+  if (!given("max_height") && !given("height_std")) d.values["height_std"] = 0.005;
+}
+
+DisturbanceKind roughKind() {
+  return DisturbanceKind{
+      .kind = "rough",
+      .family = "terrain",
+      .summary = "blocks of random height on the ground over a stretch, seeded",
+      .meaning = "blocks of random height on the ground, each `block_length` long, over "
+                 "[x_start, x_start + length]: |N(0, height_std)| or U(0, max_height), seeded "
+                 "(splitmix64). The run compiles its own MJCF with one box per block",
+      .keys = {integerKey("seed", 0, 2147483647, "seed of the heights", 1),
+               numberKey("height_std", 0.0, 0.05, "m", "σ of the half-normal heights", std::nullopt, false,
+                         "0.005 unless `max_height`"),
+               numberKey("max_height", 0.0, 0.05, "m", "instead of `height_std`: uniform heights up to this",
+                         std::nullopt, true, "none"),
+               numberKey("block_length", 0.02, 2.0, "m", "length of one block", 0.1),
+               numberKey("x_start", -5.0, 50.0, "m", "start of the rough patch", 0.3),
+               numberKey("length", 0.0, 50.0, "m", "length of the rough patch", 5.0, true)},
+      .rules = roughRules};
+}
+
 }  // namespace
 
-std::unique_ptr<Disturbance> makeTerrain(const DisturbanceSpec& spec) {
-  if (spec.kind == "stairs") return std::make_unique<Stairs>(spec);
-  if (spec.kind == "slope") return std::make_unique<Slope>(spec);
-  return std::make_unique<Rough>(spec);
-}
+FIVELINK_REGISTER_DISTURBANCE(Stairs, stairsKind());
+FIVELINK_REGISTER_DISTURBANCE(Slope, slopeKind());
+FIVELINK_REGISTER_DISTURBANCE(Rough, roughKind());
 
 }  // namespace fivelink::harness

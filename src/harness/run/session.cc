@@ -17,13 +17,13 @@ Session::Session(const Scenario& s, bool record_trace, bool record_snapshots,
   // each foot and applies it through xfrc_applied; MuJoCo's foot contact is off.
   if (s.plant.contact == "hunt_crossley")
     hunt_crossley_ = std::make_unique<engine::HuntCrossleyGround>(setup_.plant, s.plant.hunt_crossley);
-  disturbances_ = makeDisturbances(s.disturbances, setup_.truth);
+  disturbances_ = makeDisturbances(s.disturbances);
   for (const auto& d : disturbances_) {
-    d->prepare(setup_.plant);
-    const std::string& family = findDisturbanceKind(d->spec().kind)->family;
-    if (family == "sensing") sensing_.push_back(d.get());
-    if (family == "actuation") actuation_.push_back(d.get());
-    if (family == "push") forcing_.push_back(d.get());
+    d->prepare(setup_.plant, setup_.truth);
+    // The loop hooks each kind's class overrides, in file order per hook.
+    if (d->hooks().sense) sensing_.push_back(d.get());
+    if (d->hooks().actuate) actuation_.push_back(d.get());
+    if (d->hooks().forces) forcing_.push_back(d.get());
     control_every_ = std::max(control_every_, d->engineStepsPerControl());
   }
   if (!sensing_.empty()) sensed_ = std::make_unique<controllers::Observation>();

@@ -1,0 +1,90 @@
+#pragma once
+/// The registry of `[[disturbance]]` kinds, as configuration: each kind's key
+/// table (type, unit, range, default, meaning), its rules between keys, its
+/// family and its docs text. The parser, the sweep checks of
+/// `disturbance.<name>.<key>`, the resolved scenario, docs/scenarios.md and
+/// `fivelink list disturbances` read it.
+///
+/// A kind is registered, with its run-time class, from one file of
+/// harness/disturbance (FIVELINK_REGISTER_DISTURBANCE,
+/// harness/disturbance/disturbance_registry.h). A kind registered from a file
+/// compiled with FIVELINK_BUILTIN_DISTURBANCE is a built-in; any other (a
+/// user's own) runs the same but stays out of the generated docs and the
+/// tests' lists of known kinds.
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace fivelink::harness {
+
+struct DisturbanceSpec;
+
+/// A value of one disturbance key.
+using DisturbanceValue = std::variant<double, int64_t, std::string, std::vector<double>>;
+
+enum class DisturbanceKeyType { kNumber, kInteger, kString, kNumberList };
+
+struct DisturbanceKey {
+  std::string key{};
+  DisturbanceKeyType type = DisturbanceKeyType::kNumber;
+  double lo = 0.0, hi = 0.0;
+  bool lo_open = false;
+  std::string unit{};
+  std::vector<std::string> allowed{};  ///< kString: the allowed values
+  bool has_default = false;
+  DisturbanceValue fallback = 0.0;
+  std::string default_doc{};           ///< docs text when there is no plain default
+  std::string meaning{};
+};
+
+/// A number in [lo, hi] (or (lo, hi] with `lo_open`); without `fallback` the
+/// key has no value unless given (or a rule gives one; `default_doc` says which).
+DisturbanceKey numberKey(std::string key, double lo, double hi, std::string unit, std::string meaning,
+                         std::optional<double> fallback = std::nullopt, bool lo_open = false,
+                         std::string default_doc = "");
+DisturbanceKey integerKey(std::string key, int64_t lo, int64_t hi, std::string meaning,
+                          std::optional<int64_t> fallback = std::nullopt, std::string default_doc = "");
+DisturbanceKey stringKey(std::string key, std::vector<std::string> allowed, std::string fallback,
+                         std::string meaning);
+/// 1 to 100 numbers, each in [lo, hi]; no default.
+DisturbanceKey numberListKey(std::string key, double lo, double hi, std::string unit, std::string meaning);
+
+/// Rules between the keys of one entry, after every key is read: throws
+/// ScenarioError (requireRule) or completes defaults that depend on other keys.
+using DisturbanceRules = std::function<void(DisturbanceSpec&)>;
+
+struct DisturbanceKind {
+  std::string kind{};
+  std::string family{};   ///< push | terrain | sensing | actuation: where it acts (docs, lists)
+  std::string summary{};  ///< one line: `fivelink list disturbances`, docs/extending.md
+  std::string meaning{};  ///< one paragraph for docs/scenarios.md
+  std::vector<DisturbanceKey> keys{};
+  DisturbanceRules rules{};    ///< may be empty
+  int max_entries = 0;         ///< at most this many entries of the kind in a file; 0 = any
+  bool builtin = false;        ///< set by the registration (FIVELINK_BUILTIN_DISTURBANCE)
+  std::string source_file{};   ///< the registering file, without its folder
+};
+
+/// Registers a kind (throws std::logic_error on a duplicate name). Kinds are
+/// kept in docs order: by family (push, terrain, sensing, actuation, then any
+/// other), then by registering file, then in the file's order.
+void registerDisturbanceKind(DisturbanceKind kind);
+/// Every registered kind, in docs order (complete once static
+/// initialisation is over).
+const std::vector<DisturbanceKind>& disturbanceKinds();
+const DisturbanceKind* findDisturbanceKind(const std::string& kind);
+/// The names of every registered kind, in docs order.
+std::vector<std::string> disturbanceKindNames();
+/// The names of the built-in kinds, in docs order.
+std::vector<std::string> builtinDisturbanceKinds();
+
+/// Throws ScenarioError(message) unless `ok` (for DisturbanceKind::rules).
+void requireRule(bool ok, const std::string& message);
+
+/// The `[[disturbance]]` part of docs/scenarios.md: one table per built-in kind.
+std::string disturbanceKeysMarkdown();
+
+}  // namespace fivelink::harness
