@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 
 #include "disturbance/disturbance_fixture.h"
@@ -76,6 +77,8 @@ TEST(UserDisturbanceKind, RunsOnTheEngineAndSummaryJsonReportsItsKeysAndImpulse)
   o.out_dir = out.string();
   o.quiet = true;
   o.plots = false;
+  double dt = 0.0;
+  o.on_finished = [&dt](const Session& session) { dt = session.plant().timestep(); };
   const RunResult r = runScenario(s, o);
   ASSERT_EQ(r.status, RunStatus::kCompleted) << r.error << r.fall_detail;
   std::ifstream in(out / "summary.json");
@@ -90,7 +93,7 @@ TEST(UserDisturbanceKind, RunsOnTheEngineAndSummaryJsonReportsItsKeysAndImpulse)
   EXPECT_EQ(d["keys"]["start"].get<double>(), 0.1);
   // On from the step whose midpoint passes 0.1 s: every engine step but the
   // first 0.1 s / dt (400 of 0.25 ms) carries F, so F·dt per step.
-  const double dt = s.plant.timestep;
+  ASSERT_EQ(dt, 0.00025);
   const long before = std::lround(0.1 / dt);
   EXPECT_EQ(d["applied"]["engine_steps_applied"].get<double>(), static_cast<double>(r.engine_steps - before));
   EXPECT_NEAR(d["applied"]["impulse_x_Ns"].get<double>(), 60.0 * dt * (r.engine_steps - before), 1e-9);
@@ -115,6 +118,8 @@ TEST(UserDisturbanceKind, TheRobotsMomentumChangesByItsImpulse) {
   const Balance q = balance(quiet, 0.19, 0.25);
   EXPECT_LT(q.unexplained.norm(), tol);
   EXPECT_EQ(q.pushed.norm(), 0.0);
+  std::printf("steady_force: unexplained (%.4f, %.4f) N s with it, |.| = %.4f N s without; F T = %.4f N s\n",
+              b.unexplained.x(), b.unexplained.y(), q.unexplained.norm(), impulse);
 }
 
 }  // namespace
