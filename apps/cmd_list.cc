@@ -45,8 +45,8 @@ int runList(const ListArgs& args) {
 std::function<int()> setupList(CLI::App& app) {
   auto args = std::make_shared<ListArgs>();
   CLI::App* sub = app.add_subcommand(
-      "list", "List robots, controller types, disturbance kinds, scenarios or maps: name, source, summary");
-  sub->add_option("what", args->what, "robots | controllers | disturbances | scenarios | maps")
+      "list", "List robots, controller types, disturbance kinds, scenarios, maps or observers: name, source, summary");
+  sub->add_option("what", args->what, "robots | controllers | disturbances | scenarios | maps | observers")
       ->required()
       ->check(CLI::IsMember(fivelink::harness::catalogKindNames()));
   sub->add_flag("--json", args->json, "print a JSON array of {name, source, builtin, summary} objects");

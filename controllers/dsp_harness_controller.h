@@ -8,7 +8,7 @@
 /// DSP, the 3 s regulation, or a constant hold). Besides the torques it
 /// exposes the task-space error, the sliding surfaces and the ground forces
 /// its estimated model predicts by eq. (12b) for the torques it applies; the
-/// harness compares those with the engine's (src/harness/metrics/dsp_force_check.h).
+/// harness compares those with the engine's (src/harness/metrics/dsp_force_check.cc).
 #include <memory>
 
 #include "controllers/controller.h"

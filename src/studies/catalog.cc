@@ -11,6 +11,7 @@
 #include "controllers/controller_registry.h"
 #include "harness/config/disturbance_spec.h"
 #include "harness/config/scenario.h"
+#include "harness/metrics/observer_registry.h"
 #include "model/robot_file.h"
 #include "studies/robustness_map.h"
 
@@ -86,6 +87,28 @@ std::vector<CatalogEntry> controllerTypes() {
   return out;
 }
 
+std::vector<CatalogEntry> observerEntries() {
+  std::vector<CatalogEntry> out;
+  for (const auto& [name, type] : observerRegistry()) {
+    CatalogEntry e;
+    e.name = name;
+    e.builtin = type.builtin;
+    e.source = fmt::format("{} ({})", type.builtin ? "built-in" : "user", type.source_file);
+    e.summary = oneLine(type.summary);
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+/// "control, step, touchdown": the samples an observer subscribes to.
+std::string samplesText(unsigned samples) {
+  std::vector<std::string> parts;
+  if (samples & kControlSamples) parts.push_back("control");
+  if (samples & kStepSamples) parts.push_back("step");
+  if (samples & kTouchdownEvents) parts.push_back("touchdown");
+  return fmt::format("{}", fmt::join(parts, ", "));
+}
+
 std::vector<CatalogEntry> disturbanceKindEntries() {
   std::vector<CatalogEntry> out;
   for (const DisturbanceKind& k : disturbanceKinds()) {
@@ -150,13 +173,14 @@ std::string markdownCell(const std::string& text) {
 }  // namespace
 
 const std::vector<std::string>& catalogKindNames() {
-  static const std::vector<std::string> names = {"robots", "controllers", "disturbances", "scenarios", "maps"};
+  static const std::vector<std::string> names = {"robots", "controllers", "disturbances", "scenarios", "maps",
+                                                 "observers"};
   return names;
 }
 
 std::optional<CatalogKind> catalogKindOf(const std::string& name) {
   static const CatalogKind kinds[] = {CatalogKind::kRobots, CatalogKind::kControllers, CatalogKind::kDisturbances,
-                                      CatalogKind::kScenarios, CatalogKind::kMaps};
+                                      CatalogKind::kScenarios, CatalogKind::kMaps, CatalogKind::kObservers};
   const auto& names = catalogKindNames();
   for (size_t i = 0; i < names.size(); ++i)
     if (names[i] == name) return kinds[i];
@@ -170,6 +194,7 @@ std::vector<CatalogEntry> catalogEntries(CatalogKind kind) {
     case CatalogKind::kDisturbances: return disturbanceKindEntries();
     case CatalogKind::kScenarios: return scenarios();
     case CatalogKind::kMaps: return maps();
+    case CatalogKind::kObservers: return observerEntries();
   }
   return {};
 }
@@ -211,11 +236,20 @@ std::string catalogMarkdown(CatalogKind kind) {
       for (const CatalogEntry& e : disturbanceKindEntries())
         md += fmt::format("| `{}` | {} |\n", e.name, markdownCell(e.summary));
       return md;
+    case CatalogKind::kObservers:
+      md = "| summary.json block | registered in | samples | summary |\n| --- | --- | --- | --- |\n";
+      for (const CatalogEntry& e : observerEntries())
+        if (e.builtin) {
+          const ObserverType& t = observerRegistry().at(e.name);
+          md += fmt::format("| `metrics.{}` | `src/harness/metrics/{}` | {} | {} |\n", e.name, t.source_file,
+                            samplesText(t.samples), markdownCell(e.summary));
+        }
+      return md;
     case CatalogKind::kScenarios:
     case CatalogKind::kMaps:
       break;
   }
-  throw std::invalid_argument("only robots, controllers and disturbances have a generated docs list");
+  throw std::invalid_argument("only robots, controllers, disturbances and observers have a generated docs list");
 }
 
 std::string withGeneratedBlocks(const std::string& text, const std::string& file) {
@@ -231,7 +265,7 @@ std::string withGeneratedBlocks(const std::string& text, const std::string& file
     const std::optional<CatalogKind> kind = catalogKindOf(kind_name);
     if (!kind || *kind == CatalogKind::kScenarios || *kind == CatalogKind::kMaps)
       throw std::invalid_argument(fmt::format("{}:{}: generated block '{}' is not one of: robots, controllers, "
-                                              "disturbances", file, line, kind_name));
+                                              "disturbances, observers", file, line, kind_name));
     const size_t header_end = text.find('\n', begin);
     const std::string end_mark = "<!-- end generated: " + kind_name + " -->";
     const size_t end = header_end == std::string::npos ? std::string::npos : text.find(end_mark, header_end);

@@ -2,9 +2,10 @@
 /// What exists, read from the same places the harness uses: robot files
 /// (models/robots/*.toml under the data root), controller types (the
 /// controller registry), disturbance kinds (the disturbance key table),
-/// scenarios (scenarios/*.toml) and robustness maps
+/// scenarios (scenarios/*.toml), robustness maps
 /// (scenarios/suite_maps/*.toml, plus the built-in Poincaré domain of
-/// `fivelink map --domain`). `fivelink list` prints these lists; the lists in
+/// `fivelink map --domain`) and the registered observers (the observer
+/// registry, harness/metrics/observer_registry.h). `fivelink list` prints these lists; the lists in
 /// docs/ are generated from their built-in entries (generatedBlocks()).
 #include <optional>
 #include <string>
@@ -14,9 +15,9 @@
 
 namespace fivelink::harness {
 
-enum class CatalogKind { kRobots, kControllers, kDisturbances, kScenarios, kMaps };
+enum class CatalogKind { kRobots, kControllers, kDisturbances, kScenarios, kMaps, kObservers };
 
-/// "robots", "controllers", "disturbances", "scenarios", "maps".
+/// "robots", "controllers", "disturbances", "scenarios", "maps", "observers".
 const std::vector<std::string>& catalogKindNames();
 /// nullopt for a name not in catalogKindNames().
 std::optional<CatalogKind> catalogKindOf(const std::string& name);
@@ -24,7 +25,7 @@ std::optional<CatalogKind> catalogKindOf(const std::string& name);
 struct CatalogEntry {
   std::string name;
   std::string source;   ///< "built-in (FILE.cc)", "user (FILE.cc)" or the file's path
-  bool builtin = true;  ///< false: a controller type registered from a user's own file
+  bool builtin = true;  ///< false: a controller type or observer registered from a user's own file
   std::string summary;  ///< one line
   std::optional<bool> suite;  ///< scenarios: part of `fivelink suite`
   std::string problem;        ///< non-empty: the file does not load (the one-line error)
@@ -39,14 +40,14 @@ std::vector<CatalogEntry> catalogEntries(CatalogKind kind);
 nlohmann::ordered_json catalogJson(const std::vector<CatalogEntry>& entries);
 
 /// The Markdown table of the built-in entries of `kind` (robots,
-/// controllers or disturbances), as it stands in the generated blocks of docs/.
+/// controllers, disturbances or observers), as it stands in the generated blocks of docs/.
 std::string catalogMarkdown(CatalogKind kind);
 
 /// `text` with every generated block rewritten from the code. A block is
 ///   <!-- generated: KIND (fivelink keys --update-docs) -->
 ///   ...
 ///   <!-- end generated: KIND -->
-/// with KIND one of robots, controllers, disturbances. Throws
+/// with KIND one of robots, controllers, disturbances, observers. Throws
 /// std::invalid_argument naming `file` and the line of a block without its
 /// end or of an unknown KIND.
 std::string withGeneratedBlocks(const std::string& text, const std::string& file);

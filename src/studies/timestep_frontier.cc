@@ -8,6 +8,7 @@
 #include <cmath>
 #include <map>
 #include <stdexcept>
+#include <variant>
 
 #include <fmt/format.h>
 
@@ -77,7 +78,8 @@ PointRun runPoint(const FrontierCase& c, double dt, int max_steps) {
     double worst = 0.0;
     for (const auto& e : r.tracking.coordinates) worst = std::max(worst, e.max_abs);
     if (!r.tracking.coordinates.empty()) p.max_tracking_error = worst;
-    if (r.force) p.force_rms_N = r.force->rms_N;
+    if (const ObserverBlock* f = findBlock(r.observed, "force_engine_vs_analytic"))
+      p.force_rms_N = std::get<double>(*f->find("rms_N"));
   }
   return out;
 }

@@ -1,7 +1,8 @@
 // `fivelink list KIND [--json]` against the places the harness itself reads:
 // the robot files under the data root, the controller registry, the
-// disturbance key table, scenarios/*.toml and scenarios/suite_maps/*.toml,
-// each loaded here in-process and compared with what the program prints.
+// disturbance key table, scenarios/*.toml, scenarios/suite_maps/*.toml and
+// the observer registry, each loaded here in-process and compared with what
+// the program prints.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -18,6 +19,7 @@
 #include "controllers/controller_registry.h"
 #include "harness/config/disturbance_spec.h"
 #include "harness/config/scenario.h"
+#include "harness/metrics/observer_registry.h"
 #include "model/robot_file.h"
 #include "studies/robustness_map.h"
 
@@ -84,6 +86,17 @@ TEST(ListCommand, ControllersAreTheRegistryWithTheBuiltInsMarked) {
   EXPECT_THAT(entryNamed(list, "pd_walk").at("source").get<std::string>(), HasSubstr("pd_walker.cc"));
 }
 
+TEST(ListCommand, ObserversAreTheObserverRegistryWithTheBuiltInsMarked) {
+  const nlohmann::json list = listJson("observers");
+  const auto& registry = fivelink::harness::observerRegistry();
+  ASSERT_EQ(list.size(), registry.size());
+  const nlohmann::json e = entryNamed(list, "force_engine_vs_analytic");
+  ASSERT_FALSE(e.is_null());
+  EXPECT_TRUE(e.at("builtin").get<bool>());
+  EXPECT_EQ(e.at("summary"), registry.at("force_engine_vs_analytic").summary);
+  EXPECT_EQ(e.at("source"), "built-in (dsp_force_check.cc)");
+}
+
 TEST(ListCommand, DisturbancesAreEveryKindOfTheKeyTable) {
   const nlohmann::json list = listJson("disturbances");
   std::set<std::string> kinds;
@@ -130,7 +143,7 @@ TEST(ListCommand, MapsAreTheSuiteMapsPlusThePoincareDomain) {
 }
 
 TEST(ListCommand, TextIsOneLinePerEntryWithNameSourceAndSummary) {
-  for (const std::string kind : {"robots", "controllers", "disturbances", "scenarios", "maps"}) {
+  for (const std::string kind : {"robots", "controllers", "disturbances", "scenarios", "maps", "observers"}) {
     const nlohmann::json list = listJson(kind);
     const auto r = fivelinkIn(cliScratch("list_text_" + kind), "list " + kind);
     ASSERT_EQ(r.code, 0) << r.err;

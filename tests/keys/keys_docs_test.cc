@@ -1,5 +1,5 @@
 // docs/scenarios.md is generated from the scenario key table, and the lists
-// of robots, controller types and disturbance kinds in the docs from the
+// of robots, controller types, disturbance kinds and observers in the docs from the
 // robot files and the registries: the checked-in pages must be exactly what
 // the code prints (regenerate with `build/fivelink keys --update-docs`).
 #include <gmock/gmock.h>
@@ -48,6 +48,7 @@ TEST(DocsGeneratedLists, MatchTheRobotFilesAndTheRegistries) {
   EXPECT_THAT(readPage(kSource / "python/README.md"), HasSubstr("<!-- generated: robots "));
   EXPECT_THAT(readPage(kSource / "docs/extending.md"), HasSubstr("<!-- generated: controllers "));
   EXPECT_THAT(readPage(kSource / "docs/extending.md"), HasSubstr("<!-- generated: disturbances "));
+  EXPECT_THAT(readPage(kSource / "docs/extending.md"), HasSubstr("<!-- generated: observers "));
 }
 
 TEST(DocsGeneratedLists, EveryBuiltInIsListed) {
@@ -60,6 +61,8 @@ TEST(DocsGeneratedLists, EveryBuiltInIsListed) {
   for (const char* name : {"push", "stairs", "slope", "rough", "sensor_noise", "quantization", "sensor_delay",
                            "torque_limit", "motor_lag", "control_rate"})
     EXPECT_THAT(kinds, HasSubstr("| `" + std::string(name) + "` |"));
+  EXPECT_THAT(catalogMarkdown(CatalogKind::kObservers),
+              HasSubstr("| `metrics.force_engine_vs_analytic` | `src/harness/metrics/dsp_force_check.cc` | control |"));
 }
 
 TEST(DocsGeneratedLists, AStaleBlockIsRewrittenAndABrokenOneNamesItsLine) {
@@ -93,6 +96,28 @@ TEST(DocsExtendingMd, NamesEveryProjectHeaderItsExampleIncludes) {
     ++headers;
   }
   EXPECT_GE(headers, 3);
+}
+
+// The observer example of "Writing an observer" is the file the extra-type
+// test build links (tests/plugin/peak_hip_observer.cc): the page holds its
+// code from the first #include to the end unchanged, and names every
+// project header it includes.
+TEST(DocsExtendingMd, HoldsTheObserverExampleFileAndNamesItsHeaders) {
+  const std::string page = readPage(kSource / "docs/extending.md");
+  const std::string file = readPage(kSource / "tests/plugin/peak_hip_observer.cc");
+  const size_t code = file.find("#include");
+  ASSERT_NE(code, std::string::npos);
+  EXPECT_THAT(page, HasSubstr("```cpp\n" + file.substr(code) + "```\n"))
+      << "docs/extending.md does not hold tests/plugin/peak_hip_observer.cc from its first #include on";
+  std::istringstream example(file);
+  int headers = 0;
+  for (std::string line; std::getline(example, line);) {
+    if (line.rfind("#include \"", 0) != 0) continue;
+    const std::string header = line.substr(10, line.find('"', 10) - 10);
+    EXPECT_THAT(page, HasSubstr("`" + header + "`")) << "docs/extending.md does not name " << header;
+    ++headers;
+  }
+  EXPECT_GE(headers, 1);
 }
 
 }  // namespace

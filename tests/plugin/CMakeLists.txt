@@ -1,15 +1,20 @@
-# Controllers from outside: the controller registry (declared options checked,
-# resolved and documented), and the PD walking example of docs/extending.md
-# run on the engine.
+# Controllers and observers from outside: the controller registry (declared
+# options checked, resolved and documented), the PD walking example of
+# docs/extending.md run on the engine, and the observer registry.
 if(TARGET fivelink_harness)
-  fivelink_add_test(plugin_tests SOURCES registry_test.cc pd_walk_test.cc LIBS fivelink_harness)
+  fivelink_add_test(plugin_tests SOURCES registry_test.cc pd_walk_test.cc observer_registry_test.cc
+                    LIBS fivelink_harness)
 
-  # The tests that know the controller types (registry, scenario errors, the
-  # generated docs) once more with a user's own controller file linked in
-  # (extra_user_controller.cc): they must pass unchanged. Test names get the
-  # prefix "with_user_type/".
+  # The tests that know the controller types and the observers (registries,
+  # scenario errors, summary and schema keys, the generated docs) once more
+  # with a user's own controller file (extra_user_controller.cc) and a user's
+  # own observer file (peak_hip_observer.cc, the observer example of
+  # docs/extending.md) linked in: they must pass unchanged. Test names get
+  # the prefix "with_user_type/".
   add_executable(plugin_user_type_tests extra_user_controller.cc registry_test.cc
+                 peak_hip_observer.cc user_observer_test.cc observer_registry_test.cc
                  ${CMAKE_SOURCE_DIR}/tests/harness/scenario_errors_test.cc
+                 ${CMAKE_SOURCE_DIR}/tests/harness/output_schema_test.cc
                  ${CMAKE_SOURCE_DIR}/tests/keys/keys_docs_test.cc)
   fivelink_sanitizer_options(plugin_user_type_tests)
   target_link_libraries(plugin_user_type_tests PRIVATE fivelink_harness fivelink_studies GTest::gtest GTest::gmock GTest::gtest_main)

@@ -1,5 +1,7 @@
 #include "harness/output/output_schema.h"
 
+#include "harness/metrics/observer_registry.h"
+
 namespace fivelink::harness {
 
 const std::vector<SummaryKey>& summaryKeys() {
@@ -84,13 +86,13 @@ const std::vector<SummaryKey>& summaryKeys() {
       {"metrics.zeta0_engine_vs_analytic_max_rel", "", "largest |zeta0 - zeta0_analytic| / |zeta0_analytic| over the steps"},
       {"metrics.zeta0_engine_vs_analytic_steps_compared", "", "steps in that comparison"},
       {"metrics.analytic_failure", "", "why the analytic replay stopped early"},
-      {"metrics.force_engine_vs_analytic", "N",
-       "per control step, max over the feet of |F_engine - F_(12b)| (Mu & Wu 2004 eq. (12b)): max_N, rms_N, "
-       "median_N, p99_N (0.25 N bins), steps_over_10N, steps_compared, steps_without_contact"},
   };
   static const std::vector<SummaryKey> all = [] {
     // The walking keys are repeated at the top level of summary.json.
     std::vector<SummaryKey> out = keys;
+    // The registered observers' blocks, in the registry's order (the built-ins first).
+    for (const ObserverType* type : observerTypesInOrder())
+      for (const ObserverKey& k : type->keys) out.push_back({observerSummaryKey(*type, k), k.unit, k.meaning});
     for (const char* k : {"zeta0", "zeta0_predicted", "zeta0_converged", "zeta0_offset", "steps_to_converge",
                           "zeta0_engine_vs_analytic_max_rel", "zeta0_analytic", "per_step", "max_friction_ratio",
                           "min_normal_force", "zeta0_settled", "steps_to_reconverge", "stair_touchdown"})

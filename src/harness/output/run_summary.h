@@ -10,7 +10,7 @@
 #include "harness/core/run_status.h"
 #include "harness/metrics/analytic_replay.h"
 #include "harness/metrics/contact_metrics.h"
-#include "harness/metrics/dsp_force_check.h"
+#include "harness/metrics/observer_block.h"
 #include "harness/metrics/stop_rules.h"
 #include "harness/metrics/tracking_metrics.h"
 #include "harness/metrics/walking_metrics.h"
@@ -48,7 +48,10 @@ struct RunSummary {
   StopResult stop;
   TrackingResult tracking;
   std::optional<WalkingResult> walk;
-  std::optional<ForceCheckResult> force;
+  /// The blocks of the registered observers that applied to the run
+  /// (metrics/observer_registry.h), in the registry's order: summary.json
+  /// writes each as "metrics.<name>".
+  std::vector<ObserverBlock> observed;
   std::optional<ReplayResult> replay;
   std::vector<DisturbanceRecord> disturbances;  ///< [[disturbance]] entries and what they applied
 };

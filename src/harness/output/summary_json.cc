@@ -1,5 +1,14 @@
 #include "harness/output/summary_json.h"
 
+#include <set>
+#include <stdexcept>
+#include <type_traits>
+#include <variant>
+
+#include <fmt/format.h>
+
+#include "harness/metrics/observer_registry.h"
+
 namespace fivelink::harness {
 namespace {
 
@@ -59,6 +68,38 @@ void addWalking(json& m, const WalkingResult& w, const TrackingResult& t) {
   }
 }
 
+/// A registered observer's block as "metrics.<name>": its leaves must be
+/// the ones it declared (a whole-block entry covers any), so that schema.json
+/// describes every key written.
+void addObserverBlock(json& m, const ObserverBlock& b) {
+  const auto it = observerRegistry().find(b.name);
+  if (it == observerRegistry().end())
+    throw std::logic_error(fmt::format("summary: block '{}' is not a registered observer's", b.name));
+  const ObserverType& type = it->second;
+  if (m.contains(b.name))
+    throw std::logic_error(fmt::format("{}: observer '{}' has the name of a key the harness writes in metrics",
+                                       type.source_file, b.name));
+  bool whole = false;
+  std::set<std::string> declared;
+  for (const ObserverKey& k : type.keys) {
+    if (k.key.empty()) whole = true;
+    declared.insert(k.key);
+  }
+  json block = json::object();
+  for (const ObserverLeaf& leaf : b.leaves) {
+    if (!whole && !declared.count(leaf.key))
+      throw std::logic_error(fmt::format("{}: observer '{}' writes leaf '{}', which it does not declare",
+                                         type.source_file, b.name, leaf.key));
+    std::visit(
+        [&](const auto& v) {
+          if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::monostate>) block[leaf.key] = json();
+          else block[leaf.key] = v;
+        },
+        leaf.value);
+  }
+  m[b.name] = std::move(block);
+}
+
 }  // namespace
 
 json metricsJson(const RunSummary& r) {
@@ -98,16 +139,7 @@ json metricsJson(const RunSummary& r) {
     m["zeta0_engine_vs_analytic_steps_compared"] = r.replay->steps_compared;
     if (!r.replay->failure.empty()) m["analytic_failure"] = r.replay->failure;
   }
-  if (r.force) {
-    const ForceCheckResult& f = *r.force;
-    m["force_engine_vs_analytic"] = {{"max_N", f.max_N},
-                                     {"rms_N", f.rms_N},
-                                     {"median_N", f.median_N},
-                                     {"p99_N", f.p99_N},
-                                     {"steps_over_10N", f.steps_over_10N},
-                                     {"steps_compared", f.steps_compared},
-                                     {"steps_without_contact", f.steps_without_contact}};
-  }
+  for (const ObserverBlock& b : r.observed) addObserverBlock(m, b);
   return m;
 }
 

@@ -76,10 +76,9 @@ Session::Session(const Scenario& s, bool record_trace, bool record_snapshots,
                                                 s.stop.max_steps);
     evaluators_.push_back(walking_.get());
   }
-  if (const auto idx = DspForceCheck::findSignals(signal_info_)) {
-    force_check_ = std::make_unique<DspForceCheck>(*idx);
-    evaluators_.push_back(force_check_.get());
-  }
+  registered_ = std::make_unique<RegisteredObservers>(
+      ObserverInputs{s, setup_.plant, setup_.truth, signal_info_, controller_->walks(), n_steps});
+  evaluators_.push_back(registered_.get());
   evaluators_.push_back(&stop_);
   if (record_trace) {
     std::vector<TraceColumn> columns = traceColumns(actuators_, signal_info_);
@@ -301,7 +300,7 @@ RunSummary Session::summary() const {
   r.contact = contact_->result();
   r.tracking = tracking_->result();
   if (walking_) r.walk = walking_->result(status_ != RunStatus::kCompleted);
-  if (force_check_) r.force = force_check_->result();
+  r.observed = registered_->blocks();
   for (const auto& d : disturbances_) r.disturbances.push_back(d->record());
   return r;
 }

@@ -8,8 +8,10 @@
 ///    TouchdownEvent: step_observer.h) to its observers. step() allocates
 ///    nothing: every buffer is reserved in the constructor.
 ///  - Observers each keep a typed result: contact metrics, tracking and
-///    actuation metrics, walking metrics, the DSP force check, the stop
-///    rules, and the recorders of the trace and the qpos snapshots.
+///    actuation metrics, walking metrics, the stop rules, and the recorders
+///    of the trace and the qpos snapshots; the observers of the registry
+///    that apply to the run (the DSP force check, a user's own) each give a
+///    block of the summary.
 /// summary() gathers those results; runner.cc adds the post-run phases
 /// (analytic replay, files, plots, renders).
 #include <functional>
@@ -30,7 +32,7 @@
 #include "harness/disturbance/disturbance.h"
 #include "harness/metrics/analytic_replay.h"
 #include "harness/metrics/contact_metrics.h"
-#include "harness/metrics/dsp_force_check.h"
+#include "harness/metrics/registered_observers.h"
 #include "harness/metrics/stop_rules.h"
 #include "harness/metrics/tracking_metrics.h"
 #include "harness/metrics/walking_metrics.h"
@@ -167,7 +169,7 @@ class Session {
   std::unique_ptr<ContactMetrics> contact_;
   std::unique_ptr<TrackingMetrics> tracking_;
   std::unique_ptr<WalkingMetrics> walking_;
-  std::unique_ptr<DspForceCheck> force_check_;
+  std::unique_ptr<RegisteredObservers> registered_;  ///< the registry's observers that apply (the force check, ...)
   StopRules stop_;
   std::unique_ptr<TraceRecorder> trace_;
   std::unique_ptr<SnapshotRecorder> snapshots_;
