@@ -37,10 +37,11 @@ constexpr uint64_t kSeedMax = 2147483647;
 /// (runSeed(seed, entry index)), so one seed gives one reproducible run.
 harness::Scenario seeded(const harness::Scenario& base, uint64_t seed) {
   harness::Scenario s = base;
-  for (size_t i = 0; i < s.disturbances.size(); ++i) {
-    harness::DisturbanceSpec& d = s.disturbances[i];
-    if (d.has("seed"))
-      d.values["seed"] = static_cast<int64_t>(harness::runSeed(seed, static_cast<int64_t>(i)) % (kSeedMax + 1));
+  int64_t entry = 0;  // the index among the file's [[disturbance]] entries
+  for (harness::DisturbanceSpec& d : s.disturbances) {
+    if (d.name == harness::kPlantStepEntry) continue;  // [plant.step], not an entry of the file
+    if (d.has("seed")) d.values["seed"] = static_cast<int64_t>(harness::runSeed(seed, entry) % (kSeedMax + 1));
+    ++entry;
   }
   return s;
 }

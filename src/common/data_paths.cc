@@ -2,6 +2,8 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <system_error>
 
 namespace fivelink::common {
@@ -58,8 +60,23 @@ std::optional<fs::path> findDataRoot(std::vector<std::string>* tried) {
 }
 
 fs::path dataRoot() {
+  // Found once per process per FIVELINK_DATA_DIR value: the search stats
+  // several folders and reads the build tree's pointer file, and every robot
+  // name a run resolves asks for the root.
+  static std::mutex mutex;
+  static std::map<std::string, fs::path> found;
+  const char* env = std::getenv("FIVELINK_DATA_DIR");
+  const std::string key = env ? env : "";
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (const auto it = found.find(key); it != found.end()) return it->second;
+  }
   std::vector<std::string> tried;
-  if (auto root = findDataRoot(&tried)) return *root;
+  if (auto root = findDataRoot(&tried)) {
+    std::lock_guard<std::mutex> lock(mutex);
+    found[key] = *root;
+    return *root;
+  }
   std::string list;
   for (const auto& t : tried) list += (list.empty() ? "" : ", ") + t;
   throw DataRootError("cannot find the fivelink data folder (models/, scenarios/); tried " + list +

@@ -250,13 +250,17 @@ std::string robotFilePath(const std::string& name_or_path) {
   return file.string();
 }
 
-RobotDescription loadRobot(const std::string& name_or_path) {
+std::shared_ptr<const RobotDescription> loadRobotShared(const std::string& name_or_path) {
   // Read and checked once per process per file text: every run of a sweep
   // reads the same robot files, and the TOML parse was most of a run's set-up.
   // An edited file is read again; a bad file is never kept.
-  static auto* cache = new common::FileTextCache<RobotDescription>();  // lives until exit
-  return cache->get(robotFilePath(name_or_path), [](const std::string& path) { return loadRobotFile(path); });
+  static auto* cache = new common::FileTextCache<std::shared_ptr<const RobotDescription>>();  // lives until exit
+  return cache->get(robotFilePath(name_or_path), [](const std::string& path) {
+    return std::make_shared<const RobotDescription>(loadRobotFile(path));
+  });
 }
+
+RobotDescription loadRobot(const std::string& name_or_path) { return *loadRobotShared(name_or_path); }
 
 std::vector<std::string> robotNames() {
   std::vector<std::string> out;

@@ -5,6 +5,7 @@
 /// key and range; an error is one line "FILE:LINE: key 'k' = v is outside
 /// [lo, hi] (unit)" (std::invalid_argument), unknown keys are errors too.
 #include <array>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -61,6 +62,8 @@ std::string robotFilePath(const std::string& name_or_path);
 /// loadRobotFile(robotFilePath(name_or_path)), kept once per process per
 /// file text (an edited file is read again).
 RobotDescription loadRobot(const std::string& name_or_path);
+/// The same, shared with the cache (no copy of the description).
+std::shared_ptr<const RobotDescription> loadRobotShared(const std::string& name_or_path);
 /// Names of the files under <data root>/models/robots, sorted.
 std::vector<std::string> robotNames();
 

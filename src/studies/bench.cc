@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -33,15 +34,15 @@ double median(std::vector<double> v) {
 /// Batches in which the run ends are dropped.
 /// When `setup_ms` is given, also the thread-CPU ms of each batch's setup as
 /// a sweep run does it (the scenario parsed from its TOML table, then the
-/// Session built).
+/// Session built from that parse).
 void timeBatches(const Scenario& s, int batches, int steps, std::vector<double>& harness_ns,
                  std::vector<double>* bare_ns, const ControllerSource& controller = {},
                  std::vector<double>* setup_ms = nullptr) {
   for (int b = 0; b < batches; ++b) {
     const double s0 = engine::threadCpuNs();
-    // The parse is timed only: `s` has the bench's longer stop.duration.
-    if (setup_ms) (void)parseScenario(s.resolved, s.source);
-    Session session(s, /*record_trace=*/true, /*record_snapshots=*/false, controller);
+    std::optional<Scenario> parsed;
+    if (setup_ms) parsed = parseScenario(s.resolved, s.source);
+    Session session(parsed ? *parsed : s, /*record_trace=*/true, /*record_snapshots=*/false, controller);
     if (setup_ms) setup_ms->push_back(1e-6 * (engine::threadCpuNs() - s0));
     if (!session.step()) continue;  // ctrl now holds the controller's torques
     double bare_batch = 0.0;
@@ -73,10 +74,12 @@ StepTiming benchSteps(const Scenario& scenario, int batches, int steps_per_batch
     throw std::invalid_argument(fmt::format(
         "bench: batches = {} must be in [3, 10000], steps per batch = {} in [10, 100000]",
         batches, steps_per_batch));
-  // Long enough that a batch never reaches the scenario's end.
-  Scenario s = scenario;
-  s.stop.duration = std::max(s.stop.duration, 1.0);
-  s.stop.max_steps = 0;
+  // Long enough that a batch never reaches the scenario's end (in the table
+  // too: each batch's setup parses it).
+  config::Table table = scenario.resolved;
+  setKey(table, "stop.duration", toml::value<double>(std::max(scenario.stop.duration, 1.0)));
+  setKey(table, "stop.max_steps", toml::value<int64_t>(0));
+  const Scenario s = parseScenario(table, scenario.source);
 
   StepTiming out;
   out.plant = model::loadRobot(s.plant.robot).params.name + "_" + s.plant.contact;

@@ -8,7 +8,7 @@
 
 #include "disturbance_fixture.h"
 #include "harness/disturbance/disturbance.h"
-#include "harness/run/plant_setup.h"
+#include "harness/run/run_setup.h"
 
 namespace fivelink::harness::test {
 namespace {
@@ -75,7 +75,7 @@ TEST(ActuationTest, TorqueNeverExceedsTheLimit) {
 
 TEST(ActuationTest, MotorLagStepResponseIsOneMinusExp) {
   const Scenario s = nominalWith("[[disturbance]]\nkind = \"motor_lag\"\ntime_constant = 0.01\n");
-  const model::FiveLinkModel truth = truthModel(s);
+  const model::FiveLinkModel truth = resolveRunSetup(s).truth;
   auto lag = makeDisturbance(s.disturbances.at(0), truth);
   const double dt = 0.00025;
   for (int n = 1; n <= 200; ++n) {

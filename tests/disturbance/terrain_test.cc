@@ -8,7 +8,7 @@
 
 #include "disturbance_fixture.h"
 #include "harness/disturbance/disturbance.h"
-#include "harness/run/plant_setup.h"
+#include "harness/run/run_setup.h"
 
 namespace fivelink::harness::test {
 namespace {
@@ -100,7 +100,7 @@ TEST(TerrainTest, RoughBlocksAreSeededAndInTheirOwnModel) {
     EXPECT_NEAR(b.length, 0.1, 1e-12);
   }
   // Own compiled model: more step boxes than the MJCF's four.
-  EXPECT_GE(buildPlant(s).numSteps(), static_cast<int>(plan.boxes.size()));
+  EXPECT_GE(resolveRunSetup(s).plant.numSteps(), static_cast<int>(plan.boxes.size()));
   // Reproducible per seed, different across seeds.
   EXPECT_EQ(terrainPlan(nominalWith(rough).disturbances, 0.0).boxes[2].z_top, plan.boxes[2].z_top);
   const Scenario other = nominalWith("[[disturbance]]\nkind = \"rough\"\nseed = 4\nmax_height = 0.02\n"

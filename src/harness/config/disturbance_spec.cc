@@ -94,6 +94,17 @@ std::vector<DisturbanceKind> buildKinds() {
     kinds.push_back(k);
   }
   {
+    DisturbanceKind k{.kind = "step", .family = "terrain",
+                      .meaning = "one box step on the ground: `height` > 0 an up-step `length` long from "
+                                 "`x_start`; `height` < 0 a down-step: the robot starts on a 20 m platform "
+                                 "|height| high that ends at `x_start` (the ground plane stays where it is). "
+                                 "[plant.step] is this entry written under [plant]"};
+    k.keys.push_back(num("x_start", -5.0, 50.0, "m", "the step edge", 0.5));
+    k.keys.push_back(num("height", -0.1, 0.1, "m", "up (> 0) or down (< 0)", 0.02));
+    k.keys.push_back(num("length", 0.0, 50.0, "m", "tread length of an up-step", 5.0, true));
+    kinds.push_back(k);
+  }
+  {
     DisturbanceKind k{.kind = "slope",
                       .family = "terrain",
                       .meaning = "a slope from (x_start, 0) after a flat run-in (a box whose top is z = 0): "
@@ -235,6 +246,8 @@ void applyRules(DisturbanceSpec& d) {
     } else {
       requireRule(d.number("height") != 0.0, fmt::format("{} = 0 is no stair", d.whereOf("height")));
     }
+  } else if (d.kind == "step") {
+    requireRule(d.number("height") != 0.0, fmt::format("{} = 0 is no step", d.whereOf("height")));
   } else if (d.kind == "slope") {
     requireRule(d.number("angle_deg") != 0.0, fmt::format("{} = 0 is flat ground", d.whereOf("angle_deg")));
   } else if (d.kind == "rough") {

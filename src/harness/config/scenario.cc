@@ -1,8 +1,8 @@
 #include "harness/config/scenario.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
-#include <sstream>
 
 #include <fmt/format.h>
 
@@ -13,11 +13,29 @@ namespace fivelink::harness {
 namespace fs = std::filesystem;
 namespace {
 
+/// The terrain entry [plant.step] spells (disturbance kind "step"): first in
+/// the list, so its box is the plant's first and its edge the first riser.
+DisturbanceSpec plantStepEntry(const Scenario& s, const std::map<std::string, std::string>& given) {
+  DisturbanceSpec d;
+  d.kind = "step";
+  d.name = kPlantStepEntry;
+  d.where = fmt::format("{}: key 'plant.step'", s.source);
+  d.values = {{"x_start", s.plant.step.x_start}, {"height", s.plant.step.height}, {"length", s.plant.step.length}};
+  for (const char* k : {"x_start", "height", "length"}) {
+    const auto it = given.find(std::string("plant.step.") + k);
+    if (it == given.end()) continue;
+    d.given.insert(k);
+    d.key_where[k] = it->second;
+  }
+  return d;
+}
+
 /// Defaults and checks that involve more than one key.
 void applyCrossKeyRules(Scenario& s, const std::map<std::string, std::string>& given) {
   StepSpec& step = s.plant.step;
   if (!given.count("plant.step.enabled")) step.enabled = given.count("plant.step.height") > 0;
   if (step.enabled && step.height == 0.0) step.enabled = false;
+  if (step.enabled) s.disturbances.insert(s.disturbances.begin(), plantStepEntry(s, given));
 
   engine::HuntCrossleyParams& h = s.plant.hunt_crossley;
   const bool beta_given = given.count("plant.hunt_crossley.beta") > 0;
@@ -59,10 +77,11 @@ void setKey(toml::table& table, const std::string& dotted, const toml::node& val
     return;
   }
   std::vector<std::string> parts;
-  std::stringstream ss(dotted);
-  for (std::string part; std::getline(ss, part, '.');) {
-    if (part.empty()) throw ScenarioError(fmt::format("bad dotted key '{}'", dotted));
-    parts.push_back(part);
+  for (size_t from = 0; from < dotted.size();) {
+    const size_t dot = std::min(dotted.find('.', from), dotted.size());
+    if (dot == from) throw ScenarioError(fmt::format("bad dotted key '{}'", dotted));
+    parts.push_back(dotted.substr(from, dot - from));
+    from = dot + 1;
   }
   if (parts.empty()) throw ScenarioError("empty key");
   toml::table* t = &table;

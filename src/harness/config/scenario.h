@@ -9,6 +9,7 @@
 /// Loading goes through a config::Table so a sweep can set any dotted key
 /// (setKey) before the scenario is parsed and validated.
 #include <map>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -20,6 +21,7 @@
 #include "harness/config/file_paths.h"
 #include "harness/config/scenario_error.h"
 #include "model/params.h"
+#include "model/robot_file.h"
 #include "model/types.h"
 
 namespace fivelink::harness {
@@ -27,6 +29,10 @@ namespace fivelink::harness {
 /// An unexpected box step, unknown to the controller. height > 0: an
 /// up-step whose top is `height` above the ground from x_start on; height < 0:
 /// a down-step (the robot starts on a platform of |height| ending at x_start).
+/// The [plant.step] keys are one spelling of a terrain entry: when enabled,
+/// the parse puts a `step` entry named kPlantStepEntry first in
+/// Scenario::disturbances, and the run builds its terrain from that entry
+/// alone. The keys (not the entry) are what scenario.resolved.toml writes.
 struct StepSpec {
   bool enabled = false;
   double x_start = 0.5;  ///< m, [-5, 50]
@@ -34,9 +40,26 @@ struct StepSpec {
   double length = 5.0;   ///< m, (0, 50]
 };
 
+/// The name of the terrain entry that [plant.step] stands for (it cannot
+/// clash with a [[disturbance]] name, which has no '.').
+inline constexpr const char* kPlantStepEntry = "plant.step";
+
+/// A robot file as the parse read it (the key's check that it loads), kept
+/// for the run so that the file is read once: `file` holds for the key's
+/// value `name_or_path` only (a Scenario edited after the parse reads again).
+struct ReadRobot {
+  std::string name_or_path;
+  std::shared_ptr<const model::RobotDescription> file;
+  /// `file` when it was read for `key`, else nullptr.
+  const model::RobotDescription* of(const std::string& key) const {
+    return file && key == name_or_path ? file.get() : nullptr;
+  }
+};
+
 struct PlantSpec {
   /// Robot file: a name under models/robots/ or an absolute path (model/robot_file.h).
   std::string robot = "dehghani";
+  ReadRobot robot_read;             ///< `robot` as the parse read it
   std::string contact = "rigid";    ///< rigid | soft | hunt_crossley
   std::string mjcf;                 ///< resolved path of a user MJCF file; "" = generated from `robot`
   StepSpec step;
@@ -56,6 +79,7 @@ struct PlantSpec {
 struct ControllerSpec {
   std::string type = "passive";        ///< passive | posture_ct | (paper controllers)
   std::string believed_robot;          ///< robot file name or path; defaults to plant.robot
+  ReadRobot believed_robot_read;       ///< `believed_robot` as the parse read it
   model::Mismatch mismatch;            ///< model (belief) factors (1+E), [0.2, 5]
   config::Table options;                 ///< controller-specific keys, validated by the factory
   std::map<std::string, uint32_t> option_lines;  ///< source line of each option key

@@ -146,7 +146,11 @@ toml::table resolvedScenarioTable(const Scenario& s) {
         },
         v);
   }
-  if (!s.disturbances.empty()) out.insert("disturbance", resolvedDisturbances(s.disturbances));
+  // The entry [plant.step] spells (first, if any) is written as those keys above.
+  auto first = s.disturbances.begin();
+  if (first != s.disturbances.end() && first->name == kPlantStepEntry) ++first;
+  if (first != s.disturbances.end())
+    out.insert("disturbance", resolvedDisturbances(std::vector<DisturbanceSpec>(first, s.disturbances.end())));
   return out;
 }
 

@@ -221,11 +221,12 @@ ScenarioKey robotAlias(std::string key, std::string replacement) {
 /// resolved to the name or the absolute path; the robot file must load.
 /// Without a value: the alias's value, else `fallback_field` (if given), else "dehghani".
 ScenarioKey robotKey(std::string key, std::string default_doc, std::string meaning,
-                     std::string& (*field)(Scenario&), std::string& (*fallback_field)(Scenario&)) {
+                     std::string& (*field)(Scenario&), std::string& (*fallback_field)(Scenario&),
+                     ReadRobot& (*read)(Scenario&), ReadRobot& (*fallback_read)(Scenario&)) {
   ScenarioKey k{.key = std::move(key), .type = KeyType::kString, .default_doc = std::move(default_doc),
                 .meaning = std::move(meaning)};
   const std::string name = k.key;
-  k.store = [field, fallback_field, name](Scenario& s, const KeyRead& r) {
+  k.store = [field, fallback_field, read, fallback_read, name](Scenario& s, const KeyRead& r) {
     std::string& out = field(s);
     std::string where = r.where, written;
     if (auto a = s.alias_values.find(name); a != s.alias_values.end()) {
@@ -235,10 +236,12 @@ ScenarioKey robotKey(std::string key, std::string default_doc, std::string meani
                                                    r.where, where));
     }
     if (const std::string* v = as<std::string>(r)) written = *v;
-    if (written.empty()) {
-      out = fallback_field ? fallback_field(s) : std::string("dehghani");
+    if (written.empty() && fallback_field) {
+      out = fallback_field(s);
+      read(s) = fallback_read(s);  // the same file, read once
       return;
     }
+    if (written.empty()) written = "dehghani";
     const bool is_path = written.find('/') != std::string::npos ||
                          (written.size() > 5 && written.compare(written.size() - 5, 5, ".toml") == 0);
     if (is_path) {
@@ -249,7 +252,7 @@ ScenarioKey robotKey(std::string key, std::string default_doc, std::string meani
       written = f.path;
     }
     try {
-      model::loadRobot(written);
+      read(s) = ReadRobot{.name_or_path = written, .file = model::loadRobotShared(written)};
     } catch (const std::exception& e) {
       throw ScenarioError(fmt::format("{}: {}", where, e.what()));
     }
@@ -283,7 +286,8 @@ std::vector<ScenarioKey> buildKeys() {
   add(robotAlias("plant.params", "plant.robot"));
   add(robotKey("plant.robot", "dehghani", "the robot file (name under models/robots/, or a path; docs/robots.md): "
                "the plant's MJCF is generated from it unless `mjcf` is given; `params` is its deprecated name",
-               [](Scenario& s) -> std::string& { return s.plant.robot; }, nullptr));
+               [](Scenario& s) -> std::string& { return s.plant.robot; }, nullptr,
+               [](Scenario& s) -> ReadRobot& { return s.plant.robot_read; }, nullptr));
   add(text("plant.contact", std::string("rigid"), {"rigid", "soft", "hunt_crossley"},
            "contact family of the robot file (docs/contact.md); hunt_crossley = rigid MJCF, the feet's MuJoCo "
            "contact off, seed 002 eqs. (41)–(42) applied by the harness",
@@ -307,7 +311,7 @@ std::vector<ScenarioKey> buildKeys() {
                      "sliding μ of every geom; on hunt_crossley also the LuGre β",
                      [](auto& s) -> auto& { return s.plant.friction; }));
   {
-    ScenarioKey k = boolean("plant.step.enabled", false, "a box step (a stair), unknown to the controller",
+    ScenarioKey k = boolean("plant.step.enabled", false, "a box step (a stair), unknown to the controller: the [[disturbance]] kind `step` written here",
                             [](auto& s) -> auto& { return s.plant.step.enabled; });
     k.fallback = {};  // derived: true when step.height is given
     k.default_doc = "true if `height` given";
@@ -360,7 +364,9 @@ std::vector<ScenarioKey> buildKeys() {
                "robot hash, docs/robots.md); a model-mismatch run sets it to the gait's robot and changes "
                "`plant.robot`; `believed_params` is its deprecated name",
                [](Scenario& s) -> std::string& { return s.controller.believed_robot; },
-               [](Scenario& s) -> std::string& { return s.plant.robot; }));
+               [](Scenario& s) -> std::string& { return s.plant.robot; },
+               [](Scenario& s) -> ReadRobot& { return s.controller.believed_robot_read; },
+               [](Scenario& s) -> ReadRobot& { return s.plant.robot_read; }));
   addFactors(keys, "controller.mismatch", true, controllerMismatch, "factors of the controller's model");
   {
     ScenarioKey k{.key = "controller.options", .type = KeyType::kTable, .default_doc = "{}",

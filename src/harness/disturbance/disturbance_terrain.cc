@@ -1,4 +1,4 @@
-// Terrain kinds: stairs, slope and rough ground, as boxes and the ground
+// Terrain kinds: stairs, a single step, slope and rough ground, as boxes and the ground
 // plane of a TerrainPlan (plant_setup.cc builds them in MuJoCo).
 #include <algorithm>
 #include <cmath>
@@ -48,6 +48,19 @@ class Stairs final : public Disturbance {
       if (h[i] > low) plan.boxes.push_back({x[i], len, low, h[i]});
     }
     if (!plan.first_riser) plan.first_riser = x.front();
+  }
+};
+
+/// One box step from the ground: an up-step of `length` from x_start, or a
+/// down-step's platform of kRunOn ending at x_start (the plane stays).
+class Step final : public Disturbance {
+ public:
+  using Disturbance::Disturbance;
+  void addTerrain(TerrainPlan& plan) const override {
+    const double x = spec().number("x_start"), h = spec().number("height"), z = plan.ground_z;
+    if (h > 0.0) plan.boxes.push_back({x, spec().number("length"), z, z + h});
+    else plan.boxes.push_back({x - kRunOn, kRunOn, z, z - h});
+    if (!plan.first_riser) plan.first_riser = x;
   }
 };
 
@@ -104,6 +117,7 @@ class Rough final : public Disturbance {
 
 std::unique_ptr<Disturbance> makeTerrain(const DisturbanceSpec& spec) {
   if (spec.kind == "stairs") return std::make_unique<Stairs>(spec);
+  if (spec.kind == "step") return std::make_unique<Step>(spec);
   if (spec.kind == "slope") return std::make_unique<Slope>(spec);
   return std::make_unique<Rough>(spec);
 }

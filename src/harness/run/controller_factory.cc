@@ -55,17 +55,17 @@ std::shared_ptr<const gait::GaitFile> scenarioGait(const Scenario& s) {
 ControllerBuild buildController(const Scenario& s, const RunSetup& setup) {
   const controllers::ControllerType& type = scenarioControllerType(s);
   const controllers::Options options = resolveControllerOptions(s);
-  const model::RobotDescription& believed_robot = setup.believed_robot;
+  const model::RobotDescription& believed_robot = *setup.believed_robot;
   const model::FiveLinkModel believed(model::applyMismatch(believed_robot.params, s.controller.mismatch));
   const model::FiveLinkModel& truth = setup.truth;
-  const model::FiveLinkModel robot_nominal(setup.robot.params);
+  const model::FiveLinkModel robot_nominal(setup.robot->params);
   const std::shared_ptr<const gait::GaitFile> gait = scenarioGait(s);
   if (gait) checkGaitRobot(s, *gait, believed_robot);
   const controllers::BuildInputs in{.believed = believed,
                                     .truth = truth,
                                     .robot = s.plant.robot,
                                     .robot_nominal = robot_nominal,
-                                    .actuated_ankles = setup.robot.anklesActuated(),
+                                    .actuated_ankles = setup.robot->anklesActuated(),
                                     .gait = gait ? &*gait : nullptr,
                                     .zeta_scale = s.initial.zeta_scale,
                                     .initial = setup.start,

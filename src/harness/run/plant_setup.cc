@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -23,20 +22,9 @@ engine::Link linkOf(int k) {
   return links[k];
 }
 
-/// The plant's MJCF with step boxes up to step<count - 1> (copies of its last
-/// step box line), compiled from text: MuJoCo 2.2 cannot add geoms at run time.
-engine::Plant plantWithBoxes(const Scenario& s, const model::RobotDescription& robot, const std::string& family,
-                             int have, int count) {
-  std::string xml, source = s.plant.mjcf;
-  if (s.plant.mjcf.empty()) {
-    xml = engine::generateMjcf(robot, family);
-    source = robot.path + "#" + family;
-  } else {
-    std::ifstream in(s.plant.mjcf, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    xml = text.str();
-  }
+/// `xml` with step boxes up to step<count - 1> (copies of its last step box
+/// line, step<have - 1>): MuJoCo 2.2 cannot add geoms at run time.
+std::string withBoxes(const Scenario& s, std::string xml, const std::string& source, int have, int count) {
   const std::string last = fmt::format("name=\"step{}\"", have - 1);
   const size_t at = xml.find(last);
   if (have < 1 || at == std::string::npos)
@@ -51,42 +39,56 @@ engine::Plant plantWithBoxes(const Scenario& s, const model::RobotDescription& r
     extra += "\n" + copy;
   }
   xml.insert(end, extra);
-  const std::string label = fmt::format("{} + {} terrain boxes", source, count - have);
-  // Relative asset paths (none in the generated plants) would resolve from the working folder.
-  return engine::Plant(engine::compileModelFromText(xml, label), label, s.name);
+  return xml;
 }
 
-void buildTerrain(engine::Plant& plant, const TerrainPlan& terrain, int first_box) {
+std::string fileText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void buildTerrain(engine::Plant& plant, const TerrainPlan& terrain) {
   if (terrain.slope_angle) plant.setGroundPlane(*terrain.slope_angle, terrain.slope_x, terrain.ground_z);
   else if (terrain.ground_z != 0.0) plant.setGroundPlane(0.0, 0.0, terrain.ground_z);
   for (size_t i = 0; i < terrain.boxes.size(); ++i) {
     const TerrainBox& b = terrain.boxes[i];
     if (b.pitch != 0.0)
-      plant.setSlopedBox(first_box + static_cast<int>(i), b.x_start, b.z_top, b.length, b.z_top - b.z_bottom, b.pitch);
+      plant.setSlopedBox(static_cast<int>(i), b.x_start, b.z_top, b.length, b.z_top - b.z_bottom, b.pitch);
     else
-      plant.setBox(first_box + static_cast<int>(i), b.x_start, b.length, b.z_bottom, b.z_top);
+      plant.setBox(static_cast<int>(i), b.x_start, b.length, b.z_bottom, b.z_top);
   }
 }
 
 }  // namespace
 
-engine::Plant buildPlant(const Scenario& s) {
-  return buildPlant(s, model::loadRobot(s.plant.robot), terrainPlan(s.disturbances, s.initial.base_x));
+engine::Plant loadPlant(const Scenario& s, const model::RobotDescription& robot, const TerrainPlan& terrain) {
+  const std::string family = s.plant.contact == "hunt_crossley" ? "rigid" : s.plant.contact;
+  const int boxes = static_cast<int>(terrain.boxes.size());
+  if (boxes > engine::Plant::kMaxSteps)
+    throw ScenarioError(fmt::format("{}: the terrain needs {} boxes, more than {}", s.source, boxes,
+                                    engine::Plant::kMaxSteps));
+  if (!s.plant.mjcf.empty()) {
+    engine::Plant plant(s.plant.mjcf, s.name);
+    if (boxes <= plant.numSteps()) return plant;
+    const std::string xml = withBoxes(s, fileText(s.plant.mjcf), s.plant.mjcf, plant.numSteps(), boxes);
+    const std::string label = fmt::format("{} + {} terrain boxes", s.plant.mjcf, boxes - plant.numSteps());
+    // Relative asset paths would resolve from the working folder.
+    return engine::Plant(engine::compileModelCopyFromText(xml, label), label, s.name);
+  }
+  // The generated MJCF, its text made once; with more boxes than it has, the
+  // same text with the extra boxes (compiled once per process per box count).
+  const std::string xml = engine::generateMjcf(robot, family);
+  const std::string source = robot.path + "#" + family;
+  engine::Plant plant(engine::compileModelCopyFromText(xml, source), source, s.name);
+  if (boxes <= plant.numSteps()) return plant;
+  const std::string label = fmt::format("{} + {} terrain boxes", source, boxes - plant.numSteps());
+  return engine::Plant(engine::compileModelCopyFromText(withBoxes(s, xml, source, plant.numSteps(), boxes), label),
+                       label, s.name);
 }
 
-engine::Plant buildPlant(const Scenario& s, const model::RobotDescription& robot, const TerrainPlan& terrain) {
-  const std::string family = s.plant.contact == "hunt_crossley" ? "rigid" : s.plant.contact;
-  const int first_box = s.plant.step.enabled ? 1 : 0;
-  const int boxes = first_box + static_cast<int>(terrain.boxes.size());
-  engine::Plant plant = s.plant.mjcf.empty()
-                            ? engine::Plant::fromRobot(robot, family, s.name)
-                            : engine::Plant(s.plant.mjcf, s.name);
-  if (boxes > plant.numSteps()) {
-    if (boxes > engine::Plant::kMaxSteps)
-      throw ScenarioError(fmt::format("{}: the terrain needs {} boxes, more than {}", s.source, boxes,
-                                      engine::Plant::kMaxSteps));
-    plant = plantWithBoxes(s, robot, family, plant.numSteps(), boxes);
-  }
+void editPlant(engine::Plant& plant, const Scenario& s, const TerrainPlan& terrain) {
   if (s.plant.timestep) plant.setTimestep(*s.plant.timestep);
   for (int k = 0; k < 5; ++k) {
     const model::LinkScale& f = s.plant.scale.link(k);
@@ -101,53 +103,29 @@ engine::Plant buildPlant(const Scenario& s, const model::RobotDescription& robot
     plant.setContactSoftness(soft);
   }
   if (s.plant.friction) plant.setFriction(*s.plant.friction);
-  if (s.plant.step.enabled) {
-    if (s.plant.step.height > 0) {
-      plant.setStep(0, s.plant.step.x_start, s.plant.step.length, s.plant.step.height);
-    } else {
-      const double h = -s.plant.step.height, platform = 20.0;
-      plant.setStep(0, s.plant.step.x_start - platform, platform, h);
-    }
-  }
-  if (!terrain.empty()) buildTerrain(plant, terrain, first_box);
-  return plant;
-}
-
-double startGroundHeight(const Scenario& s) {
-  return startGroundHeight(s, terrainPlan(s.disturbances, s.initial.base_x));
+  if (!terrain.empty()) buildTerrain(plant, terrain);
 }
 
 double startGroundHeight(const Scenario& s, const TerrainPlan& terrain) {
-  double h = 0.0;
-  if (s.plant.step.enabled && s.plant.step.height < 0 && s.initial.base_x < s.plant.step.x_start)
-    h = -s.plant.step.height;
-  if (!terrain.empty()) h = h > 0.0 ? std::max(h, terrain.heightAt(s.initial.base_x)) : terrain.heightAt(s.initial.base_x);
-  return h;
+  return terrain.empty() ? 0.0 : terrain.heightAt(s.initial.base_x);
 }
 
-std::vector<std::string> plantModelDifferences(const Scenario& s) {
+std::vector<std::string> plantModelDifferences(const Scenario& s, const model::RobotDescription& robot,
+                                               const engine::Plant& unedited) {
   std::vector<std::string> out;
   if (s.plant.mjcf.empty()) return out;
-  const model::RobotDescription robot = model::loadRobot(s.plant.robot);
   // The MJCF as written: plant.scale edits are applied on top of both models alike.
-  const engine::ModelPtr m = engine::loadModelCopy(s.plant.mjcf);
-  for (const auto& d : engine::compareModelWithRobot(m.get(), s.plant.mjcf, robot))
+  for (const auto& d : engine::compareModelWithRobot(unedited.model(), s.plant.mjcf, robot))
     out.push_back(fmt::format("{} {}: {} -> {}", d.link, d.quantity, d.robot, d.mjcf));
   return out;
 }
 
-model::FiveLinkModel truthModel(const Scenario& s) { return truthModel(s, model::namedParams(s.plant.robot)); }
-
-model::FiveLinkModel truthModel(const Scenario& s, const model::PhysicalParams& robot) {
+model::FiveLinkModel truthModel(const Scenario& s, const model::PhysicalParams& robot, const engine::Plant& unedited) {
   if (s.plant.mjcf.empty()) return model::FiveLinkModel(model::applyMismatch(robot, s.plant.scale));
-  model::PhysicalParams p = engine::physicalParamsOfModel(engine::loadModelCopy(s.plant.mjcf).get(), s.plant.mjcf);
+  model::PhysicalParams p = engine::physicalParamsOfModel(unedited.model(), s.plant.mjcf);
   p.name = robot.name + " (MJCF)";
   p.torso.length = std::max(robot.torso.length, p.torso.com);  // the torso's far end carries no joint: not in the dynamics
   return model::FiveLinkModel(model::applyMismatch(p, s.plant.scale));
-}
-
-model::FloatingState initialState(const Scenario& s, const engine::Plant& plant) {
-  return initialState(s, plant, terrainPlan(s.disturbances, s.initial.base_x));
 }
 
 model::FloatingState initialState(const Scenario& s, const engine::Plant& plant, const TerrainPlan& terrain) {

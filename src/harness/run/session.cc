@@ -6,7 +6,6 @@
 
 #include "controllers/signal_quantities.h"
 #include "harness/run/controller_factory.h"
-#include "harness/run/plant_setup.h"
 
 namespace fivelink::harness {
 
@@ -69,11 +68,8 @@ Session::Session(const Scenario& s, bool record_trace, bool record_snapshots,
     int phase = -1;
     for (size_t i = 0; i < signal_info_.size(); ++i)
       if (signal_info_[i].quantity == "phase") phase = static_cast<int>(i);
-    std::optional<double> stair;
-    if (s.plant.step.enabled) stair = s.plant.step.x_start;
-    else if (setup_.terrain.first_riser) stair = setup_.terrain.first_riser;
-    walking_ = std::make_unique<WalkingMetrics>(setup_.truth, *contact_, build.zeta0_predicted, stair, phase,
-                                                s.stop.max_steps);
+    walking_ = std::make_unique<WalkingMetrics>(setup_.truth, *contact_, build.zeta0_predicted,
+                                                setup_.terrain.first_riser, phase, s.stop.max_steps);
     evaluators_.push_back(walking_.get());
   }
   if (const auto idx = DspForceCheck::findSignals(signal_info_)) {
@@ -88,7 +84,9 @@ Session::Session(const Scenario& s, bool record_trace, bool record_snapshots,
       trace_widths_.push_back(own.size());
       for (TraceColumn& c : own) columns.push_back(std::move(c));
     }
-    disturbance_trace_.assign(columns.size() - traceColumns(actuators_, signal_info_).size(), 0.0);
+    size_t own_columns = 0;
+    for (size_t w : trace_widths_) own_columns += w;
+    disturbance_trace_.assign(own_columns, 0.0);
     trace_ = std::make_unique<TraceRecorder>(std::move(columns), s.record.trace_every, n_steps);
     trace_->setSignalSource(signals_);
     trace_->setExtraSource(disturbance_trace_);
@@ -286,7 +284,7 @@ RunSummary Session::summary() const {
   r.status = status_;
   r.error = error_;
   r.user_mjcf = !scenario_.plant.mjcf.empty();
-  if (r.user_mjcf) r.plant_model_differences = plantModelDifferences(scenario_);
+  r.plant_model_differences = setup_.model_differences;
   r.stop = stop_.result();
   if (status_ == RunStatus::kFell) {
     r.fall_category = r.stop.category;
@@ -302,7 +300,8 @@ RunSummary Session::summary() const {
   r.tracking = tracking_->result();
   if (walking_) r.walk = walking_->result(status_ != RunStatus::kCompleted);
   if (force_check_) r.force = force_check_->result();
-  for (const auto& d : disturbances_) r.disturbances.push_back(d->record());
+  for (const auto& d : disturbances_)  // [plant.step]'s entry is reported as those keys, not as an entry
+    if (d->spec().name != kPlantStepEntry) r.disturbances.push_back(d->record());
   return r;
 }
 
