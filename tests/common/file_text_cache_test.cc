@@ -5,10 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 namespace fivelink::common {
 namespace {
@@ -39,6 +41,34 @@ TEST(FileTextCache, LoadsOnceWhileTheTextIsUnchangedAndAgainWhenEdited) {
   EXPECT_EQ(loads, 2);
   EXPECT_EQ(cache.get(path, load), "two!");
   EXPECT_EQ(loads, 2);
+}
+
+// A file last changed more than kSettledNs before its read is checked by its
+// stamp alone: an edit in place of the same size, a rename over it and a
+// removal are each seen. (The edits right after a write, within the
+// timestamp's tick, are the test above: those files are compared by text.)
+TEST(FileTextCache, ASettledFileIsCheckedByItsStampAndEditsAreSeen) {
+  FileTextCache<std::string> cache;
+  int loads = 0;
+  auto load = [&](const std::string& path) {
+    ++loads;
+    return fileText(path) + "!";
+  };
+  const std::string path = scratchFile("settled.txt", "one").string();
+  std::this_thread::sleep_for(std::chrono::nanoseconds(FileTextCache<std::string>::kSettledNs + 100000000));
+  EXPECT_EQ(cache.get(path, load), "one!");
+  EXPECT_EQ(cache.get(path, load), "one!");
+  EXPECT_EQ(loads, 1);
+  scratchFile("settled.txt", "two");  // in place, same size
+  EXPECT_EQ(cache.get(path, load), "two!");
+  EXPECT_EQ(loads, 2);
+  const fs::path other = scratchFile("settled_new.txt", "six");
+  fs::rename(other, path);  // a new inode under the same path
+  EXPECT_EQ(cache.get(path, load), "six!");
+  EXPECT_EQ(loads, 3);
+  fs::remove(path);
+  EXPECT_EQ(cache.get(path, load), "!");  // missing: loaded (and reported by the loader) again
+  EXPECT_EQ(loads, 4);
 }
 
 TEST(FileTextCache, AFailedLoadIsNotKept) {

@@ -4,7 +4,10 @@
 #include <cmath>
 
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <sstream>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -42,6 +45,55 @@ std::string withBoxes(const Scenario& s, std::string xml, const std::string& sou
   return xml;
 }
 
+/// The compiled model of a robot's generated MJCF (with `boxes` step boxes
+/// when it has fewer), kept read-only until exit per robot description
+/// object: the robot-file cache (model::loadRobotShared) gives one object per
+/// file text, so an edited file is a new key. A run copies it
+/// (engine::copyModelSharingTextures, bit for bit) instead of generating the
+/// text and looking it up in the compiled-text cache again.
+struct GeneratedModel {
+  std::shared_ptr<const model::RobotDescription> robot;  ///< held: its address stays this entry's
+  engine::ModelPtr model;  ///< a copy from engine::compileModelCopyFromText (shares its textures)
+  std::string label;
+};
+
+const GeneratedModel& generatedModel(const Scenario& s, const std::shared_ptr<const model::RobotDescription>& robot,
+                                     const std::string& family, int boxes) {
+  struct Key {
+    const model::RobotDescription* robot;
+    std::string family;
+    int boxes;  ///< 0: the MJCF's own boxes are enough
+    bool operator<(const Key& o) const { return std::tie(robot, family, boxes) < std::tie(o.robot, o.family, o.boxes); }
+  };
+  static std::mutex mutex;
+  static auto* kept = new std::map<Key, GeneratedModel>();   // lives until exit: copies point to its textures
+  static auto* own_boxes = new std::map<Key, int>();          // the MJCF's own step boxes, per (robot, family)
+  const Key base{robot.get(), family, 0};
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    const auto have = own_boxes->find(base);
+    if (have != own_boxes->end()) {
+      const auto it = kept->find(boxes <= have->second ? base : Key{robot.get(), family, boxes});
+      if (it != kept->end()) return it->second;  // entries are never removed
+    }
+  }
+  const std::string xml = engine::generateMjcf(*robot, family);
+  const std::string source = robot->path + "#" + family;
+  engine::ModelPtr model = engine::compileModelCopyFromText(xml, source);
+  const int have = engine::Plant(engine::copyModelSharingTextures(model.get()), source, s.name).numSteps();
+  Key key = base;
+  std::string label = source;
+  if (boxes > have) {
+    key.boxes = boxes;
+    label = fmt::format("{} + {} terrain boxes", source, boxes - have);
+    model = engine::compileModelCopyFromText(withBoxes(s, xml, source, have, boxes), label);
+  }
+  std::lock_guard<std::mutex> lock(mutex);
+  (*own_boxes)[base] = have;
+  auto [it, added] = kept->try_emplace(key, GeneratedModel{robot, std::move(model), label});
+  return it->second;  // another thread's equal entry if it came first
+}
+
 std::string fileText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
@@ -63,7 +115,8 @@ void buildTerrain(engine::Plant& plant, const TerrainPlan& terrain) {
 
 }  // namespace
 
-engine::Plant loadPlant(const Scenario& s, const model::RobotDescription& robot, const TerrainPlan& terrain) {
+engine::Plant loadPlant(const Scenario& s, const std::shared_ptr<const model::RobotDescription>& robot,
+                        const TerrainPlan& terrain) {
   const std::string family = s.plant.contact == "hunt_crossley" ? "rigid" : s.plant.contact;
   const int boxes = static_cast<int>(terrain.boxes.size());
   if (boxes > engine::Plant::kMaxSteps)
@@ -77,15 +130,8 @@ engine::Plant loadPlant(const Scenario& s, const model::RobotDescription& robot,
     // Relative asset paths would resolve from the working folder.
     return engine::Plant(engine::compileModelCopyFromText(xml, label), label, s.name);
   }
-  // The generated MJCF, its text made once; with more boxes than it has, the
-  // same text with the extra boxes (compiled once per process per box count).
-  const std::string xml = engine::generateMjcf(robot, family);
-  const std::string source = robot.path + "#" + family;
-  engine::Plant plant(engine::compileModelCopyFromText(xml, source), source, s.name);
-  if (boxes <= plant.numSteps()) return plant;
-  const std::string label = fmt::format("{} + {} terrain boxes", source, boxes - plant.numSteps());
-  return engine::Plant(engine::compileModelCopyFromText(withBoxes(s, xml, source, plant.numSteps(), boxes), label),
-                       label, s.name);
+  const GeneratedModel& g = generatedModel(s, robot, family, boxes);
+  return engine::Plant(engine::copyModelSharingTextures(g.model.get()), g.label, s.name);
 }
 
 void editPlant(engine::Plant& plant, const Scenario& s, const TerrainPlan& terrain) {

@@ -4,6 +4,7 @@
 /// friction, the terrain), and the state the run starts from. Each takes
 /// the facts a run resolves once (run_setup.h: the robot file read, the
 /// terrain plan); resolveRunSetup() is the one caller in a run.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,7 +19,10 @@ namespace fivelink::harness {
 /// plant.mjcf, or the MJCF generated from plant.robot, compiled (once per
 /// process per text) with a box for every terrain box, before any [plant]
 /// edit. Throws ScenarioError or std::runtime_error naming the file and the key.
-engine::Plant loadPlant(const Scenario& scenario, const model::RobotDescription& robot, const TerrainPlan& terrain);
+/// A generated plant's compiled model is kept per process per robot
+/// description object (`robot`, from model::loadRobotShared).
+engine::Plant loadPlant(const Scenario& scenario, const std::shared_ptr<const model::RobotDescription>& robot,
+                        const TerrainPlan& terrain);
 /// The [plant] edits on a loaded plant: timestep, link scaling, contact
 /// softness, friction, the terrain's boxes and ground plane.
 void editPlant(engine::Plant& plant, const Scenario& scenario, const TerrainPlan& terrain);

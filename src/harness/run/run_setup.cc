@@ -20,7 +20,7 @@ RunSetup resolveRunSetup(const Scenario& s) {
                                                    : robotFile(s.controller.believed_robot_read,
                                                                s.controller.believed_robot);
   TerrainPlan terrain = terrainPlan(s.disturbances, s.initial.base_x);
-  engine::Plant plant = loadPlant(s, *robot, terrain);
+  engine::Plant plant = loadPlant(s, robot, terrain);
   model::FiveLinkModel truth = truthModel(s, robot->params, plant);
   std::vector<std::string> differences = plantModelDifferences(s, *robot, plant);
   editPlant(plant, s, terrain);
