@@ -1,8 +1,15 @@
 #include "config/config_error.h"
 
+#include <algorithm>
+
 namespace fivelink::config {
 
 std::string printable(std::string_view text) {
+  if (std::none_of(text.begin(), text.end(), [](char c) {
+        const auto u = static_cast<unsigned char>(c);
+        return u < 0x20 || u == 0x7f;
+      }))
+    return std::string(text);
   static const char* hex = "0123456789abcdef";
   std::string out;
   for (const char c : text) {

@@ -40,10 +40,21 @@ int TomlReader::lineOf(const std::string& key) const {
 }
 
 std::string TomlReader::where(const std::string& key) const {
+  // Every key a scenario reads gets its "FILE:LINE: key 'k'" (most are never
+  // printed): appended, not formatted.
   const int line = lineOf(key);
-  // Keys set by a sweep (setKey) have no source line.
-  if (line == 0) return fmt::format("{}: key '{}'", source_, printable(dotted(key)));
-  return fmt::format("{}:{}: key '{}'", source_, line, printable(dotted(key)));
+  const std::string name = printable(dotted(key));
+  std::string out;
+  out.reserve(source_.size() + name.size() + 20);
+  out += source_;
+  if (line != 0) {  // keys set by a sweep (setKey) have no source line
+    out += ':';
+    out += std::to_string(line);
+  }
+  out += ": key '";
+  out += name;
+  out += '\'';
+  return out;
 }
 
 const toml::node* TomlReader::get(const std::string& key) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "disturbance_fixture.h"
 #include "harness/disturbance/disturbance.h"
@@ -86,6 +87,44 @@ TEST(TerrainTest, TerrainThatBeginsFarAheadLeavesTheStartOnFlatGround) {
   // A start far behind the slope (initial.base_x = -30): the run-in reaches back past it too.
   const std::string near = "[[disturbance]]\nkind = \"slope\"\nangle_deg = 2.0\nx_start = 0.0\n";
   EXPECT_NEAR(restingGap(near, -30.0, 0.0), 0.0, kRest);
+}
+
+// [plant.step] is the terrain entry kind = "step" written under [plant]: the
+// parse puts that entry first, so the terrain, the plant's boxes and the
+// start are those of the [[disturbance]] entry with the same keys; the
+// resolved scenario keeps the [plant.step] keys and reads back to the same.
+TEST(TerrainTest, PlantStepIsTheStepEntryFirstInTheTerrain) {
+  const std::string keys = "height = -0.03\nx_start = 0.4\n";
+  const Scenario a = nominalWith("", "plant.step.height = -0.03\nplant.step.x_start = 0.4\n");
+  const Scenario b = nominalWith("[[disturbance]]\nkind = \"step\"\n" + keys);
+  ASSERT_EQ(a.disturbances.size(), 1u);
+  EXPECT_EQ(a.disturbances[0].name, kPlantStepEntry);
+  EXPECT_EQ(a.disturbances[0].kind, "step");
+  const RunSetup sa = resolveRunSetup(a), sb = resolveRunSetup(b);
+  ASSERT_EQ(sa.terrain.boxes.size(), 1u);
+  ASSERT_EQ(sb.terrain.boxes.size(), 1u);
+  // A down-step: a 20 m platform 30 mm high ending at the edge, the plane left at 0.
+  const TerrainBox& box = sa.terrain.boxes[0];
+  EXPECT_EQ(box.x_start, 0.4 - 20.0);
+  EXPECT_EQ(box.length, 20.0);
+  EXPECT_EQ(box.z_bottom, 0.0);
+  EXPECT_EQ(box.z_top, 0.03);
+  EXPECT_EQ(sa.terrain.ground_z, 0.0);
+  EXPECT_EQ(sa.terrain.first_riser, std::optional<double>(0.4));
+  EXPECT_EQ(sb.terrain.boxes[0].x_start, box.x_start);
+  EXPECT_EQ(sb.terrain.boxes[0].z_top, box.z_top);
+  EXPECT_EQ(sb.terrain.first_riser, sa.terrain.first_riser);
+  // The robot starts on the platform, the foot sphere one radius above it.
+  EXPECT_EQ(sa.start.p_W_base, sb.start.p_W_base);
+  EXPECT_NEAR(sa.start.p_W_base.y() - sa.plant.footRadius(), 0.03, 1e-15);
+  // The resolved scenario writes the keys, not an entry, and parses back to the entry.
+  EXPECT_EQ(a.resolved.get("disturbance"), nullptr);
+  const Scenario again = parseScenario(a.resolved, a.source);
+  ASSERT_EQ(again.disturbances.size(), 1u);
+  EXPECT_EQ(again.disturbances[0].values, a.disturbances[0].values);
+  // A robot standing on an up-step's tread (x in [0.5, 5.5)) rests on it.
+  EXPECT_NEAR(restingGap("[[disturbance]]\nkind = \"step\"\nx_start = 0.5\nheight = 0.02\n", 0.6, 0.02), 0.0,
+              kRest);
 }
 
 TEST(TerrainTest, RoughBlocksAreSeededAndInTheirOwnModel) {
