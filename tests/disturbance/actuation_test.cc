@@ -8,7 +8,6 @@
 
 #include "disturbance_fixture.h"
 #include "harness/disturbance/disturbance.h"
-#include "harness/run/plant_setup.h"
 
 namespace fivelink::harness::test {
 namespace {

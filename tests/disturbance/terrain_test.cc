@@ -5,10 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "disturbance_fixture.h"
 #include "harness/disturbance/disturbance.h"
-#include "harness/run/plant_setup.h"
+#include "harness/run/run_setup.h"
 
 namespace fivelink::harness::test {
 namespace {
@@ -88,6 +89,44 @@ TEST(TerrainTest, TerrainThatBeginsFarAheadLeavesTheStartOnFlatGround) {
   EXPECT_NEAR(restingGap(near, -30.0, 0.0), 0.0, kRest);
 }
 
+// [plant.step] is the terrain entry kind = "step" written under [plant]: the
+// parse puts that entry first, so the terrain, the plant's boxes and the
+// start are those of the [[disturbance]] entry with the same keys; the
+// resolved scenario keeps the [plant.step] keys and reads back to the same.
+TEST(TerrainTest, PlantStepIsTheStepEntryFirstInTheTerrain) {
+  const std::string keys = "height = -0.03\nx_start = 0.4\n";
+  const Scenario a = nominalWith("", "plant.step.height = -0.03\nplant.step.x_start = 0.4\n");
+  const Scenario b = nominalWith("[[disturbance]]\nkind = \"step\"\n" + keys);
+  ASSERT_EQ(a.disturbances.size(), 1u);
+  EXPECT_EQ(a.disturbances[0].name, kPlantStepEntry);
+  EXPECT_EQ(a.disturbances[0].kind, "step");
+  const RunSetup sa = resolveRunSetup(a), sb = resolveRunSetup(b);
+  ASSERT_EQ(sa.terrain.boxes.size(), 1u);
+  ASSERT_EQ(sb.terrain.boxes.size(), 1u);
+  // A down-step: a 20 m platform 30 mm high ending at the edge, the plane left at 0.
+  const TerrainBox& box = sa.terrain.boxes[0];
+  EXPECT_EQ(box.x_start, 0.4 - 20.0);
+  EXPECT_EQ(box.length, 20.0);
+  EXPECT_EQ(box.z_bottom, 0.0);
+  EXPECT_EQ(box.z_top, 0.03);
+  EXPECT_EQ(sa.terrain.ground_z, 0.0);
+  EXPECT_EQ(sa.terrain.first_riser, std::optional<double>(0.4));
+  EXPECT_EQ(sb.terrain.boxes[0].x_start, box.x_start);
+  EXPECT_EQ(sb.terrain.boxes[0].z_top, box.z_top);
+  EXPECT_EQ(sb.terrain.first_riser, sa.terrain.first_riser);
+  // The robot starts on the platform, the foot sphere one radius above it.
+  EXPECT_EQ(sa.start.p_W_base, sb.start.p_W_base);
+  EXPECT_NEAR(sa.start.p_W_base.y() - sa.plant.footRadius(), 0.03, 1e-15);
+  // The resolved scenario writes the keys, not an entry, and parses back to the entry.
+  EXPECT_EQ(a.resolved.get("disturbance"), nullptr);
+  const Scenario again = parseScenario(a.resolved, a.source);
+  ASSERT_EQ(again.disturbances.size(), 1u);
+  EXPECT_EQ(again.disturbances[0].values, a.disturbances[0].values);
+  // A robot standing on an up-step's tread (x in [0.5, 5.5)) rests on it.
+  EXPECT_NEAR(restingGap("[[disturbance]]\nkind = \"step\"\nx_start = 0.5\nheight = 0.02\n", 0.6, 0.02), 0.0,
+              kRest);
+}
+
 TEST(TerrainTest, RoughBlocksAreSeededAndInTheirOwnModel) {
   const std::string rough = "[[disturbance]]\nkind = \"rough\"\nseed = 3\nmax_height = 0.02\nblock_length = 0.1\n"
                             "x_start = 0.0\nlength = 1.0\n";
@@ -100,7 +139,7 @@ TEST(TerrainTest, RoughBlocksAreSeededAndInTheirOwnModel) {
     EXPECT_NEAR(b.length, 0.1, 1e-12);
   }
   // Own compiled model: more step boxes than the MJCF's four.
-  EXPECT_GE(buildPlant(s).numSteps(), static_cast<int>(plan.boxes.size()));
+  EXPECT_GE(resolveRunSetup(s).plant.numSteps(), static_cast<int>(plan.boxes.size()));
   // Reproducible per seed, different across seeds.
   EXPECT_EQ(terrainPlan(nominalWith(rough).disturbances, 0.0).boxes[2].z_top, plan.boxes[2].z_top);
   const Scenario other = nominalWith("[[disturbance]]\nkind = \"rough\"\nseed = 4\nmax_height = 0.02\n"

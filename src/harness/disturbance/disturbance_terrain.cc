@@ -1,4 +1,4 @@
-// Terrain kinds: stairs, slope and rough ground, as boxes and the ground
+// Terrain kinds: stairs, a single step, slope and rough ground, as boxes and the ground
 // plane of a TerrainPlan (plant_setup.cc builds them in MuJoCo): their keys,
 // rules, run-time classes and registrations.
 #include <algorithm>
@@ -93,6 +93,36 @@ DisturbanceKind stairsKind() {
                              "riser x, increasing (with `heights`, instead of the four above)"),
                numberListKey("heights", -1.0, 1.0, "m", "tread height after each riser")},
       .rules = stairsRules};
+}
+
+/// One box step from the ground: an up-step of `length` from x_start, or a
+/// down-step's platform of kRunOn ending at x_start (the plane stays).
+class Step final : public Disturbance {
+ public:
+  using Disturbance::Disturbance;
+  void addTerrain(TerrainPlan& plan) const override {
+    const double x = spec().number("x_start"), h = spec().number("height"), z = plan.ground_z;
+    if (h > 0.0) plan.boxes.push_back({x, spec().number("length"), z, z + h});
+    else plan.boxes.push_back({x - kRunOn, kRunOn, z, z - h});
+    if (!plan.first_riser) plan.first_riser = x;
+  }
+};
+
+DisturbanceKind stepKind() {
+  return DisturbanceKind{
+      .kind = "step",
+      .family = "terrain",
+      .summary = "one box step up or down (what [plant.step] is read as)",
+      .meaning = "one box step on the ground: `height` > 0 an up-step `length` long from "
+                 "`x_start`; `height` < 0 a down-step: the robot starts on a 20 m platform "
+                 "|height| high that ends at `x_start` (the ground plane stays where it is). "
+                 "[plant.step] is this entry written under [plant]",
+      .keys = {numberKey("x_start", -5.0, 50.0, "m", "the step edge", 0.5),
+               numberKey("height", -0.1, 0.1, "m", "up (> 0) or down (< 0)", 0.02),
+               numberKey("length", 0.0, 50.0, "m", "tread length of an up-step", 5.0, true)},
+      .rules = [](DisturbanceSpec& d) {
+        requireRule(d.number("height") != 0.0, fmt::format("{} = 0 is no step", d.whereOf("height")));
+      }};
 }
 
 class Slope final : public Disturbance {
@@ -190,6 +220,7 @@ DisturbanceKind roughKind() {
 }  // namespace
 
 FIVELINK_REGISTER_DISTURBANCE(Stairs, stairsKind());
+FIVELINK_REGISTER_DISTURBANCE(Step, stepKind());
 FIVELINK_REGISTER_DISTURBANCE(Slope, slopeKind());
 FIVELINK_REGISTER_DISTURBANCE(Rough, roughKind());
 
