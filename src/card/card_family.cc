@@ -26,15 +26,53 @@ double numberOr(const toml::table& t, const std::string& dotted, double fallback
   return numberAt(t, dotted).value_or(fallback);
 }
 
-Family push(bool forward) {
+/// A family's name, unit, swept key, search and one-line meaning; the rest
+/// at its defaults (no entries, no fixed keys, a lasting disturbance).
+Family family(std::string name, std::string unit, std::string swept, SearchSpec search, std::string meaning) {
   Family f;
-  f.name = forward ? "push_forward" : "push_backward";
-  f.meaning = std::string("impulse of a 0.1 s ") + (forward ? "forward" : "backward") +
-              " push on the torso, phase 0.3 of the step after touchdown 3";
-  f.unit = "N s";
-  f.swept = "disturbance.push.magnitude";
+  f.name = std::move(name);
+  f.meaning = std::move(meaning);
+  f.unit = std::move(unit);
+  f.swept = std::move(swept);
+  f.search = std::move(search);
+  return f;
+}
+
+/// One key a swept value v sets: offset + sign · v / divisor (no offset when
+/// it is 0, so that a 0 of the down or backward sign stays -0).
+struct LinearKey {
+  const char* key;
+  double sign = 1.0;
+  double divisor = 1.0;
+  double offset = 0.0;
+};
+
+/// The keys of a family whose value maps linearly to each of `keys`.
+std::function<KeyValues(double, const toml::table&)> linearKeys(std::vector<LinearKey> keys) {
+  return [keys = std::move(keys)](double v, const toml::table&) {
+    KeyValues out;
+    for (const LinearKey& k : keys) {
+      const double x = k.sign * v / k.divisor;
+      out.emplace_back(k.key, k.offset == 0.0 ? x : k.offset + x);
+    }
+    return out;
+  };
+}
+
+/// Impulse = force × duration (the force is constant over the push): the
+/// push magnitude from the impulse v and the table's push duration.
+std::function<KeyValues(double, const toml::table&)> impulseKeys(double default_duration) {
+  return [default_duration](double v, const toml::table& t) {
+    return KeyValues{{"disturbance.push.magnitude", v / numberOr(t, "disturbance.push.duration", default_duration)}};
+  };
+}
+
+Family push(bool forward) {
+  Family f = family(forward ? "push_forward" : "push_backward", "N s", "disturbance.push.magnitude",
+                    {Harder::kLarger, 5.0, 0.0, 200.0, 0.0, 0.05, 0.1, {}},
+                    std::string("impulse of a 0.1 s ") + (forward ? "forward" : "backward") +
+                        " push on the torso, phase 0.3 of the step after touchdown 3");
   f.recovery = Recovery::kToUndisturbed;
-  f.search = {Harder::kLarger, 5.0, 0.0, 200.0, 0.0, 0.05, 0.1, {}};
   f.entries = {{"push", "push",
                 {{"magnitude", 0.0},
                  {"direction_deg", forward ? 0.0 : 180.0},
@@ -43,21 +81,15 @@ Family push(bool forward) {
                  {"after_touchdown", int64_t{3}},
                  {"phase", 0.3}}}};
   f.undisturbed = {{"disturbance.push.magnitude", 0.0}};
-  // Impulse = force × duration (the force is constant over the push).
-  f.keys = [](double v, const toml::table& t) {
-    return KeyValues{{"disturbance.push.magnitude", v / numberOr(t, "disturbance.push.duration", 0.1)}};
-  };
+  f.keys = impulseKeys(0.1);
   return f;
 }
 
 /// A push inside one double support (no touchdowns to count from).
 Family pushDsp() {
-  Family f;
-  f.name = "push_dsp_forward";
-  f.meaning = "impulse of a 10 ms forward push on the torso, 0.02 s into the double support";
-  f.unit = "N s";
-  f.swept = "disturbance.push.magnitude";
-  f.search = {Harder::kLarger, 0.5, 0.0, 100.0, 0.0, 0.05, 0.01, {}};
+  Family f = family("push_dsp_forward", "N s", "disturbance.push.magnitude",
+                    {Harder::kLarger, 0.5, 0.0, 100.0, 0.0, 0.05, 0.01, {}},
+                    "impulse of a 10 ms forward push on the torso, 0.02 s into the double support");
   f.entries = {{"push", "push",
                 {{"magnitude", 0.0},
                  {"direction_deg", 0.0},
@@ -65,55 +97,40 @@ Family pushDsp() {
                  {"body", std::string("torso")},
                  {"start", 0.02}}}};
   f.undisturbed = {{"disturbance.push.magnitude", 0.0}};
-  f.keys = [](double v, const toml::table& t) {
-    return KeyValues{{"disturbance.push.magnitude", v / numberOr(t, "disturbance.push.duration", 0.01)}};
-  };
+  f.keys = impulseKeys(0.01);
   f.in_default = false;
   return f;
 }
 
 Family step(bool up) {
-  Family f;
-  f.name = up ? "step_up" : "step_down";
-  f.meaning = std::string("height of one unexpected stair ") + (up ? "up" : "down") +
-              ", its riser where touchdown 3 lands on the undisturbed walk";
-  f.unit = "mm";
-  f.swept = "plant.step.height";
+  Family f = family(up ? "step_up" : "step_down", "mm", "plant.step.height",
+                    {Harder::kLarger, 10.0, 0.0, 100.0, 0.0, 0.05, 1.0, {}},
+                    std::string("height of one unexpected stair ") + (up ? "up" : "down") +
+                        ", its riser where touchdown 3 lands on the undisturbed walk");
   f.recovery = Recovery::kToUndisturbed;
-  f.search = {Harder::kLarger, 10.0, 0.0, 100.0, 0.0, 0.05, 1.0, {}};
   f.fixed = {{"plant.step.enabled", true}};
   f.undisturbed = {{"plant.step.enabled", false}};
-  f.keys = [up](double v, const toml::table&) {
-    return KeyValues{{"plant.step.height", (up ? 1.0 : -1.0) * v / 1000.0}};
-  };
+  f.keys = linearKeys({{"plant.step.height", up ? 1.0 : -1.0, 1000.0}});
   f.riser_from_walk = true;
   return f;
 }
 
 Family slope(bool up) {
-  Family f;
-  f.name = up ? "slope_up" : "slope_down";
-  f.meaning = std::string(up ? "uphill" : "downhill") + " slope angle, from 0.5 m ahead of the start";
-  f.unit = "deg";
-  f.swept = "disturbance.slope.angle_deg";
-  f.search = {Harder::kLarger, 2.0, 0.0, 20.0, 0.0, 0.05, 0.25, {}};
+  Family f = family(up ? "slope_up" : "slope_down", "deg", "disturbance.slope.angle_deg",
+                    {Harder::kLarger, 2.0, 0.0, 20.0, 0.0, 0.05, 0.25, {}},
+                    std::string(up ? "uphill" : "downhill") + " slope angle, from 0.5 m ahead of the start");
   f.entries = {{"slope", "slope", {{"angle_deg", 0.0}, {"x_start", 0.5}}}};
   f.undisturbed_drops_entries = true;
-  f.keys = [up](double v, const toml::table&) {
-    return KeyValues{{"disturbance.slope.angle_deg", up ? v : -v}};
-  };
+  f.keys = linearKeys({{"disturbance.slope.angle_deg", up ? 1.0 : -1.0}});
   return f;
 }
 
 double periodsPerMs(const toml::table& t) { return numberOr(t, "disturbance.rate.rate_hz", kDelayControlHz) / 1000.0; }
 
 Family delay() {
-  Family f;
-  f.name = "sensor_delay";
-  f.meaning = "delay of the whole measurement, the controller at 1 kHz (whole control periods)";
-  f.unit = "ms";
-  f.swept = "disturbance.delay.periods";
-  f.search = {Harder::kLarger, 2.0, 0.0, 200.0, 0.0, 0.05, 0.0, {}};
+  Family f = family("sensor_delay", "ms", "disturbance.delay.periods",
+                    {Harder::kLarger, 2.0, 0.0, 200.0, 0.0, 0.05, 0.0, {}},
+                    "delay of the whole measurement, the controller at 1 kHz (whole control periods)");
   f.entries = {{"control_rate", "rate", {{"rate_hz", kDelayControlHz}}},
                {"sensor_delay", "delay", {{"periods", int64_t{0}}}}};
   f.undisturbed = {{"disturbance.delay.periods", int64_t{0}}};
@@ -128,40 +145,29 @@ Family delay() {
 }
 
 Family noise() {
-  Family f;
-  f.name = "sensor_noise";
-  f.meaning = "sigma of the Gaussian noise on every measured angle (rates: 10 x that in rad/s)";
-  f.unit = "rad";
-  f.swept = "disturbance.noise.angle_std";
-  f.search = {Harder::kLarger, 0.005, 0.0, 0.5, 0.0, 0.05, 0.0005, {}};
+  Family f = family("sensor_noise", "rad", "disturbance.noise.angle_std",
+                    {Harder::kLarger, 0.005, 0.0, 0.5, 0.0, 0.05, 0.0005, {}},
+                    "sigma of the Gaussian noise on every measured angle (rates: 10 x that in rad/s)");
   f.entries = {{"sensor_noise", "noise", {{"angle_std", 0.0}, {"velocity_std", 0.0}, {"seed", int64_t{7}}}}};
   f.undisturbed = {{"disturbance.noise.angle_std", 0.0}, {"disturbance.noise.velocity_std", 0.0}};
-  f.keys = [](double v, const toml::table&) {
-    return KeyValues{{"disturbance.noise.angle_std", v}, {"disturbance.noise.velocity_std", kNoiseRateRatio * v}};
-  };
+  f.keys = linearKeys({{"disturbance.noise.angle_std"}, {"disturbance.noise.velocity_std", kNoiseRateRatio}});
   return f;
 }
 
 Family torque() {
-  Family f;
-  f.name = "torque_limit";
-  f.meaning = "every joint torque clipped to +-limit";
-  f.unit = "N m";
-  f.swept = "disturbance.limit.limit";
-  f.search = {Harder::kSmaller, 40.0, 0.5, 10000.0, 10000.0, 0.05, 0.5, {}};
+  Family f = family("torque_limit", "N m", "disturbance.limit.limit",
+                    {Harder::kSmaller, 40.0, 0.5, 10000.0, 10000.0, 0.05, 0.5, {}},
+                    "every joint torque clipped to +-limit");
   f.entries = {{"torque_limit", "limit", {{"limit", 10000.0}}}};
   f.undisturbed = {{"disturbance.limit.limit", 10000.0}};
-  f.keys = [](double v, const toml::table&) { return KeyValues{{"disturbance.limit.limit", v}}; };
+  f.keys = linearKeys({{"disturbance.limit.limit"}});
   return f;
 }
 
 Family lag() {
-  Family f;
-  f.name = "motor_lag";
-  f.meaning = "time constant of first-order motors on every joint";
-  f.unit = "ms";
-  f.swept = "disturbance.lag.time_constant";
-  f.search = {Harder::kLarger, 5.0, 0.0, 1000.0, 0.0, 0.05, 0.25, {}};
+  Family f = family("motor_lag", "ms", "disturbance.lag.time_constant",
+                    {Harder::kLarger, 5.0, 0.0, 1000.0, 0.0, 0.05, 0.25, {}},
+                    "time constant of first-order motors on every joint");
   f.entries = {{"motor_lag", "lag", {{"time_constant", 0.005}}}};
   f.undisturbed_drops_entries = true;
   f.keys = [](double v, const toml::table&) {
@@ -171,39 +177,28 @@ Family lag() {
 }
 
 Family mass(bool heavier) {
-  Family f;
-  f.name = heavier ? "mass_error_plus" : "mass_error_minus";
-  f.meaning = std::string("every link mass of the controller's model x (1 ") + (heavier ? "+" : "-") + " e)";
-  f.unit = "1";
-  f.swept = "controller.mismatch.mass";
-  f.search = {Harder::kLarger, 0.1, 0.0, heavier ? 4.0 : 0.75, 0.0, 0.05, 0.01, {}};
+  Family f = family(heavier ? "mass_error_plus" : "mass_error_minus", "1", "controller.mismatch.mass",
+                    {Harder::kLarger, 0.1, 0.0, heavier ? 4.0 : 0.75, 0.0, 0.05, 0.01, {}},
+                    std::string("every link mass of the controller's model x (1 ") + (heavier ? "+" : "-") + " e)");
   f.undisturbed = {{"controller.mismatch.mass", 1.0}};
-  f.keys = [heavier](double v, const toml::table&) {
-    return KeyValues{{"controller.mismatch.mass", heavier ? 1.0 + v : 1.0 - v}};
-  };
+  f.keys = linearKeys({{"controller.mismatch.mass", heavier ? 1.0 : -1.0, 1.0, 1.0}});
   return f;
 }
 
 Family friction() {
-  Family f;
-  f.name = "low_friction";
-  f.meaning = "sliding friction coefficient of every geom";
-  f.unit = "1";
-  f.swept = "plant.friction";
-  f.search = {Harder::kSmaller, 0.5, 0.001, 5.0, 1.0, 0.05, 0.01, {}};
-  f.keys = [](double v, const toml::table&) { return KeyValues{{"plant.friction", v}}; };
+  Family f = family("low_friction", "1", "plant.friction",
+                    {Harder::kSmaller, 0.5, 0.001, 5.0, 1.0, 0.05, 0.01, {}},
+                    "sliding friction coefficient of every geom");
+  f.keys = linearKeys({{"plant.friction"}});
   return f;
 }
 
 Family soft() {
-  Family f;
-  f.name = "soft_ground";
-  f.meaning = "contact stiffness (solref -k) of the soft plant";
-  f.unit = "1/s^2";
-  f.swept = "plant.contact_stiffness";
-  f.search = {Harder::kSmaller, 1000.0, 100.0, 1e6, 1e6, 0.05, 10.0, {}};
+  Family f = family("soft_ground", "1/s^2", "plant.contact_stiffness",
+                    {Harder::kSmaller, 1000.0, 100.0, 1e6, 1e6, 0.05, 10.0, {}},
+                    "contact stiffness (solref -k) of the soft plant");
   f.fixed = {{"plant.contact", std::string("soft")}};
-  f.keys = [](double v, const toml::table&) { return KeyValues{{"plant.contact_stiffness", v}}; };
+  f.keys = linearKeys({{"plant.contact_stiffness"}});
   return f;
 }
 
