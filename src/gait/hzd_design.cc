@@ -7,12 +7,12 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
-#include <nlopt.hpp>
 
 #include "gait/gait_robot.h"
 #include "gait/hzd_fit.h"
 #include "gait/hzd_invariance.h"
 #include "gait/hzd_report.h"
+#include "gait/slsqp_solve.h"
 
 namespace fivelink::gait {
 namespace {
@@ -46,10 +46,7 @@ VecX decisionOf(const HzdGait& g) {
   return x;
 }
 
-struct Evaluation {
-  std::vector<double> values;  ///< objective, inequalities (≤ 0), equalities (= 0)
-  int n_ineq = 0, n_eq = 0;
-};
+using Evaluation = SlsqpValues;  ///< objective, inequalities (≤ 0), equalities (= 0)
 
 HzdAnalysis analysisOf(const Problem& p, const HzdGait& g, int panels) {
   HzdAnalysisOptions ao;
@@ -116,76 +113,6 @@ Evaluation evaluate(const Problem& p, const VecX& x) {
   return e;
 }
 
-class Evaluator {
- public:
-  explicit Evaluator(const Problem& p) : p_(p) {}
-  int calls = 0;
-  const Evaluation& at(const double* x, bool need_grad) {
-    const VecX v = Eigen::Map<const VecX>(x, p_.n);
-    if (!(has_ && v == x_)) {
-      e_ = evaluate(p_, v);
-      x_ = v;
-      has_ = true;
-      has_grad_ = false;
-      ++calls;
-    }
-    if (need_grad && !has_grad_) {
-      const int m = static_cast<int>(e_.values.size());
-      grad_.assign(static_cast<size_t>(m) * p_.n, 0.0);
-      for (int j = 0; j < p_.n; ++j) {
-        VecX xp = v;
-        const double h = 1e-7 * std::max(1.0, std::abs(v(j)));
-        xp(j) += h;
-        const Evaluation ep = evaluate(p_, xp);
-        for (int i = 0; i < m; ++i) grad_[i * p_.n + j] = (ep.values[i] - e_.values[i]) / h;
-      }
-      has_grad_ = true;
-    }
-    return e_;
-  }
-  const double* grad(int i) const { return &grad_[static_cast<size_t>(i) * p_.n]; }
-
- private:
-  const Problem& p_;
-  VecX x_;
-  bool has_ = false, has_grad_ = false;
-  Evaluation e_;
-  std::vector<double> grad_;
-};
-
-struct Context {
-  Evaluator* ev;
-  int offset;
-};
-
-double objective(unsigned n, const double* x, double* grad, void* data) {
-  auto* c = static_cast<Context*>(data);
-  const Evaluation& e = c->ev->at(x, grad != nullptr);
-  if (grad) std::copy_n(c->ev->grad(0), n, grad);
-  return e.values[0];
-}
-
-void constraints(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
-  auto* c = static_cast<Context*>(data);
-  const Evaluation& e = c->ev->at(x, grad != nullptr);
-  for (unsigned i = 0; i < m; ++i) {
-    result[i] = e.values[c->offset + i];
-    if (grad) std::copy_n(c->ev->grad(c->offset + i), n, grad + i * n);
-  }
-}
-
-std::string resultName(nlopt::result r) {
-  switch (r) {
-    case nlopt::SUCCESS: return "SUCCESS";
-    case nlopt::STOPVAL_REACHED: return "STOPVAL_REACHED";
-    case nlopt::FTOL_REACHED: return "FTOL_REACHED";
-    case nlopt::XTOL_REACHED: return "XTOL_REACHED";
-    case nlopt::MAXEVAL_REACHED: return "MAXEVAL_REACHED";
-    case nlopt::MAXTIME_REACHED: return "MAXTIME_REACHED";
-    default: return fmt::format("NLOPT_{}", static_cast<int>(r));
-  }
-}
-
 }  // namespace
 
 void HzdDesignOptions::validate() const {
@@ -237,43 +164,25 @@ HzdDesign designHzdGait(const model::RobotDescription& robot, const GaitFile& st
   p.zeta2_ref = a0.zeta2_minus_star;
   p.step = options.speed > 0.0 ? 0.0 : (options.step > 0.0 ? options.step : a0.step_length);
 
-  Evaluator ev(p);
   const VecX x0 = decisionOf(p.start);
-  std::vector<double> lb(p.n), ub(p.n);
+  SlsqpSettings settings;
+  settings.lower.resize(p.n);
+  settings.upper.resize(p.n);
   for (int i = 0; i < p.n; ++i) {
     const double w = i == 0 ? 0.3 : 1.0;  // θ⁻ within 0.3 rad, each α within 1 rad of the start
-    lb[i] = x0(i) - w;
-    ub[i] = x0(i) + w;
+    settings.lower[i] = x0(i) - w;
+    settings.upper[i] = x0(i) + w;
   }
-  const Evaluation e0 = evaluate(p, x0);
-  nlopt::opt solver(nlopt::LD_SLSQP, p.n);
-  solver.set_lower_bounds(lb);
-  solver.set_upper_bounds(ub);
-  Context c_obj{&ev, 0}, c_ineq{&ev, 1}, c_eq{&ev, 1 + e0.n_ineq};
-  solver.set_min_objective(objective, &c_obj);
-  solver.add_inequality_mconstraint(constraints, &c_ineq, std::vector<double>(e0.n_ineq, 1e-9));
-  solver.add_equality_mconstraint(constraints, &c_eq, std::vector<double>(e0.n_eq, 1e-9));
-  solver.set_xtol_rel(1e-8);
-  solver.set_ftol_rel(1e-10);
-  solver.set_maxeval(options.max_evals);
-  std::vector<double> x(x0.data(), x0.data() + p.n);
-  double fval = 0.0;
-  nlopt::result r;
-  try {
-    r = solver.optimize(x, fval);
-  } catch (const nlopt::roundoff_limited&) {
-    r = nlopt::ROUNDOFF_LIMITED;
-  } catch (const std::runtime_error& err) {
-    throw std::runtime_error(fmt::format("gait optimize --method hzd: NLopt failed: {}", err.what()));
-  }
-  const VecX xf = Eigen::Map<const VecX>(x.data(), p.n);
+  settings.xtol_rel = 1e-8;
+  settings.max_evals = options.max_evals;
+  settings.who = "gait optimize --method hzd";
+  const SlsqpOutcome r = solveSlsqp([&p](const VecX& x) { return evaluate(p, x); }, x0, settings);
+  const VecX& xf = r.x;
   const Evaluation ef = evaluate(p, xf);
   HzdDesign d;
-  d.status = r == nlopt::ROUNDOFF_LIMITED ? "ROUNDOFF_LIMITED" : resultName(r);
-  d.evaluations = ev.calls;
-  for (int i = 1; i <= ef.n_ineq; ++i) d.max_violation = std::max(d.max_violation, ef.values[i]);
-  for (int i = 0; i < ef.n_eq; ++i)
-    d.max_violation = std::max(d.max_violation, std::abs(ef.values[1 + ef.n_ineq + i]));
+  d.status = r.status;
+  d.evaluations = r.evaluations;
+  d.max_violation = maxViolation(ef);
   HzdGaitFile& f = d.file;
   f.robot = gaitRobotOf(robot);
   f.stance = p.stance;

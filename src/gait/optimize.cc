@@ -8,8 +8,8 @@
 #include <vector>
 
 #include <fmt/format.h>
-#include <nlopt.hpp>
 
+#include "gait/slsqp_solve.h"
 #include "model/impact.h"
 
 namespace fivelink::gait {
@@ -51,10 +51,7 @@ model::Mat5 impactMatrix(const model::FiveLinkModel& model, const Vec5& q1) {
 
 /// Objective and all constraints at x: values[0] = objective, then the
 /// inequality constraints (≤ 0), then the equalities (= 0). Scaled to O(1).
-struct Evaluation {
-  std::vector<double> values;
-  int n_ineq = 0, n_eq = 0;
-};
+using Evaluation = SlsqpValues;
 
 /// Knots and impact matrix of the postures `t` (IK, relabelling q(0) = E q(1) + d).
 void postureKnots(Problem& p, const GaitTargets& t) {
@@ -161,82 +158,6 @@ Evaluation evaluate(const Problem& base, const VecX& x, std::vector<Group>* grou
   return e;
 }
 
-/// Caches value and forward-difference gradient of every function at one x.
-class Evaluator {
- public:
-  explicit Evaluator(const Problem& p) : p_(p) {}
-  int calls = 0;
-
-  const Evaluation& at(const double* x, bool need_grad) {
-    const int n = p_.n;
-    VecX v = Eigen::Map<const VecX>(x, n);
-    if (!(has_ && v == x_ && (!need_grad || has_grad_))) {
-      if (!(has_ && v == x_)) {
-        e_ = evaluate(p_, v);
-        x_ = v;
-        has_ = true;
-        has_grad_ = false;
-        ++calls;
-      }
-      if (need_grad) {
-        const int m = static_cast<int>(e_.values.size());
-        grad_.assign(static_cast<size_t>(m) * n, 0.0);
-        for (int j = 0; j < n; ++j) {
-          VecX xp = v;
-          const double h = 1e-7 * std::max(1.0, std::abs(v(j)));
-          xp(j) += h;
-          const Evaluation ep = evaluate(p_, xp);
-          for (int i = 0; i < m; ++i) grad_[i * n + j] = (ep.values[i] - e_.values[i]) / h;
-        }
-        has_grad_ = true;
-      }
-    }
-    return e_;
-  }
-  const double* grad(int i) const { return &grad_[static_cast<size_t>(i) * p_.n]; }
-
- private:
-  const Problem& p_;
-  VecX x_;
-  bool has_ = false, has_grad_ = false;
-  Evaluation e_;
-  std::vector<double> grad_;
-};
-
-struct Context {
-  Evaluator* ev;
-  int offset;  // index of the first value of this block in Evaluation::values
-};
-
-double objective(unsigned n, const double* x, double* grad, void* data) {
-  auto* c = static_cast<Context*>(data);
-  const Evaluation& e = c->ev->at(x, grad != nullptr);
-  if (grad) std::copy_n(c->ev->grad(0), n, grad);
-  return e.values[0];
-}
-
-void constraints(unsigned m, double* result, unsigned n, const double* x, double* grad,
-                 void* data) {
-  auto* c = static_cast<Context*>(data);
-  const Evaluation& e = c->ev->at(x, grad != nullptr);
-  for (unsigned i = 0; i < m; ++i) {
-    result[i] = e.values[c->offset + i];
-    if (grad) std::copy_n(c->ev->grad(c->offset + i), n, grad + i * n);
-  }
-}
-
-std::string resultName(nlopt::result r) {
-  switch (r) {
-    case nlopt::SUCCESS: return "SUCCESS";
-    case nlopt::STOPVAL_REACHED: return "STOPVAL_REACHED";
-    case nlopt::FTOL_REACHED: return "FTOL_REACHED";
-    case nlopt::XTOL_REACHED: return "XTOL_REACHED";
-    case nlopt::MAXEVAL_REACHED: return "MAXEVAL_REACHED";
-    case nlopt::MAXTIME_REACHED: return "MAXTIME_REACHED";
-    default: return fmt::format("NLOPT_RESULT_{}", static_cast<int>(r));
-  }
-}
-
 Problem makeProblem(const model::FiveLinkModel& model, const OptimizeOptions& options) {
   Problem p;
   p.model = &model;
@@ -291,7 +212,6 @@ OptimizeResult optimizeGait(const model::FiveLinkModel& model, const OptimizeOpt
   const auto t0 = std::chrono::steady_clock::now();
   const Problem p = makeProblem(model, options);
   const int n = p.n;
-  Evaluator ev(p);
 
   // Initial guess: straight-line slopes, unit impact scale, the file's postures.
   VecX x0(n);
@@ -320,31 +240,16 @@ OptimizeResult optimizeGait(const model::FiveLinkModel& model, const OptimizeOpt
       x0(kVel + i) = std::clamp(x0(kVel + i), lb[kVel + i], ub[kVel + i]);
     }
   }
-  const Evaluation e0 = evaluate(p, x0);
-  nlopt::opt solver(nlopt::LD_SLSQP, n);
-  solver.set_lower_bounds(lb);
-  solver.set_upper_bounds(ub);
-  Context c_obj{&ev, 0}, c_ineq{&ev, 1}, c_eq{&ev, 1 + e0.n_ineq};
-  solver.set_min_objective(objective, &c_obj);
-  solver.add_inequality_mconstraint(constraints, &c_ineq, std::vector<double>(e0.n_ineq, 1e-9));
-  solver.add_equality_mconstraint(constraints, &c_eq, std::vector<double>(e0.n_eq, 1e-9));
-  solver.set_xtol_rel(options.xtol_rel);
-  solver.set_ftol_rel(1e-10);
-  solver.set_maxeval(options.max_evals);
-
-  std::vector<double> x(x0.data(), x0.data() + n);
-  double fval = 0.0;
-  nlopt::result r;
-  try {
-    r = solver.optimize(x, fval);
-  } catch (const nlopt::roundoff_limited&) {
-    r = nlopt::ROUNDOFF_LIMITED;
-  } catch (const std::runtime_error& err) {
-    throw std::runtime_error(fmt::format("gait optimize: NLopt failed: {}", err.what()));
-  }
+  SlsqpSettings settings;
+  settings.lower = lb;
+  settings.upper = ub;
+  settings.xtol_rel = options.xtol_rel;
+  settings.max_evals = options.max_evals;
+  settings.who = "gait optimize";
+  const SlsqpOutcome r = solveSlsqp([&p](const VecX& x) { return evaluate(p, x); }, x0, settings);
 
   OptimizeResult out;
-  out.x = Eigen::Map<const VecX>(x.data(), n);
+  out.x = r.x;
   Problem at = p;
   out.targets = options.postures.targets;
   if (options.free_postures) {
@@ -355,9 +260,7 @@ OptimizeResult optimizeGait(const model::FiveLinkModel& model, const OptimizeOpt
   std::vector<Group> groups;
   const Evaluation ef = evaluate(p, out.x, &groups);
   out.objective = ef.values[0] * 100.0;
-  for (int i = 1; i <= ef.n_ineq; ++i) out.max_violation = std::max(out.max_violation, ef.values[i]);
-  for (int i = 0; i < ef.n_eq; ++i)
-    out.max_violation = std::max(out.max_violation, std::abs(ef.values[1 + ef.n_ineq + i]));
+  out.max_violation = maxViolation(ef);
   // Active constraints: within 1e-3 of the bound (values are scaled to O(1)).
   std::vector<bool> seen(static_cast<int>(Group::kHeelPeak) + 1, false);
   for (int i = 1; i <= ef.n_ineq; ++i) {
@@ -375,8 +278,8 @@ OptimizeResult optimizeGait(const model::FiveLinkModel& model, const OptimizeOpt
       if (b.hi > b.lo && v >= b.hi - tol) out.active.push_back(fmt::format("{} at hi = {}", postureBoundKey(static_cast<PostureCoord>(i)), b.hi));
     }
   }
-  out.status = r == nlopt::ROUNDOFF_LIMITED ? "ROUNDOFF_LIMITED" : resultName(r);
-  out.iterations = ev.calls;
+  out.status = r.status;
+  out.iterations = r.evaluations;
   AnalysisOptions ao;
   ao.panels = options.panels;
   ao.mu = options.mu;
