@@ -63,6 +63,28 @@ GaitRobot parseGaitRobot(const nlohmann::json& doc, const std::string& origin) {
   return r;
 }
 
+model::Leg parseStanceLeg(const nlohmann::json& doc, const std::string& origin) {
+  if (!doc.contains("stance_leg")) return model::Leg::kLeft;
+  const auto& v = doc.at("stance_leg");
+  if (v == "left") return model::Leg::kLeft;
+  if (v == "right") return model::Leg::kRight;
+  fail(origin, "stance_leg", "must be \"left\" or \"right\"");
+}
+
+nlohmann::json parseGaitJson(std::string_view text, const std::string& origin) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e999
+    // Python's json.dump writes NaN/Infinity for non-finite floats; JSON has no such numbers.
+    const bool non_finite = text.find("NaN") != std::string_view::npos ||
+                            text.find("Infinity") != std::string_view::npos;
+    throw std::runtime_error(fmt::format("gait file {}: invalid JSON: {}{}", origin, e.what(),
+                                         non_finite ? " (NaN and Infinity are not JSON numbers: every "
+                                                      "value must be a finite number)"
+                                                    : ""));
+  }
+}
+
 GaitFile parseGait(const nlohmann::json& doc, const std::string& origin) {
   if (!doc.is_object()) fail(origin, "<root>", "must be a JSON object");
   if (!doc.contains("format") || doc.at("format") != "fivelink-gait-v1")
@@ -74,12 +96,7 @@ GaitFile parseGait(const nlohmann::json& doc, const std::string& origin) {
                      doc.at("method").dump()));
   GaitFile g;
   g.robot = parseGaitRobot(doc, origin);
-  if (doc.contains("stance_leg")) {
-    const auto& v = doc.at("stance_leg");
-    if (v == "left") g.stance = model::Leg::kLeft;
-    else if (v == "right") g.stance = model::Leg::kRight;
-    else fail(origin, "stance_leg", "must be \"left\" or \"right\"");
-  }
+  g.stance = parseStanceLeg(doc, origin);
   g.mu = number(doc, origin, "mu", 0.0, 10.0);
   if (doc.contains("step_length")) g.step_length = number(doc, origin, "step_length", 0.0, 0.6);
   if (!doc.contains("coefficients")) fail(origin, "coefficients", "missing (5 arrays of 6 numbers)");
@@ -115,19 +132,7 @@ GaitFile parseGait(const nlohmann::json& doc, const std::string& origin) {
 }
 
 GaitFile parseGaitText(std::string_view text, const std::string& origin) {
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e999
-    // Python's json.dump writes NaN/Infinity for non-finite floats; JSON has no such numbers.
-    const bool non_finite = text.find("NaN") != std::string_view::npos ||
-                            text.find("Infinity") != std::string_view::npos;
-    throw std::runtime_error(fmt::format("gait file {}: invalid JSON: {}{}", origin, e.what(),
-                                         non_finite ? " (NaN and Infinity are not JSON numbers: every "
-                                                      "value must be a finite number)"
-                                                    : ""));
-  }
-  return parseGait(doc, origin);
+  return parseGait(parseGaitJson(text, origin), origin);
 }
 
 GaitFile loadGaitFile(const std::string& path) {
@@ -165,26 +170,36 @@ nlohmann::json gaitToJson(const GaitFile& g) {
   return j;
 }
 
-void saveGaitFile(const std::string& path, const GaitFile& gait) {
+GaitRobot robotRelativeTo(const GaitRobot& robot, const std::string& path) {
   namespace fs = std::filesystem;
-  GaitFile written = gait;
-  if (!gait.robot.file.empty()) {
-    const fs::path robot = fs::absolute(gait.robot.file);
+  GaitRobot written = robot;
+  if (!robot.file.empty()) {
+    const fs::path file = fs::absolute(robot.file);
     fs::path folder = fs::path(path).parent_path();
     if (folder.empty()) folder = ".";
     std::error_code ec;
-    const fs::path rel = fs::relative(robot, fs::absolute(folder), ec);
-    written.robot.file = !ec && !rel.empty() ? rel.generic_string() : robot.string();
+    const fs::path rel = fs::relative(file, fs::absolute(folder), ec);
+    written.file = !ec && !rel.empty() ? rel.generic_string() : file.string();
   }
+  return written;
+}
+
+void writeGaitJson(const std::string& path, const nlohmann::json& doc) {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp);
     if (!out) throw std::runtime_error(fmt::format("gait file {}: cannot write", tmp));
-    out << gaitToJson(written).dump(2) << "\n";
+    out << doc.dump(2) << "\n";
     if (!out) throw std::runtime_error(fmt::format("gait file {}: write failed", tmp));
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0)
     throw std::runtime_error(fmt::format("gait file {}: cannot rename from {}", path, tmp));
+}
+
+void saveGaitFile(const std::string& path, const GaitFile& gait) {
+  GaitFile written = gait;
+  written.robot = robotRelativeTo(gait.robot, path);
+  writeGaitJson(path, gaitToJson(written));
 }
 
 }  // namespace fivelink::gait

@@ -61,6 +61,19 @@ GaitFile parseGait(const nlohmann::json& doc, const std::string& origin);
 /// file's `params` (a robot name); a relative `file` is resolved against the
 /// folder of `origin`. Throws std::runtime_error naming the file and key.
 GaitRobot parseGaitRobot(const nlohmann::json& doc, const std::string& origin);
+/// The `stance_leg` of a gait document ("left" or "right"; left when absent).
+/// Throws std::runtime_error naming the file and key.
+model::Leg parseStanceLeg(const nlohmann::json& doc, const std::string& origin);
+/// The JSON document of a gait file's text. Throws std::runtime_error
+/// "gait file ORIGIN: invalid JSON: ..." (saying so when it holds NaN or Infinity).
+nlohmann::json parseGaitJson(std::string_view text, const std::string& origin);
+
+/// `robot` as a gait file at `path` records it: `file` relative to the folder
+/// of `path` (absolute when no relative path exists; empty stays empty).
+GaitRobot robotRelativeTo(const GaitRobot& robot, const std::string& path);
+/// Writes `doc` (2-space indent, final newline) to "<path>.tmp", then renames
+/// it to `path`. Throws std::runtime_error "gait file F: ..." on I/O failure.
+void writeGaitJson(const std::string& path, const nlohmann::json& doc);
 
 /// Serialises `gait` plus its `record` blocks; `robot.file` is written as it is.
 nlohmann::json gaitToJson(const GaitFile& gait);

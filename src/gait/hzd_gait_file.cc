@@ -1,8 +1,6 @@
 #include "gait/hzd_gait_file.h"
 
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -53,16 +51,7 @@ nlohmann::json readGaitDocument(const std::string& path) {
   if (!in) throw std::runtime_error(fmt::format("gait file {}: cannot open", path));
   std::ostringstream text;
   text << in.rdbuf();
-  const std::string t = text.str();
-  try {
-    return nlohmann::json::parse(t);
-  } catch (const nlohmann::json::exception& e) {
-    const bool non_finite = t.find("NaN") != std::string::npos || t.find("Infinity") != std::string::npos;
-    throw std::runtime_error(fmt::format("gait file {}: invalid JSON: {}{}", path, e.what(),
-                                         non_finite ? " (NaN and Infinity are not JSON numbers: every "
-                                                      "value must be a finite number)"
-                                                    : ""));
-  }
+  return parseGaitJson(text.str(), path);
 }
 
 HzdGaitFile parseHzdGait(const nlohmann::json& doc, const std::string& origin) {
@@ -72,12 +61,7 @@ HzdGaitFile parseHzdGait(const nlohmann::json& doc, const std::string& origin) {
   if (!isHzdGaitDocument(doc)) fail(origin, "method", "must be \"hzd\" for an HZD gait");
   HzdGaitFile g;
   g.robot = parseGaitRobot(doc, origin);
-  if (doc.contains("stance_leg")) {
-    const auto& v = doc.at("stance_leg");
-    if (v == "left") g.stance = model::Leg::kLeft;
-    else if (v == "right") g.stance = model::Leg::kRight;
-    else fail(origin, "stance_leg", "must be \"left\" or \"right\"");
-  }
+  g.stance = parseStanceLeg(doc, origin);
   g.mu = numberIn(member(doc, origin, "", "mu", "number in [0.01, 10]"), origin, "mu", 0.01, 10.0, "");
   g.step_length = numberIn(member(doc, origin, "", "step_length", "number in [0.01, 2] m"), origin,
                            "step_length", 0.01, 2.0, "m");
@@ -166,25 +150,9 @@ nlohmann::json hzdGaitToJson(const HzdGaitFile& g) {
 }
 
 void saveHzdGaitFile(const std::string& path, const HzdGaitFile& gait) {
-  namespace fs = std::filesystem;
   HzdGaitFile written = gait;
-  if (!gait.robot.file.empty()) {
-    const fs::path robot = fs::absolute(gait.robot.file);
-    fs::path folder = fs::path(path).parent_path();
-    if (folder.empty()) folder = ".";
-    std::error_code ec;
-    const fs::path rel = fs::relative(robot, fs::absolute(folder), ec);
-    written.robot.file = !ec && !rel.empty() ? rel.generic_string() : robot.string();
-  }
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw std::runtime_error(fmt::format("gait file {}: cannot write", tmp));
-    out << hzdGaitToJson(written).dump(2) << "\n";
-    if (!out) throw std::runtime_error(fmt::format("gait file {}: write failed", tmp));
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw std::runtime_error(fmt::format("gait file {}: cannot rename from {}", path, tmp));
+  written.robot = robotRelativeTo(gait.robot, path);
+  writeGaitJson(path, hzdGaitToJson(written));
 }
 
 GaitFile robotShell(const HzdGaitFile& gait) {
