@@ -110,11 +110,11 @@ nlohmann::json hybridCheck(const model::FiveLinkModel& m, const gait::GaitFile& 
   const auto r = controllers::simulateHybrid(m, tracker, x0, g.stance, {0.0, sdot}, opt);
   nlohmann::json sim = nlohmann::json::array(), pred = nlohmann::json::array();
   double z_pred = zeta0, max_diff = 0.0;
-  for (size_t k = 0; k < r.zeta0_after.size(); ++k) {
+  for (size_t k = 0; k < r.zeta_after.size(); ++k) {
     z_pred = std::sqrt(a.delta_zeta_sq * (z_pred * z_pred - a.phi2_1));
-    sim.push_back(r.zeta0_after[k]);
+    sim.push_back(r.zeta_after[k]);
     pred.push_back(z_pred);
-    max_diff = std::max(max_diff, std::abs(z_pred - r.zeta0_after[k]));
+    max_diff = std::max(max_diff, std::abs(z_pred - r.zeta_after[k]));
   }
   j["ok"] = r.ok;
   if (!r.ok) j["failure"] = r.failure;
@@ -289,12 +289,12 @@ nlohmann::json hzdHybridCheck(const model::FiveLinkModel& m, const gait::HzdGait
   const auto r = controllers::simulateHzd(m, law, {p.q, p.dq * (sigma0 / inertia)}, g.stance, opt);
   nlohmann::json sim = nlohmann::json::array(), pred = nlohmann::json::array();
   double z2 = 0.5 * sigma0 * sigma0, max_rel = 0.0;
-  for (size_t k = 0; k < r.sigma_after.size(); ++k) {
+  for (size_t k = 0; k < r.zeta_after.size(); ++k) {
     z2 = a.delta_sq_zero * (z2 - a.v_zero_minus);
     const double predicted = z2 > 0.0 ? std::sqrt(2.0 * z2) : std::nan("");
-    sim.push_back(r.sigma_after[k]);
+    sim.push_back(r.zeta_after[k]);
     pred.push_back(predicted);
-    max_rel = std::max(max_rel, std::abs(r.sigma_after[k] - predicted) / predicted);
+    max_rel = std::max(max_rel, std::abs(r.zeta_after[k] - predicted) / predicted);
   }
   j["ok"] = r.ok;
   if (!r.ok) j["failure"] = r.failure;

@@ -120,12 +120,12 @@ TEST(HybridSim, TenStepsMatchThePoincarePrediction) {
     const HybridSimResult r = simulateHybrid(g.model, tracker, x0,
                                              model::Leg::kLeft, {0.0, sdot0}, opt);
     ASSERT_TRUE(r.ok) << r.failure;
-    ASSERT_EQ(r.zeta0_after.size(), 10u);
+    ASSERT_EQ(r.zeta_after.size(), 10u);
     double z = zeta0;
     for (int k = 0; k < 10; ++k) {
       z = std::sqrt(a.delta_zeta_sq * (z * z - a.phi2_1));  // eqs. (15), (18)
       // Bound 1e-4 in ζ0; observed ≤ 1e-7 (RK4 at 1 ms, impact located by bisection).
-      EXPECT_NEAR(r.zeta0_after[k], z, 1e-4) << "factor " << factor << " step " << k;
+      EXPECT_NEAR(r.zeta_after[k], z, 1e-4) << "factor " << factor << " step " << k;
       // Legs alternate, and perfect tracking lands the impact at s = 1
       // (5e-10 observed) with tracking error ≤ 6e-9 rad observed.
       EXPECT_EQ(r.steps[k].stance, k % 2 ? model::Leg::kRight : model::Leg::kLeft);
@@ -152,8 +152,8 @@ TEST(HybridSim, InitialTrackingErrorIsRejected) {
   opt.steps = 10;
   const HybridSimResult r = simulateHybrid(g.model, tracker, x, model::Leg::kLeft, {0.0, sdot0}, opt);
   ASSERT_TRUE(r.ok) << r.failure;
-  const double first = std::abs(r.zeta0_after.front() - a.zeta0_star);
-  const double last = std::abs(r.zeta0_after.back() - a.zeta0_star);
+  const double first = std::abs(r.zeta_after.front() - a.zeta0_star);
+  const double last = std::abs(r.zeta_after.back() - a.zeta0_star);
   EXPECT_LT(last, 0.3 * first);
   EXPECT_GT(r.steps.front().max_abs_error, 0.01);  // the perturbation was seen
   EXPECT_LT(r.steps.back().max_abs_error, 1e-7);   // 2.4e-9 rad observed

@@ -81,11 +81,11 @@ TEST(HzdPoincare, MapAgreesWithTheHybridSimulation) {
     ASSERT_TRUE(at.ok) << at.failure;
     double worst_star = 0.0, worst_d2 = 0.0, worst_seq = 0.0;
     for (const HzdSimStep& s : at.steps) {
-      const double z2 = 0.5 * s.sigma_minus * s.sigma_minus;
+      const double z2 = 0.5 * s.zeta_minus * s.zeta_minus;
       worst_star = std::max(worst_star, std::abs(z2 / a.zeta2_minus_star - 1.0));
       EXPECT_NEAR(z2, a.zeta2_minus_star, 1e-4 * a.zeta2_minus_star) << f->source.robot.name;
       EXPECT_NEAR(s.s_at_impact, 1.0, 1e-6);
-      EXPECT_LT(s.max_abs_output, 1e-6);
+      EXPECT_LT(s.max_abs_error, 1e-6);
     }
     // From 0.8 σ⁺*: δ² per impact and the ζ2⁻ sequence.
     const HzdSimResult from = simulateHzd(f->model, law, onManifold(*f, 0.8 * a.sigma_plus_star),
@@ -95,9 +95,9 @@ TEST(HzdPoincare, MapAgreesWithTheHybridSimulation) {
     for (size_t k = 0; k < from.steps.size(); ++k) {
       const HzdSimStep& s = from.steps[k];
       const double z2_minus = z2_plus - a.v_zero_minus;  // the map's prediction
-      EXPECT_NEAR(0.5 * s.sigma_minus * s.sigma_minus, z2_minus, 1e-4 * z2_minus) << "step " << k;
-      worst_seq = std::max(worst_seq, std::abs(0.5 * s.sigma_minus * s.sigma_minus / z2_minus - 1.0));
-      const double d2 = std::pow(from.sigma_after[k] / s.sigma_minus, 2);
+      EXPECT_NEAR(0.5 * s.zeta_minus * s.zeta_minus, z2_minus, 1e-4 * z2_minus) << "step " << k;
+      worst_seq = std::max(worst_seq, std::abs(0.5 * s.zeta_minus * s.zeta_minus / z2_minus - 1.0));
+      const double d2 = std::pow(from.zeta_after[k] / s.zeta_minus, 2);
       worst_d2 = std::max(worst_d2, std::abs(d2 / a.delta_sq_zero - 1.0));
       EXPECT_NEAR(d2, a.delta_sq_zero, 1e-4 * a.delta_sq_zero) << "step " << k;
       z2_plus = a.delta_sq_zero * z2_minus;

@@ -15,8 +15,8 @@ ReplayResult replayAnalytic(const ReplaySpec& spec, const model::FiveLinkModel& 
   const controllers::HybridSimResult sim =
       controllers::simulateHybrid(truth, *spec.tracker, spec.x0, spec.stance0, spec.phase0, ho);
   ReplayResult r;
-  r.zeta0_analytic.push_back(sim.steps.empty() ? 0.0 : sim.steps.front().zeta0);
-  r.zeta0_analytic.insert(r.zeta0_analytic.end(), sim.zeta0_after.begin(), sim.zeta0_after.end());
+  r.zeta0_analytic.push_back(sim.steps.empty() ? 0.0 : sim.steps.front().zeta_plus);
+  r.zeta0_analytic.insert(r.zeta0_analytic.end(), sim.zeta_after.begin(), sim.zeta_after.end());
   const size_t m = std::min(r.zeta0_analytic.size(), zeta0_engine.size());
   for (size_t k = 1; k < m; ++k)
     r.max_rel = std::max(r.max_rel, std::abs(zeta0_engine[k] - r.zeta0_analytic[k]) / std::abs(r.zeta0_analytic[k]));
