@@ -11,6 +11,8 @@
 
 #include "common/data_paths.h"
 #include "common/parallel_for.h"
+#include "config/config_error.h"
+#include "config/toml_reader.h"
 #include "gait/steps_to_converge.h"
 #include "harness/output/output_files.h"
 #include "harness/run/runner.h"
@@ -30,9 +32,8 @@ nlohmann::json toJson(const SweepValue& v) {
 /// A --set value as TOML (a number, bool, quoted string or array), else bare text.
 toml::table setValueTable(const std::string& text) {
   try {
-    toml::table t = toml::parse("v = " + text);
-    return t;
-  } catch (const toml::parse_error&) {
+    return config::parseTomlText("v = " + text, "--set");
+  } catch (const config::ConfigError&) {
     toml::table t;
     t.insert("v", text);
     return t;

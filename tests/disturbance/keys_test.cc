@@ -3,6 +3,7 @@
 // disturbance.<name>.<key>.
 #include <gtest/gtest.h>
 
+#include "config/toml_reader.h"
 #include "disturbance_fixture.h"
 #include "harness/sweep/sweep_spec.h"
 
@@ -60,7 +61,7 @@ TEST(DisturbanceKeysTest, SweepAxesAddressDisturbanceKeysByName) {
       "name = \"b\"\n[[disturbance]]\nkind = \"push\"\nname = \"shove\"\n[[disturbance]]\nkind = \"sensor_delay\"\n"
       "[controller]\ntype = \"passive\"\n");
   auto sweep = [&](const std::string& body) {
-    return parseSweep(toml::parse("base = \"" + base + "\"\nseed = 1\n" + body), "sweep.toml");
+    return parseSweep(config::parseTomlText("base = \"" + base + "\"\nseed = 1\n" + body, "sweep.toml"), "sweep.toml");
   };
   const SweepSpec spec = sweep("[set]\ndisturbance.sensor_delay.periods = 3\n"
                                "[[axis]]\nkey = \"disturbance.shove.magnitude\"\nvalues = [10.0, 80.0]\n");

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <string>
 
+#include "config/toml_reader.h"
 #include "gait/optimize.h"
 #include "gait/posture_spec.h"
 #include "gait_fixture.h"
@@ -17,7 +18,7 @@ namespace {
 
 std::string errorOf(const std::string& text) {
   try {
-    parsePostureSpec(toml::parse(text), "p.toml");
+    parsePostureSpec(config::parseTomlText(text, "p.toml"), "p.toml");
   } catch (const std::invalid_argument& e) {
     return e.what();
   }
@@ -59,7 +60,7 @@ TEST(PostureSpec, Table2FileHoldsTheSeedRows) {
   EXPECT_EQ(s.targets.end.swing_heel, Vec2(0.35, 0.0));
   EXPECT_EQ(s.targets.mid.torso, 0.0);
   // The committed file and the inline copy above agree.
-  EXPECT_EQ(parsePostureSpec(toml::parse(kGood), "p.toml").coords(), s.coords());
+  EXPECT_EQ(parsePostureSpec(config::parseTomlText(kGood, "p.toml"), "p.toml").coords(), s.coords());
   const model::FiveLinkModel m(model::namedParams("dehghani"));
   EXPECT_NO_THROW(s.checkReach(m.chain(model::Leg::kLeft)));
 }
@@ -89,7 +90,7 @@ TEST(PostureSpec, BadKeysNameFileLineKeyAndRange) {
 }
 
 TEST(PostureSpec, BoxesOutOfReachAreRejected) {
-  const PostureSpec s = parsePostureSpec(toml::parse(replaced("hip_y = [0.78, 0.88]", "hip_y = [0.78, 0.95]")), "p.toml");
+  const PostureSpec s = parsePostureSpec(config::parseTomlText(replaced("hip_y = [0.78, 0.88]", "hip_y = [0.78, 0.95]"), "p.toml"), "p.toml");
   const model::FiveLinkModel m(model::namedParams("dehghani"));  // leg 0.9 m
   try {
     s.checkReach(m.chain(model::Leg::kLeft));

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "config/toml_reader.h"
 #include "harness/config/scenario.h"
 #include "harness/run/runner.h"
 
@@ -67,7 +68,8 @@ inline std::string sourcePath(const std::string& rel) {
 /// "stop.duration = 0.3\ncontroller.options.kind = 'equivalent'".
 inline Scenario loadWithOverrides(const std::string& path, const std::string& overrides_toml) {
   toml::table table = readToml(path);
-  const toml::table over = toml::parse(overrides_toml);
+  const toml::table over =
+      overrides_toml.empty() ? toml::table{} : config::parseTomlText(overrides_toml, "overrides");
   // Flatten the override document into (dotted key, leaf value) pairs.
   std::function<void(const toml::table&, const std::string&)> apply = [&](const toml::table& t,
                                                                          const std::string& prefix) {

@@ -10,7 +10,8 @@ layers.
 
 One reader: toml++ (<toml++/...>) is included by src/config/toml_reader.h
 alone, in every C++ file of the repository (tests, apps and the Python
-module too); every other file reads TOML through src/config.
+module too), and toml::parse is called by src/config/toml_reader.* alone;
+every other file reads and parses TOML through src/config.
 
 Usage: check_layers.py ROOT | --self-test | --table
 (exit 0 clean, 1 findings, 2 usage)
@@ -56,6 +57,9 @@ SCANNED = ("src", "controllers")
 TOML_OWNER = "src/config/toml_reader.h"
 TOML_SCANNED = ("src", "controllers", "apps", "python/src", "tests", "bench", "fuzz", "examples")
 TOML_INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]toml\+\+/')
+# A parse that bypasses the reader (its syntax-error messages, its empty-file check).
+TOML_PARSE = re.compile(r'\btoml::parse(_file)?\s*\(')
+TOML_PARSERS = ("src/config/toml_reader.h", "src/config/toml_reader.cc")
 SUFFIXES = (".h", ".hpp", ".cc", ".cpp")
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"')
 
@@ -122,6 +126,9 @@ def toml_findings(root):
                     for n, line in enumerate(f, 1):
                         if TOML_INCLUDE.match(line):
                             findings.append(f"{rel}:{n}: includes toml++; read TOML through {TOML_OWNER}")
+                        if rel not in TOML_PARSERS and TOML_PARSE.search(line.split("//")[0]):
+                            findings.append(f"{rel}:{n}: calls toml::parse; parse TOML with {TOML_OWNER} "
+                                            "(readTomlFile, parseTomlText)")
     return findings
 
 
@@ -169,7 +176,13 @@ def self_test():
         found = toml_findings(root)
         if len(found) != 1 or not found[0].startswith("tests/x/t.cc:3:"):
             failures.append(f"a second toml++ include is not found as tests/x/t.cc:3: {found}")
-    print("self-test: " + ("finds an include of a higher layer and a second toml++ include" if not failures
+        write(root, "src/config/toml_reader.cc", "auto t = toml::parse(text, source);\n")
+        write(root, "tests/x/t.cc", "// a test\nauto t = toml::parse(\"a = 1\");  // toml::parse( in a comment\n")
+        found = toml_findings(root)
+        if len(found) != 1 or not found[0].startswith("tests/x/t.cc:2:"):
+            failures.append(f"a toml::parse call outside the reader is not found as tests/x/t.cc:2: {found}")
+    print("self-test: " + ("finds an include of a higher layer, a second toml++ include and a toml::parse call"
+                           if not failures
                            else "FAILED: " + "; ".join(failures)))
     return 1 if failures else 0
 
@@ -187,7 +200,7 @@ def main(argv):
     for f in findings:
         print(f)
     if findings:
-        print(f"{len(findings)} include(s) against the layer table or the one toml++ reader")
+        print(f"{len(findings)} include(s) or parse call(s) against the layer table or the one toml++ reader")
         return 1
     print(f"layers: every include goes down the table; toml++ is included by {TOML_OWNER} alone")
     return 0
