@@ -5,8 +5,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -16,8 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sweep/temp_path.h"
-#include "test_io.h"
+#include "fivelink_stderr.h"
 
 namespace {
 
@@ -27,16 +24,9 @@ using ::testing::StartsWith;
 
 const std::string kSource = FIVELINK_TEST_SOURCE_DIR;
 
-struct Result {
-  int code = -1;
-  std::string err;
-};
-
-Result fivelink(const std::string& args, const std::string& tag) {
-  const fs::path err = fivelink::testing::tempPath("gait_faults_" + tag + ".err");
-  const std::string cmd = "'" + std::string(FIVELINK_BINARY) + "' " + args + " >/dev/null 2>'" + err.string() + "'";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, fivelink::testing::slurp(err)};
+/// `fivelink ARGS`, stderr kept (the scratch file named by `tag`).
+fivelink::testing::StderrResult fivelink(const std::string& args, const std::string& tag) {
+  return fivelink::testing::fivelinkStderr(args, "gait_faults_" + tag);
 }
 
 nlohmann::json committedGait() {
@@ -44,11 +34,7 @@ nlohmann::json committedGait() {
   return nlohmann::json::parse(in);
 }
 
-fs::path writeText(const std::string& name, const std::string& text) {
-  const fs::path p = fivelink::testing::tempPath(name);
-  std::ofstream(p) << text;
-  return p;
-}
+using fivelink::testing::scratchText;
 
 /// A scenario that walks the committed nominal scenario on `gait`.
 fs::path scenarioOn(const fs::path& gait, const std::string& tag) {
@@ -58,13 +44,13 @@ fs::path scenarioOn(const fs::path& gait, const std::string& tag) {
   const auto at = text.find(from);
   EXPECT_NE(at, std::string::npos) << "dehghani_nominal.toml no longer names its gait";
   if (at != std::string::npos) text.replace(at, from.size(), "gait = \"" + gait.string() + "\"");
-  return writeText("gait_faults_" + tag + ".toml", text);
+  return scratchText("gait_faults_" + tag + ".toml", text);
 }
 
 /// Exit 1, one line "fivelink: error: gait file FILE: ..." containing `what`;
 /// `fivelink run` on it writes no output folder.
 void expectRefused(const fs::path& gait, const std::string& what, const std::string& tag) {
-  const Result analyze = fivelink("gait analyze '" + gait.string() + "'", tag + "_analyze");
+  const auto analyze = fivelink("gait analyze '" + gait.string() + "'", tag + "_analyze");
   EXPECT_EQ(analyze.code, 1) << analyze.err;
   EXPECT_THAT(analyze.err, StartsWith("fivelink: error: gait file " + gait.string() + ": "));
   EXPECT_THAT(analyze.err, HasSubstr(what));
@@ -72,7 +58,7 @@ void expectRefused(const fs::path& gait, const std::string& what, const std::str
 
   const fs::path out = fivelink::testing::tempPath("gait_faults_" + tag + "_out");
   fs::remove_all(out);
-  const Result run = fivelink("run '" + scenarioOn(gait, tag).string() + "' --out '" + out.string() + "' --quiet", tag + "_run");
+  const auto run = fivelink("run '" + scenarioOn(gait, tag).string() + "' --out '" + out.string() + "' --quiet", tag + "_run");
   EXPECT_EQ(run.code, 1) << run.err;
   EXPECT_THAT(run.err, StartsWith("fivelink: error: gait file " + gait.string() + ": "));
   EXPECT_THAT(run.err, HasSubstr(what));
@@ -88,7 +74,7 @@ TEST(GaitJsonFaults, NanCoefficientIsRefused) {
   const auto first = text.find_first_of("-0123456789", text.find('[', text.find('[', rows) + 1));
   const auto end = text.find_first_of(",\n]", first);
   text.replace(first, end - first, "NaN");
-  expectRefused(writeText("gait_faults_nan.json", text), "NaN and Infinity are not JSON numbers", "nan");
+  expectRefused(scratchText("gait_faults_nan.json", text), "NaN and Infinity are not JSON numbers", "nan");
 }
 
 TEST(GaitJsonFaults, NanSdot0IsRefused) {
@@ -97,7 +83,7 @@ TEST(GaitJsonFaults, NanSdot0IsRefused) {
   const std::string from = "\"sdot0\": " + g["sdot0"].dump();
   ASSERT_NE(text.find(from), std::string::npos);
   text.replace(text.find(from), from.size(), "\"sdot0\": NaN");
-  expectRefused(writeText("gait_faults_nan_sdot0.json", text), "NaN and Infinity are not JSON numbers", "nan_sdot0");
+  expectRefused(scratchText("gait_faults_nan_sdot0.json", text), "NaN and Infinity are not JSON numbers", "nan_sdot0");
 }
 
 TEST(GaitJsonFaults, OverflowingNumberIsRefused) {
@@ -106,27 +92,27 @@ TEST(GaitJsonFaults, OverflowingNumberIsRefused) {
   const std::string from = "\"mu\": " + g["mu"].dump();
   ASSERT_NE(text.find(from), std::string::npos);
   text.replace(text.find(from), from.size(), "\"mu\": 1e999");
-  expectRefused(writeText("gait_faults_overflow.json", text), "number overflow", "overflow");
+  expectRefused(scratchText("gait_faults_overflow.json", text), "number overflow", "overflow");
 }
 
 TEST(GaitJsonFaults, FourCoefficientRowsAreRefused) {
   nlohmann::json g = committedGait();
   g["coefficients"].erase(4);
-  expectRefused(writeText("gait_faults_rows.json", g.dump(2)),
+  expectRefused(scratchText("gait_faults_rows.json", g.dump(2)),
                 "key 'coefficients': has 4 rows, must be an array of 5 arrays", "rows");
 }
 
 TEST(GaitJsonFaults, SevenCoefficientsInARowAreRefused) {
   nlohmann::json g = committedGait();
   g["coefficients"][2].push_back(0.0);
-  expectRefused(writeText("gait_faults_cols.json", g.dump(2)),
+  expectRefused(scratchText("gait_faults_cols.json", g.dump(2)),
                 "key 'coefficients[2]': has 7 numbers, must be an array of 6 numbers", "cols");
 }
 
 TEST(GaitJsonFaults, NonNumericSdot0IsRefused) {
   nlohmann::json g = committedGait();
   g["sdot0"] = "fast";
-  expectRefused(writeText("gait_faults_sdot0.json", g.dump(2)), "key 'sdot0': must be a number", "sdot0");
+  expectRefused(scratchText("gait_faults_sdot0.json", g.dump(2)), "key 'sdot0': must be a number", "sdot0");
 }
 
 }  // namespace

@@ -6,8 +6,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -16,8 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sweep/temp_path.h"
-#include "test_io.h"
+#include "fivelink_stderr.h"
 
 namespace {
 
@@ -27,36 +24,19 @@ using ::testing::StartsWith;
 
 const std::string kSource = FIVELINK_TEST_SOURCE_DIR;
 
-struct Result {
-  int code = -1;
-  std::string err;
-};
-
-Result fivelink(const std::string& args, const std::string& tag) {
-  const fs::path err = fivelink::testing::tempPath("gait_robot_" + tag + ".err");
-  const std::string cmd = "'" + std::string(FIVELINK_BINARY) + "' " + args + " >/dev/null 2>'" + err.string() + "'";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, fivelink::testing::slurp(err)};
+/// `fivelink ARGS`, stderr kept (the scratch file named by `tag`).
+fivelink::testing::StderrResult fivelink(const std::string& args, const std::string& tag) {
+  return fivelink::testing::fivelinkStderr(args, "gait_robot_" + tag);
 }
 
-fs::path writeText(const std::string& name, const std::string& text) {
-  const fs::path p = fivelink::testing::tempPath(name);
-  std::ofstream(p) << text;
-  return p;
-}
-
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << "'" << from << "' is not in the text";
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
+using fivelink::testing::replaced;
+using fivelink::testing::scratchText;
 
 /// A short law (40) walk (0.1 s: the check comes before the first step) of
 /// `gait` on `plant_robot`, with `extra` appended to [controller].
 fs::path scenario(const std::string& tag, const std::string& plant_robot, const std::string& gait,
                   const std::string& extra = "") {
-  return writeText("gait_robot_" + tag + ".toml",
+  return scratchText("gait_robot_" + tag + ".toml",
                    "[plant]\nrobot = \"" + plant_robot + "\"\n[controller]\ntype = \"law40\"\n" + extra +
                        "[initial]\ngait = \"" + gait + "\"\n[stop]\nduration = 0.1\n");
 }
@@ -65,7 +45,7 @@ fs::path scenario(const std::string& tag, const std::string& plant_robot, const 
 void expectRefusedRun(const fs::path& scenario_file, const std::vector<std::string>& want, const std::string& tag) {
   const fs::path out = fivelink::testing::tempPath("gait_robot_" + tag + "_out");
   fs::remove_all(out);
-  const Result r = fivelink("run '" + scenario_file.string() + "' --out '" + out.string() + "' --quiet", tag);
+  const auto r = fivelink("run '" + scenario_file.string() + "' --out '" + out.string() + "' --quiet", tag);
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_THAT(r.err, StartsWith("fivelink: error: " + scenario_file.string() + ": key 'initial.gait': "));
   for (const std::string& w : want) EXPECT_THAT(r.err, HasSubstr(w));
@@ -86,35 +66,35 @@ TEST(GaitRobot, GaitOnItsEditedRobotFileIsRefusedNamingBoth) {
   // A gait beside its own copy of the dehghani robot: accepted while the copy
   // has the designed values, refused once the torso is 20 % heavier.
   const std::string robot_text = fivelink::testing::slurp(kSource + "/models/robots/dehghani.toml");
-  const fs::path robot = writeText("gait_robot_mine.toml", robot_text);
+  const fs::path robot = scratchText("gait_robot_mine.toml", robot_text);
   nlohmann::json gait = nlohmann::json::parse(fivelink::testing::slurp(kDehghaniGait));
   gait["robot"]["file"] = "gait_robot_mine.toml";  // relative to the gait file's folder
-  const fs::path gait_file = writeText("gait_robot_mine.json", gait.dump(2));
+  const fs::path gait_file = scratchText("gait_robot_mine.json", gait.dump(2));
 
   const fs::path ok_out = fivelink::testing::tempPath("gait_robot_same_out");
   fs::remove_all(ok_out);
-  const Result same = fivelink("run '" + scenario("same", robot.string(), gait_file.string()).string() +
+  const auto same = fivelink("run '" + scenario("same", robot.string(), gait_file.string()).string() +
                                    "' --out '" + ok_out.string() + "' --quiet",
                                "same");
   EXPECT_EQ(same.code, 0) << same.err;
-  const Result analyzed = fivelink("gait analyze '" + gait_file.string() + "' --simulate 0", "same_analyze");
+  const auto analyzed = fivelink("gait analyze '" + gait_file.string() + "' --simulate 0", "same_analyze");
   EXPECT_EQ(analyzed.code, 0) << analyzed.err;
 
   const std::string torso = "mass = 9.0";
   ASSERT_NE(robot_text.find(torso), std::string::npos) << "dehghani.toml no longer has its torso mass line";
-  writeText("gait_robot_mine.toml", replaced(robot_text, torso, "mass = 10.8"));
+  scratchText("gait_robot_mine.toml", replaced(robot_text, torso, "mass = 10.8"));
   expectRefusedRun(scenario("edited", robot.string(), gait_file.string()),
                    {"was designed for robot 'dehghani' (", "gait_robot_mine.toml", "values changed since",
                     "(hash now fnv1a64:", "set controller.believed_robot"},
                    "edited");
 
   // `gait analyze` without --robot refuses too, in one line; --robot analyses it on purpose.
-  const Result refused = fivelink("gait analyze '" + gait_file.string() + "' --simulate 0", "edited_analyze");
+  const auto refused = fivelink("gait analyze '" + gait_file.string() + "' --simulate 0", "edited_analyze");
   EXPECT_EQ(refused.code, 1) << refused.err;
   EXPECT_THAT(refused.err, HasSubstr("values changed since"));
   EXPECT_THAT(refused.err, HasSubstr("give --robot FILE"));
   EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
-  const Result chosen =
+  const auto chosen =
       fivelink("gait analyze '" + gait_file.string() + "' --simulate 0 --robot '" + robot.string() + "'", "chosen");
   EXPECT_THAT(chosen.err, HasSubstr("gait analyze: note: "));
   EXPECT_THAT(chosen.err, HasSubstr("analysing it on --robot"));
@@ -124,10 +104,10 @@ TEST(GaitRobot, DeliberateMismatchRunsWithTheBelievedRobotSetToTheGaits) {
   // The plant is the 20 % heavier torso, the controller believes the gait's
   // robot: the mismatch experiment the error message points to.
   std::string text = fivelink::testing::slurp(kSource + "/models/robots/dehghani.toml");
-  const fs::path heavy = writeText("gait_robot_heavy.toml", replaced(text, "mass = 9.0", "mass = 10.8"));
+  const fs::path heavy = scratchText("gait_robot_heavy.toml", replaced(text, "mass = 9.0", "mass = 10.8"));
   const fs::path out = fivelink::testing::tempPath("gait_robot_mismatch_out");
   fs::remove_all(out);
-  const Result r = fivelink("run '" +
+  const auto r = fivelink("run '" +
                                 scenario("mismatch", heavy.string(), kDehghaniGait,
                                          "believed_robot = \"dehghani\"\n")
                                     .string() +

@@ -12,6 +12,8 @@
 #include <unistd.h>
 
 #include "model/robot_file.h"
+#include "test_io.h"
+#include "test_text.h"
 
 namespace fivelink::model {
 namespace {
@@ -23,24 +25,15 @@ using ::testing::HasSubstr;
 
 const fs::path kRobots = fs::path(FIVELINK_TEST_SOURCE_DIR) / "models/robots";
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using fivelink::testing::replaced;
+using fivelink::testing::slurp;
+using fivelink::testing::writeText;
 
 /// dehghani.toml with `from` replaced by `to`, written to a scratch file.
 fs::path edited(const std::string& name, const std::string& from, const std::string& to) {
-  std::string text = slurp(kRobots / "dehghani.toml");
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
   const fs::path dir = fs::temp_directory_path() / ("fivelink-robot-tests-" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const fs::path p = dir / (name + ".toml");
-  std::ofstream(p) << text;
-  return p;
+  return writeText(dir / (name + ".toml"), replaced(slurp(kRobots / "dehghani.toml"), from, to));
 }
 
 std::string errorOf(const fs::path& p) {

@@ -12,6 +12,8 @@
 #include <unistd.h>
 
 #include "model/robot_hash.h"
+#include "test_io.h"
+#include "test_text.h"
 
 namespace fivelink::model {
 namespace {
@@ -21,27 +23,15 @@ using ::testing::HasSubstr;
 
 const fs::path kRobots = fs::path(FIVELINK_TEST_SOURCE_DIR) / "models/robots";
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
+using fivelink::testing::replaced;
+using fivelink::testing::slurp;
+using fivelink::testing::writeText;
 
 /// The hash of a robot file with `text`, written to a scratch file.
 std::string hashOf(const std::string& name, const std::string& text) {
   const fs::path dir = fs::temp_directory_path() / ("fivelink-robot-hash-tests-" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const fs::path p = dir / (name + ".toml");
-  std::ofstream(p) << text;
-  return robotHash(loadRobotFile(p.string()));
+  return robotHash(loadRobotFile(writeText(dir / (name + ".toml"), text).string()));
 }
 
 const std::string& dehghaniText() {
