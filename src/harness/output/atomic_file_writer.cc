@@ -1,5 +1,5 @@
-// Streaming atomic output: a temporary file, written in 1 MB pieces, renamed
-// when whole.
+// Atomic output: a temporary file, written in pieces of at least 1 MB (a
+// larger piece at once), renamed when whole.
 #include "harness/output/atomic_file_writer.h"
 
 #include <fcntl.h>
@@ -20,7 +20,6 @@ constexpr size_t kBufferBytes = 1 << 20;
 AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)), tmp_(path_ + ".tmp") {
   fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::runtime_error("cannot write '" + tmp_ + "': " + std::strerror(errno));
-  buffer_.reserve(kBufferBytes);
 }
 
 AtomicFileWriter::~AtomicFileWriter() {
@@ -39,19 +38,27 @@ void AtomicFileWriter::fail(const char* what, int err) {
 
 void AtomicFileWriter::write(std::string_view bytes) {
   if (fd_ < 0) throw std::logic_error("AtomicFileWriter: write after commit or failure: " + tmp_);
-  buffer_.append(bytes);
-  if (buffer_.size() >= kBufferBytes) flush();
+  if (buffer_.size() + bytes.size() < kBufferBytes) {
+    buffer_.append(bytes);
+    return;
+  }
+  flush();
+  writeAll(bytes);  // a large piece goes to the file without a copy in the buffer
 }
 
 void AtomicFileWriter::flush() {
+  writeAll(buffer_);
+  buffer_.clear();
+}
+
+void AtomicFileWriter::writeAll(std::string_view bytes) {
   size_t done = 0;
-  while (done < buffer_.size()) {
-    const ssize_t n = ::write(fd_, buffer_.data() + done, buffer_.size() - done);
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) fail("write failed for", n < 0 ? errno : ENOSPC);
     done += static_cast<size_t>(n);
   }
-  buffer_.clear();
 }
 
 void AtomicFileWriter::commit() {

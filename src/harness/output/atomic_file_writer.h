@@ -1,9 +1,10 @@
 #pragma once
 /// A file written piece by piece under "<path>.tmp" and renamed to `path` by
-/// commit(), for outputs too large to build in memory first (a sweep's
-/// results.csv). Same rules as writeFileAtomic (output_files.h): a failed
-/// write (a full disk) removes the temporary and throws std::runtime_error
-/// naming it and the reason; a writer destroyed without commit() removes its
+/// commit(): the one implementation of the harness's atomic output, for
+/// outputs too large to build in memory first (a sweep's results.csv) and,
+/// through writeFileAtomic (output_files.h), for whole files. A failed write
+/// (a full disk) removes the temporary and throws std::runtime_error naming
+/// it and the reason; a writer destroyed without commit() removes its
 /// temporary, so no half-written file is ever left behind.
 #include <string>
 #include <string_view>
@@ -18,13 +19,15 @@ class AtomicFileWriter {
   AtomicFileWriter(const AtomicFileWriter&) = delete;
   AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
 
-  /// Buffered; the buffer goes to the file whenever it fills.
+  /// Buffered; the buffer goes to the file whenever it fills, a piece larger
+  /// than the buffer's room straight after it.
   void write(std::string_view bytes);
   /// Flushes, closes and renames the temporary to `path`.
   void commit();
 
  private:
   void flush();
+  void writeAll(std::string_view bytes);
   [[noreturn]] void fail(const char* what, int err);
 
   std::string path_, tmp_;

@@ -12,37 +12,15 @@
 
 #include <fmt/format.h>
 
+#include "harness/output/atomic_file_writer.h"
+
 namespace fivelink::harness {
 namespace fs = std::filesystem;
 
 void writeFileAtomic(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp";
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error(fmt::format("cannot write '{}': {}", tmp, std::strerror(errno)));
-  // Every failure removes the temporary file: no half-written file stays behind.
-  auto fail = [&](const char* what, int err) {
-    ::close(fd);
-    ::unlink(tmp.c_str());
-    throw std::runtime_error(fmt::format("{} '{}': {}", what, tmp, std::strerror(err)));
-  };
-  size_t done = 0;
-  while (done < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) fail("write failed for", n < 0 ? errno : ENOSPC);
-    done += static_cast<size_t>(n);
-  }
-  if (::close(fd) != 0) {
-    const int err = errno;
-    ::unlink(tmp.c_str());
-    throw std::runtime_error(fmt::format("write failed for '{}': {}", tmp, std::strerror(err)));
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    ::unlink(tmp.c_str());
-    throw std::runtime_error(fmt::format("cannot rename '{}' to '{}': {}", tmp, path, ec.message()));
-  }
+  AtomicFileWriter out(path);
+  out.write(content);
+  out.commit();
 }
 
 void writeJsonAtomic(const std::string& path, const nlohmann::json& j) {
