@@ -82,53 +82,51 @@ def resolve(root, including_rel, name):
     return None
 
 
-def scan(root):
-    allowed = {folder: set(deps) | {folder} for folder, deps in LAYERS}
-    findings = []
-    for top in SCANNED:
+def cpp_files(root, tops):
+    """The C++ files below the folders `tops` of `root` (paths relative to it, sorted; no build folders)."""
+    for top in tops:
         for dirpath, dirnames, filenames in os.walk(os.path.join(root, top)):
             dirnames[:] = sorted(d for d in dirnames if not d.startswith(".") and not d.startswith("build"))
             for name in sorted(filenames):
-                if not name.endswith(SUFFIXES):
+                if name.endswith(SUFFIXES):
+                    yield os.path.relpath(os.path.join(dirpath, name), root).replace(os.sep, "/")
+
+
+def scan(root):
+    allowed = {folder: set(deps) | {folder} for folder, deps in LAYERS}
+    findings = []
+    for rel in cpp_files(root, SCANNED):
+        own = layer_of(rel)
+        if own is None:
+            findings.append(f"{rel}:0: in no layer of the table (tests/repo/check_layers.py LAYERS)")
+            continue
+        with open(os.path.join(root, rel), encoding="utf-8", errors="replace") as f:
+            for n, line in enumerate(f, 1):
+                m = INCLUDE.match(line)
+                if not m:
                     continue
-                rel = os.path.relpath(os.path.join(dirpath, name), root).replace(os.sep, "/")
-                own = layer_of(rel)
-                if own is None:
-                    findings.append(f"{rel}:0: in no layer of the table (tests/repo/check_layers.py LAYERS)")
-                    continue
-                with open(os.path.join(root, rel), encoding="utf-8", errors="replace") as f:
-                    for n, line in enumerate(f, 1):
-                        m = INCLUDE.match(line)
-                        if not m:
-                            continue
-                        target = resolve(root, rel, m.group(1))
-                        if target is None:
-                            continue  # a system or third-party header
-                        other = layer_of(target)
-                        if other is not None and other not in allowed[own]:
-                            findings.append(f"{rel}:{n}: {own} includes {target} of {other}, which it may not "
-                                            f"(allowed: {', '.join(sorted(allowed[own] - {own})) or 'nothing'})")
+                target = resolve(root, rel, m.group(1))
+                if target is None:
+                    continue  # a system or third-party header
+                other = layer_of(target)
+                if other is not None and other not in allowed[own]:
+                    findings.append(f"{rel}:{n}: {own} includes {target} of {other}, which it may not "
+                                    f"(allowed: {', '.join(sorted(allowed[own] - {own})) or 'nothing'})")
     return findings
 
 
 def toml_findings(root):
     findings = []
-    for top in TOML_SCANNED:
-        for dirpath, dirnames, filenames in os.walk(os.path.join(root, top)):
-            dirnames[:] = sorted(d for d in dirnames if not d.startswith(".") and not d.startswith("build"))
-            for name in sorted(filenames):
-                if not name.endswith(SUFFIXES):
-                    continue
-                rel = os.path.relpath(os.path.join(dirpath, name), root).replace(os.sep, "/")
-                if rel == TOML_OWNER:
-                    continue
-                with open(os.path.join(root, rel), encoding="utf-8", errors="replace") as f:
-                    for n, line in enumerate(f, 1):
-                        if TOML_INCLUDE.match(line):
-                            findings.append(f"{rel}:{n}: includes toml++; read TOML through {TOML_OWNER}")
-                        if rel not in TOML_PARSERS and TOML_PARSE.search(line.split("//")[0]):
-                            findings.append(f"{rel}:{n}: calls toml::parse; parse TOML with {TOML_OWNER} "
-                                            "(readTomlFile, parseTomlText)")
+    for rel in cpp_files(root, TOML_SCANNED):
+        if rel == TOML_OWNER:
+            continue
+        with open(os.path.join(root, rel), encoding="utf-8", errors="replace") as f:
+            for n, line in enumerate(f, 1):
+                if TOML_INCLUDE.match(line):
+                    findings.append(f"{rel}:{n}: includes toml++; read TOML through {TOML_OWNER}")
+                if rel not in TOML_PARSERS and TOML_PARSE.search(line.split("//")[0]):
+                    findings.append(f"{rel}:{n}: calls toml::parse; parse TOML with {TOML_OWNER} "
+                                    "(readTomlFile, parseTomlText)")
     return findings
 
 
