@@ -144,19 +144,25 @@ GaitFile loadGaitFile(const std::string& path) {
   return parseGaitText(text.str(), path);
 }
 
-nlohmann::json gaitToJson(const GaitFile& g) {
+nlohmann::json gaitJsonHeader(const GaitRobot& robot, model::Leg stance, double step_length, double mu) {
   nlohmann::json j;
   j["format"] = "fivelink-gait-v1";
-  if (g.robot.hash.empty())
-    j["params"] = g.robot.name;  // an older gait, kept as it was
-  else
-    j["robot"] = {{"name", g.robot.name}, {"file", g.robot.file}, {"hash", g.robot.hash}};
-  j["stance_leg"] = g.stance == model::Leg::kLeft ? "left" : "right";
-  j["step_length"] = g.step_length;
-  j["mu"] = g.mu;
+  j["robot"] = {{"name", robot.name}, {"file", robot.file}, {"hash", robot.hash}};
+  j["stance_leg"] = stance == model::Leg::kLeft ? "left" : "right";
+  j["step_length"] = step_length;
+  j["mu"] = mu;
   j["angles"] =
       "absolute link angles from the upward vertical (docs/conventions.md), rad; chain order "
       "stance shank, stance thigh, torso, swing thigh, swing shank";
+  return j;
+}
+
+nlohmann::json gaitToJson(const GaitFile& g) {
+  nlohmann::json j = gaitJsonHeader(g.robot, g.stance, g.step_length, g.mu);
+  if (g.robot.hash.empty()) {  // an older gait, kept as it was
+    j.erase("robot");
+    j["params"] = g.robot.name;
+  }
   nlohmann::json rows = nlohmann::json::array();
   for (int i = 0; i < 5; ++i) {
     nlohmann::json row = nlohmann::json::array();

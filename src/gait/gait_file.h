@@ -75,6 +75,9 @@ GaitRobot robotRelativeTo(const GaitRobot& robot, const std::string& path);
 /// it to `path`. Throws std::runtime_error "gait file F: ..." on I/O failure.
 void writeGaitJson(const std::string& path, const nlohmann::json& doc);
 
+/// The keys every gait file has: format, robot {name, file, hash}, stance_leg,
+/// step_length, mu and the note on the angles.
+nlohmann::json gaitJsonHeader(const GaitRobot& robot, model::Leg stance, double step_length, double mu);
 /// Serialises `gait` plus its `record` blocks; `robot.file` is written as it is.
 nlohmann::json gaitToJson(const GaitFile& gait);
 /// Writes atomically (temporary file, then rename), with `robot.file`

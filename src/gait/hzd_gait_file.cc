@@ -116,16 +116,8 @@ HzdGaitFile loadHzdGaitFile(const std::string& path) { return parseHzdGait(readG
 
 nlohmann::json hzdGaitToJson(const HzdGaitFile& g) {
   const HzdGait& z = g.gait;
-  nlohmann::json j;
-  j["format"] = "fivelink-gait-v1";
+  nlohmann::json j = gaitJsonHeader(g.robot, g.stance, g.step_length, g.mu);
   j["method"] = "hzd";
-  j["robot"] = {{"name", g.robot.name}, {"file", g.robot.file}, {"hash", g.robot.hash}};
-  j["stance_leg"] = g.stance == model::Leg::kLeft ? "left" : "right";
-  j["step_length"] = g.step_length;
-  j["mu"] = g.mu;
-  j["angles"] =
-      "absolute link angles from the upward vertical (docs/conventions.md), rad; chain order "
-      "stance shank, stance thigh, torso, swing thigh, swing shank";
   j["phase"] = {{"c0", z.c0()},
                 {"c", std::vector<double>(z.c().data(), z.c().data() + 5)},
                 {"theta_plus", z.thetaPlus()},
