@@ -24,16 +24,12 @@ using ::testing::StartsWith;
 
 const std::string kSource = FIVELINK_TEST_SOURCE_DIR;
 
-/// `fivelink ARGS`, stderr kept (the scratch file named by `tag`).
-fivelink::testing::StderrResult fivelink(const std::string& args, const std::string& tag) {
-  return fivelink::testing::fivelinkStderr(args, "gait_faults_" + tag);
-}
-
 nlohmann::json committedGait() {
   std::ifstream in(kSource + "/models/gaits/dehghani_step035.json");
   return nlohmann::json::parse(in);
 }
 
+using fivelink::testing::fivelinkStderr;
 using fivelink::testing::scratchText;
 
 /// A scenario that walks the committed nominal scenario on `gait`.
@@ -50,7 +46,7 @@ fs::path scenarioOn(const fs::path& gait, const std::string& tag) {
 /// Exit 1, one line "fivelink: error: gait file FILE: ..." containing `what`;
 /// `fivelink run` on it writes no output folder.
 void expectRefused(const fs::path& gait, const std::string& what, const std::string& tag) {
-  const auto analyze = fivelink("gait analyze '" + gait.string() + "'", tag + "_analyze");
+  const auto analyze = fivelinkStderr("gait analyze '" + gait.string() + "'", tag + "_analyze");
   EXPECT_EQ(analyze.code, 1) << analyze.err;
   EXPECT_THAT(analyze.err, StartsWith("fivelink: error: gait file " + gait.string() + ": "));
   EXPECT_THAT(analyze.err, HasSubstr(what));
@@ -58,7 +54,7 @@ void expectRefused(const fs::path& gait, const std::string& what, const std::str
 
   const fs::path out = fivelink::testing::tempPath("gait_faults_" + tag + "_out");
   fs::remove_all(out);
-  const auto run = fivelink("run '" + scenarioOn(gait, tag).string() + "' --out '" + out.string() + "' --quiet", tag + "_run");
+  const auto run = fivelinkStderr("run '" + scenarioOn(gait, tag).string() + "' --out '" + out.string() + "' --quiet", tag + "_run");
   EXPECT_EQ(run.code, 1) << run.err;
   EXPECT_THAT(run.err, StartsWith("fivelink: error: gait file " + gait.string() + ": "));
   EXPECT_THAT(run.err, HasSubstr(what));

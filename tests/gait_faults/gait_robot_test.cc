@@ -24,11 +24,7 @@ using ::testing::StartsWith;
 
 const std::string kSource = FIVELINK_TEST_SOURCE_DIR;
 
-/// `fivelink ARGS`, stderr kept (the scratch file named by `tag`).
-fivelink::testing::StderrResult fivelink(const std::string& args, const std::string& tag) {
-  return fivelink::testing::fivelinkStderr(args, "gait_robot_" + tag);
-}
-
+using fivelink::testing::fivelinkStderr;
 using fivelink::testing::replaced;
 using fivelink::testing::scratchText;
 
@@ -45,7 +41,7 @@ fs::path scenario(const std::string& tag, const std::string& plant_robot, const 
 void expectRefusedRun(const fs::path& scenario_file, const std::vector<std::string>& want, const std::string& tag) {
   const fs::path out = fivelink::testing::tempPath("gait_robot_" + tag + "_out");
   fs::remove_all(out);
-  const auto r = fivelink("run '" + scenario_file.string() + "' --out '" + out.string() + "' --quiet", tag);
+  const auto r = fivelinkStderr("run '" + scenario_file.string() + "' --out '" + out.string() + "' --quiet", tag);
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_THAT(r.err, StartsWith("fivelink: error: " + scenario_file.string() + ": key 'initial.gait': "));
   for (const std::string& w : want) EXPECT_THAT(r.err, HasSubstr(w));
@@ -73,11 +69,11 @@ TEST(GaitRobot, GaitOnItsEditedRobotFileIsRefusedNamingBoth) {
 
   const fs::path ok_out = fivelink::testing::tempPath("gait_robot_same_out");
   fs::remove_all(ok_out);
-  const auto same = fivelink("run '" + scenario("same", robot.string(), gait_file.string()).string() +
+  const auto same = fivelinkStderr("run '" + scenario("same", robot.string(), gait_file.string()).string() +
                                    "' --out '" + ok_out.string() + "' --quiet",
                                "same");
   EXPECT_EQ(same.code, 0) << same.err;
-  const auto analyzed = fivelink("gait analyze '" + gait_file.string() + "' --simulate 0", "same_analyze");
+  const auto analyzed = fivelinkStderr("gait analyze '" + gait_file.string() + "' --simulate 0", "same_analyze");
   EXPECT_EQ(analyzed.code, 0) << analyzed.err;
 
   const std::string torso = "mass = 9.0";
@@ -89,13 +85,13 @@ TEST(GaitRobot, GaitOnItsEditedRobotFileIsRefusedNamingBoth) {
                    "edited");
 
   // `gait analyze` without --robot refuses too, in one line; --robot analyses it on purpose.
-  const auto refused = fivelink("gait analyze '" + gait_file.string() + "' --simulate 0", "edited_analyze");
+  const auto refused = fivelinkStderr("gait analyze '" + gait_file.string() + "' --simulate 0", "edited_analyze");
   EXPECT_EQ(refused.code, 1) << refused.err;
   EXPECT_THAT(refused.err, HasSubstr("values changed since"));
   EXPECT_THAT(refused.err, HasSubstr("give --robot FILE"));
   EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
   const auto chosen =
-      fivelink("gait analyze '" + gait_file.string() + "' --simulate 0 --robot '" + robot.string() + "'", "chosen");
+      fivelinkStderr("gait analyze '" + gait_file.string() + "' --simulate 0 --robot '" + robot.string() + "'", "chosen");
   EXPECT_THAT(chosen.err, HasSubstr("gait analyze: note: "));
   EXPECT_THAT(chosen.err, HasSubstr("analysing it on --robot"));
 }
@@ -107,7 +103,7 @@ TEST(GaitRobot, DeliberateMismatchRunsWithTheBelievedRobotSetToTheGaits) {
   const fs::path heavy = scratchText("gait_robot_heavy.toml", replaced(text, "mass = 9.0", "mass = 10.8"));
   const fs::path out = fivelink::testing::tempPath("gait_robot_mismatch_out");
   fs::remove_all(out);
-  const auto r = fivelink("run '" +
+  const auto r = fivelinkStderr("run '" +
                                 scenario("mismatch", heavy.string(), kDehghaniGait,
                                          "believed_robot = \"dehghani\"\n")
                                     .string() +
