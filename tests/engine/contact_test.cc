@@ -15,7 +15,6 @@ using model::Leg;
 using model::Vec2;
 using model::Vec5;
 
-constexpr double kPi = 3.14159265358979323846;
 
 
 
@@ -135,7 +134,7 @@ TEST_P(ContactTest, FallIsDetected) {
   // Torso lying on the ground: pitch π/2, hip 2 cm up (capsule radius 3.5 cm).
   model::FloatingState s;
   s.stance = Leg::kLeft;
-  s.theta = Vec5(kPi / 2, kPi / 2, kPi / 2, 3 * kPi / 2, 3 * kPi / 2);
+  s.theta = Vec5(M_PI / 2, M_PI / 2, M_PI / 2, 3 * M_PI / 2, 3 * M_PI / 2);
   s.p_W_base = Vec2(-0.9, 0.02);
   plant.setState(s);
   int geom = -1;

@@ -16,7 +16,7 @@ using model::Leg;
 // Bound 1e-9. Observed maxima over 200 samples: M 2.5e-15,
 // h 8.4e-16, q̈ 2.6e-14 (double round-off through two different algorithms),
 // so 1e-9 leaves five orders of margin and still catches a 1e-7 parameter error.
-constexpr double kTol = 1e-9;
+constexpr double kCrossTol = 1e-9;
 
 class CrossCheckTest : public EngineTest, public ::testing::WithParamInterface<const char*> {};
 
@@ -24,9 +24,9 @@ TEST_P(CrossCheckTest, HundredRandomStatesAgree) {
   const std::string name = GetParam();
   const auto r = engine::runDynamicsCrossCheck(name, 100, 2024);
   EXPECT_EQ(r.samples, 100);
-  EXPECT_LT(r.max.mass_matrix, kTol) << name;
-  EXPECT_LT(r.max.bias, kTol) << name;
-  EXPECT_LT(r.max.acceleration, kTol) << name;
+  EXPECT_LT(r.max.mass_matrix, kCrossTol) << name;
+  EXPECT_LT(r.max.bias, kCrossTol) << name;
+  EXPECT_LT(r.max.acceleration, kCrossTol) << name;
 }
 
 TEST_P(CrossCheckTest, PerStateBothStanceLegs) {
@@ -38,7 +38,7 @@ TEST_P(CrossCheckTest, PerStateBothStanceLegs) {
       const auto s = engine::randomCheckState(rng, leg);
       const auto tau = engine::randomCheckTorques(rng, check.plant().hasAnkles());
       const auto e = check.compare(s, tau);
-      EXPECT_LT(e.max(), kTol) << name << " stance " << static_cast<int>(leg);
+      EXPECT_LT(e.max(), kCrossTol) << name << " stance " << static_cast<int>(leg);
     }
   }
 }
@@ -77,7 +77,7 @@ TEST_P(CrossCheckTest, ScaledPlantMatchesMismatchedModel) {
   for (int k = 0; k < 20; ++k) {
     const auto s = engine::randomCheckState(rng, k % 2 ? Leg::kRight : Leg::kLeft);
     const auto tau = engine::randomCheckTorques(rng, plant.hasAnkles());
-    EXPECT_LT(check.compare(s, tau).max(), kTol);
+    EXPECT_LT(check.compare(s, tau).max(), kCrossTol);
   }
 }
 

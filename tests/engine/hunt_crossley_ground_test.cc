@@ -20,8 +20,7 @@ using model::Leg;
 using model::Vec2;
 using model::Vec5;
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kG = 9.81;
+constexpr double kGravity = 9.81;
 
 
 
@@ -69,7 +68,7 @@ TEST_F(HuntCrossleyGroundTest, DisablesOnlyFootContact) {
 TEST_F(HuntCrossleyGroundTest, StaticPenetrationOnOneFoot) {
   Plant plant = Plant::fromNamed("dehghani", "soft");
   lockAllButRoot(plant, false);
-  const double weight = plant.totalMass() * kG;
+  const double weight = plant.totalMass() * kGravity;
   ASSERT_NEAR(weight, 147.15, 1e-6);
   const double y_expected = engine::huntCrossleyStaticPenetration(HuntCrossleyParams{}, weight);
   EXPECT_NEAR(y_expected, 3.012e-3, 1e-6);
@@ -129,7 +128,7 @@ TEST_F(HuntCrossleyGroundTest, Muwu2004FlatFootSharesTheLoadOnHeelAndToe) {
   plant.setState(onOneLeg(Leg::kLeft, plant.footRadius()));
   ASSERT_GT(plant.footPosition(Leg::kRight).y(), 0.03);
   const auto fc = ground.step(plant, 2000);
-  const double weight = plant.totalMass() * kG;
+  const double weight = plant.totalMass() * kGravity;
   const double y = engine::huntCrossleyStaticPenetration(HuntCrossleyParams{}, 0.5 * weight);
   std::printf("HC muwu2004: heel %.4f toe %.4f mm (expected %.4f), F_n %.2f of %.2f N\n",
               -1e3 * ground.point(Leg::kLeft, 0).gap, -1e3 * ground.point(Leg::kLeft, 1).gap,
@@ -154,7 +153,7 @@ TEST_F(HuntCrossleyGroundTest, FreeRobotDroppedOnBothFeetStaysBounded) {
   HuntCrossleyGround ground(plant);
   model::FloatingState s;
   s.stance = Leg::kLeft;
-  s.theta = Vec5(0.0, 0.0, 0.0, kPi, kPi);
+  s.theta = Vec5(0.0, 0.0, 0.0, M_PI, M_PI);
   s.p_W_base = Vec2(0.0, plant.footRadius() + 0.02);
   plant.setState(s);
   double deepest = 0.0;
@@ -182,7 +181,7 @@ TEST_F(HuntCrossleyGroundTest, FreeRobotDroppedOnBothFeetStaysBounded) {
 TEST_F(HuntCrossleyGroundTest, PushedRobotSticksThenSlidesAgainstTheSlip) {
   Plant plant = Plant::fromNamed("dehghani", "soft");
   lockAllButRoot(plant, /*free_x=*/true);
-  const double mg = plant.totalMass() * kG;
+  const double mg = plant.totalMass() * kGravity;
   const int torso = plant.bodyId(engine::Link::kTorso);
   const HuntCrossleyParams p = damped();
   // Stick: push 0.2 m g (< β m g). The step load presses the bristles
@@ -222,10 +221,10 @@ TEST_F(HuntCrossleyGroundTest, PushedRobotSticksThenSlidesAgainstTheSlip) {
     const double v1 = plant.footVelocity(Leg::kLeft).x();
     const double a = (v1 - v0) / 0.2;
     const double v_mid = 0.5 * (v0 + v1);
-    EXPECT_NEAR(a, (0.8 - p.beta - p.alpha3 * v_mid) * kG, 0.03);  // 1%: α3 v variation
+    EXPECT_NEAR(a, (0.8 - p.beta - p.alpha3 * v_mid) * kGravity, 0.03);  // 1%: α3 v variation
     const double ratio = fc[0].force_W.x() / fc[0].force_W.y();
     std::printf("HC push 0.8 mg: a %.4f m/s^2 (expected %.4f), F_x/F_z %.5f at v %.3f m/s\n", a,
-                (0.8 - p.beta - p.alpha3 * v_mid) * kG, ratio, v1);
+                (0.8 - p.beta - p.alpha3 * v_mid) * kGravity, ratio, v1);
     EXPECT_NEAR(ratio, -(p.beta + p.alpha3 * v1), 2e-3);  // normal oscillation, F_n ripple
     EXPECT_LT(ratio, 0.0);
     expectNoWarnings(plant);
@@ -240,10 +239,10 @@ TEST_F(HuntCrossleyGroundTest, StandsOnAStepBox) {
   plant.setStep(0, -0.1, 0.2, h);
   plant.setState(onOneLeg(Leg::kRight, h + plant.footRadius()));
   const auto fc = ground.step(plant, 2000);
-  const double y = engine::huntCrossleyStaticPenetration(HuntCrossleyParams{}, plant.totalMass() * kG);
+  const double y = engine::huntCrossleyStaticPenetration(HuntCrossleyParams{}, plant.totalMass() * kGravity);
   // Same settling as on the ground: 1 µm.
   EXPECT_NEAR(plant.footPosition(Leg::kRight).y(), h + plant.footRadius() - y, 1e-6);
-  EXPECT_NEAR(fc[1].force_W.y(), plant.totalMass() * kG, 0.05);
+  EXPECT_NEAR(fc[1].force_W.y(), plant.totalMass() * kGravity, 0.05);
   EXPECT_FALSE(plant.nonFootGroundContact());
   // Off the step (x = 0.3) the ground is the plane again.
   plant.setState(onOneLeg(Leg::kRight, plant.footRadius() - 0.001));

@@ -17,7 +17,7 @@ using engine::HuntCrossleyForce;
 using engine::HuntCrossleyParams;
 using engine::LuGreState;
 
-constexpr double kDt = 0.0005;  // the plants' timestep, s
+constexpr double kPlantDt = 0.0005;  // the plants' timestep, s
 constexpr double kG = 9.81;
 
 TEST(HuntCrossleyLaw, DefaultsAreTable3AndValidate) {
@@ -59,7 +59,7 @@ TEST(HuntCrossleyLaw, BadParamsThrowNamingTheKey) {
   LuGreState s;
   EXPECT_THROW(engine::huntCrossleyLuGre(HuntCrossleyParams{}, -1e-3, 0.0, 0.0, 0.0, &s),
                std::invalid_argument);
-  EXPECT_THROW(engine::huntCrossleyLuGre(HuntCrossleyParams{}, NAN, 0.0, 0.0, kDt, &s),
+  EXPECT_THROW(engine::huntCrossleyLuGre(HuntCrossleyParams{}, NAN, 0.0, 0.0, kPlantDt, &s),
                std::invalid_argument);
 }
 
@@ -85,7 +85,7 @@ TEST(HuntCrossleyLaw, NoAdhesionOnFastRebound) {
   EXPECT_EQ(engine::huntCrossleyNormal(p, -0.003, 0.5), 0.0);
   LuGreState s;
   for (double yd : {0.1, 0.5, 2.0, 10.0}) {
-    const HuntCrossleyForce f = engine::huntCrossleyLuGre(p, -0.003, yd, 0.3, kDt, &s);
+    const HuntCrossleyForce f = engine::huntCrossleyLuGre(p, -0.003, yd, 0.3, kPlantDt, &s);
     EXPECT_GE(f.normal, 0.0);
     EXPECT_EQ(f.tangential, 0.0) << "friction without normal force at ydot " << yd;
   }
@@ -101,7 +101,7 @@ TEST(HuntCrossleyLaw, StaticPenetrationOf15KgOnOneFoot) {
 }
 
 /// Run the law at a fixed penetration for `seconds` with constant slip.
-HuntCrossleyForce slide(double xd, double seconds, LuGreState* s, double dt = kDt) {
+HuntCrossleyForce slide(double xd, double seconds, LuGreState* s, double dt = kPlantDt) {
   const HuntCrossleyParams p;
   HuntCrossleyForce f;
   const int n = static_cast<int>(std::lround(seconds / dt));
@@ -132,12 +132,12 @@ TEST(HuntCrossleyLaw, SteadySlidingApproachesBetaTimesNormal) {
 TEST(HuntCrossleyLaw, StictionIsABristleSpring) {
   const HuntCrossleyParams p;
   LuGreState s{1e-3};
-  const HuntCrossleyForce f = engine::huntCrossleyLuGre(p, -0.003, 0.0, 0.0, kDt, &s);
+  const HuntCrossleyForce f = engine::huntCrossleyLuGre(p, -0.003, 0.0, 0.0, kPlantDt, &s);
   // ẋ = 0: ρ frozen, F_t = α1 ρ F_n (force on the foot −α1 ρ F_n, pulling it back).
   EXPECT_EQ(s.rho, 1e-3);
   EXPECT_NEAR(f.tangential, -p.alpha1 * 1e-3 * f.normal, 1e-10);  // rounding of 38 N
   // Out of contact the bristles unload.
-  engine::huntCrossleyLuGre(p, 1e-4, 0.0, 0.5, kDt, &s);
+  engine::huntCrossleyLuGre(p, 1e-4, 0.0, 0.5, kPlantDt, &s);
   EXPECT_EQ(s.rho, 0.0);
 }
 
@@ -166,8 +166,8 @@ TEST(HuntCrossleyLaw, ExactBristleUpdateMatchesFineRk4) {
   for (double xd : {0.0, 1e-4, 0.05, 0.3, 2.0, -2.0}) {
     for (double rho0 : {0.0, 1.5e-3, -1.9e-3}) {
       double mean = 0.0, mean_ref = 0.0;
-      const double rho1 = engine::lugreAdvance(p, rho0, xd, kDt, &mean);
-      const double ref = rk4Rho(rho0, xd, kDt, 2000, &mean_ref);
+      const double rho1 = engine::lugreAdvance(p, rho0, xd, kPlantDt, &mean);
+      const double ref = rk4Rho(rho0, xd, kPlantDt, 2000, &mean_ref);
       // RK4 with 2000 substeps (c h <= 2.6e-4): truncation ~1e-20 m, rounding
       // of 2000 additions ~1e-16 m. Tolerance ~10x the rounding.
       EXPECT_NEAR(rho1, ref, 1e-15) << xd << " " << rho0;
@@ -187,7 +187,7 @@ TEST(HuntCrossleyLaw, BristleUpdateStableForFastSlipAtHalfMillisecond) {
     double prev = s.rho;
     HuntCrossleyForce f;
     for (int i = 0; i < 200; ++i) {
-      f = engine::huntCrossleyLuGre(p, -0.003, 0.0, xd, kDt, &s);
+      f = engine::huntCrossleyLuGre(p, -0.003, 0.0, xd, kPlantDt, &s);
       EXPECT_GE(s.rho, prev) << "not monotonic at step " << i;
       EXPECT_LE(s.rho, rho_ss * (1 + 1e-12)) << "overshoot at step " << i;
       // |F_t/F_n| <= α1 ρ_ss + α2 · max |ρ̇| + α3 |ẋ| with |ρ̇| <= 2|ẋ|.

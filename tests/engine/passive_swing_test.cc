@@ -14,7 +14,6 @@ using model::Leg;
 using model::Vec5;
 using model::Vec7;
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Classic RK4 on (q, v) of the floating model with Q = 0.
 void rk4(const model::FloatingModel& fm, model::FloatingState& s, double dt) {
@@ -49,7 +48,7 @@ TEST_P(PassiveSwingTest, AnalyticRk4AndMujocoRk4Agree) {
   // A swing-like start: legs apart, swing leg moving forward, body in free fall.
   model::FloatingState s;
   s.stance = Leg::kLeft;
-  s.theta = Vec5(0.25, 0.2, -0.05, kPi - 0.3, kPi - 0.45);
+  s.theta = Vec5(0.25, 0.2, -0.05, M_PI - 0.3, M_PI - 0.45);
   s.dtheta = Vec5(-1.0, -1.2, 0.4, 2.5, 3.0);
   s.p_W_base = model::Vec2(0.1, 0.3);
   s.v_W_base = model::Vec2(0.5, 1.0);

@@ -16,7 +16,7 @@
 namespace fivelink::gait {
 namespace {
 
-std::string errorOf(const std::string& text) {
+std::string postureErrorOf(const std::string& text) {
   try {
     parsePostureSpec(config::parseTomlText(text, "p.toml"), "p.toml");
   } catch (const std::invalid_argument& e) {
@@ -74,18 +74,18 @@ TEST(PostureSpec, AtStepScalesTheEndHipLikeTheSeedGeneralisation) {
 }
 
 TEST(PostureSpec, BadKeysNameFileLineKeyAndRange) {
-  EXPECT_EQ(errorOf(kGood), "");
-  EXPECT_EQ(errorOf(replaced("step_length = 0.35", "step_length = 0.9")),
+  EXPECT_EQ(postureErrorOf(kGood), "");
+  EXPECT_EQ(postureErrorOf(replaced("step_length = 0.35", "step_length = 0.9")),
             "p.toml:1: key 'step_length' = 0.9 is outside [0.001, 0.6] m");
-  EXPECT_EQ(errorOf(replaced("hip = [0.17, 0.86]", "hip = [0.17]")),
+  EXPECT_EQ(postureErrorOf(replaced("hip = [0.17, 0.86]", "hip = [0.17]")),
             "p.toml:7: key 'end.hip' must be an array of 2 numbers");
-  EXPECT_EQ(errorOf(replaced("torso = 0.0\n[free.mid]", "torso = 0.0\nknee = 1.0\n[free.mid]")),
+  EXPECT_EQ(postureErrorOf(replaced("torso = 0.0\n[free.mid]", "torso = 0.0\nknee = 1.0\n[free.mid]")),
             "p.toml:9: unknown key 'end.knee' (allowed: hip, torso)");
-  EXPECT_EQ(errorOf(replaced("hip_y = [0.78, 0.865]", "hip_y = [0.87, 0.80]")),
+  EXPECT_EQ(postureErrorOf(replaced("hip_y = [0.78, 0.865]", "hip_y = [0.87, 0.80]")),
             "p.toml:17: key 'free.end.hip_y' = [0.87, 0.8]: lo must be <= hi");
-  EXPECT_EQ(errorOf(replaced("hip_x = [0.12, 0.22]", "hip_x = [0.18, 0.22]")),
+  EXPECT_EQ(postureErrorOf(replaced("hip_x = [0.12, 0.22]", "hip_x = [0.18, 0.22]")),
             "p.toml:16: key 'free.end.hip_x' = [0.18, 0.22] must contain the fixed value 0.17");
-  EXPECT_NE(errorOf(replaced("[free.end]\nhip_x = [0.12, 0.22]\n", "[free.end]\n")).find("missing key 'free.end.hip_x'"),
+  EXPECT_NE(postureErrorOf(replaced("[free.end]\nhip_x = [0.12, 0.22]\n", "[free.end]\n")).find("missing key 'free.end.hip_x'"),
             std::string::npos);
 }
 

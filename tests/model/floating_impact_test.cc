@@ -10,7 +10,7 @@
 namespace fivelink::model {
 namespace {
 
-constexpr double kH = 1e-5;
+constexpr double kFdStep = 1e-5;
 
 class Floating : public ::testing::TestWithParam<const char*> {
  protected:
@@ -35,9 +35,9 @@ TEST_P(Floating, MassMatrixAndBiasFromLagrangian) {
         Mat27 J;
         for (int j = 0; j < 7; ++j) {
           Vec7 a = q, b = q;
-          a(j) += kH;
-          b(j) -= kH;
-          J.col(j) = (linkCom(ch, a, i) - linkCom(ch, b, i)) / (2 * kH);
+          a(j) += kFdStep;
+          b(j) -= kFdStep;
+          J.col(j) = (linkCom(ch, a, i) - linkCom(ch, b, i)) / (2 * kFdStep);
         }
         M += ch.params().m[i] * J.transpose() * J;
         M(2 + i, 2 + i) += ch.params().I[i];
@@ -50,13 +50,13 @@ TEST_P(Floating, MassMatrixAndBiasFromLagrangian) {
         x.setQ(qq);
         return fm.potentialEnergyWorld(x);
       };
-      const Mat7 Mdot = (Mq(q + kH * v) - Mq(q - kH * v)) / (2 * kH);
+      const Mat7 Mdot = (Mq(q + kFdStep * v) - Mq(q - kFdStep * v)) / (2 * kFdStep);
       Vec7 h = Mdot * v;
       for (int j = 0; j < 7; ++j) {
         Vec7 a = q, b = q;
-        a(j) += kH;
-        b(j) -= kH;
-        h(j) += -0.5 * (v.dot(Mq(a) * v) - v.dot(Mq(b) * v)) / (2 * kH) + (V(a) - V(b)) / (2 * kH);
+        a(j) += kFdStep;
+        b(j) -= kFdStep;
+        h(j) += -0.5 * (v.dot(Mq(a) * v) - v.dot(Mq(b) * v)) / (2 * kFdStep) + (V(a) - V(b)) / (2 * kFdStep);
       }
       EXPECT_LT((h - fm.bias(s.theta, s.dtheta)).cwiseAbs().maxCoeff(), 1e-6);
     }

@@ -21,7 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-const fs::path kRobots = fs::path(FIVELINK_TEST_SOURCE_DIR) / "models/robots";
+const fs::path kRobotDir = fs::path(FIVELINK_TEST_SOURCE_DIR) / "models/robots";
 
 using fivelink::testing::replaced;
 using fivelink::testing::slurp;
@@ -35,12 +35,12 @@ std::string hashOf(const std::string& name, const std::string& text) {
 }
 
 const std::string& dehghaniText() {
-  static const std::string t = slurp(kRobots / "dehghani.toml");
+  static const std::string t = slurp(kRobotDir / "dehghani.toml");
   return t;
 }
 
 const std::string& dehghaniHash() {
-  static const std::string h = robotHash(loadRobotFile((kRobots / "dehghani.toml").string()));
+  static const std::string h = robotHash(loadRobotFile((kRobotDir / "dehghani.toml").string()));
   return h;
 }
 
@@ -49,7 +49,7 @@ TEST(RobotHash, IsFnv1a64InHex) {
 }
 
 TEST(RobotHash, CanonicalTextHoldsTheModelValuesInShortestForm) {
-  const std::string t = robotHashText(loadRobotFile((kRobots / "dehghani.toml").string()));
+  const std::string t = robotHashText(loadRobotFile((kRobotDir / "dehghani.toml").string()));
   EXPECT_THAT(t, HasSubstr("gravity = 9.81\n"));
   EXPECT_THAT(t, HasSubstr("torso.mass = 9\n"));        // written 9.0 in the file
   EXPECT_THAT(t, HasSubstr("left_thigh.inertia = 0.027\n"));
@@ -87,8 +87,8 @@ TEST(RobotHash, EveryChangedModelValueChangesIt) {
 }
 
 TEST(RobotHash, TheRobotsOfTheDataRootDiffer) {
-  const std::string r = robotHash(loadRobotFile((kRobots / "rabbit.toml").string()));
-  const std::string m = robotHash(loadRobotFile((kRobots / "muwu2004.toml").string()));
+  const std::string r = robotHash(loadRobotFile((kRobotDir / "rabbit.toml").string()));
+  const std::string m = robotHash(loadRobotFile((kRobotDir / "muwu2004.toml").string()));
   EXPECT_NE(r, dehghaniHash());
   EXPECT_NE(m, dehghaniHash());
   EXPECT_NE(r, m);

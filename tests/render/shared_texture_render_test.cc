@@ -15,14 +15,14 @@
 namespace fivelink::render::test {
 namespace {
 
-constexpr int kW = 320, kH = 240;
+constexpr int kFrameW = 320, kFrameH = 240;
 
 /// A frame of `m` at qpos of `plant` (the default tracking side camera).
 Image frameOf(const mjModel* m, const engine::Plant& plant) {
   engine::DataPtr d(mj_makeData(m));
   mju_copy(d->qpos, plant.data()->qpos, m->nq);
   mj_forward(m, d.get());
-  OffscreenRenderer r(m, kW, kH);
+  OffscreenRenderer r(m, kFrameW, kFrameH);
   return r.renderFrame(d.get());
 }
 

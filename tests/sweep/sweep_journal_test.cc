@@ -117,7 +117,7 @@ TEST(SweepJournal, AFailedAppendLeavesNoPartialLine) {
   EXPECT_THAT(errorOf([&] { j.append(rowOf(1, "")); }), HasSubstr("an earlier write failed"));
 }
 
-RunResult fakeRun(const Scenario& s, const RunOptions&) {
+RunResult journalFakeRun(const Scenario& s, const RunOptions&) {
   RunResult r;
   r.duration_s = s.plant.friction.value();
   return r;
@@ -135,7 +135,7 @@ TEST(SweepJournal, ReplaceTakesOverAnotherSweepsFolder) {
   const fs::path dir = fivelink::testing::tempPath("journal_replace");
   fs::remove_all(dir);
   SweepOptions o;
-  o.run = fakeRun;
+  o.run = journalFakeRun;
   o.progress = false;
   o.jobs = 2;
   o.out_dir = dir.string();

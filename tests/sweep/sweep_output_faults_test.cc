@@ -25,9 +25,9 @@ using fivelink::testing::runCli;
 using fivelink::testing::slurp;
 using ::testing::HasSubstr;
 
-const std::string kSource = FIVELINK_TEST_SOURCE_DIR;
-const std::string kSweep = kSource + "/scenarios/sweeps/baseline_small.toml";  // 6 runs
-const std::string kScenario = kSource + "/scenarios/baseline_muwu_stand.toml";
+const std::string kFaultsSource = FIVELINK_TEST_SOURCE_DIR;
+const std::string kSweep = kFaultsSource + "/scenarios/sweeps/baseline_small.toml";  // 6 runs
+const std::string kScenario = kFaultsSource + "/scenarios/baseline_muwu_stand.toml";
 
 void expectOneLineError(const CliResult& r, const std::string& text) {
   EXPECT_EQ(r.code, 1) << r.err;

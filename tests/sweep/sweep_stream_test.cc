@@ -32,9 +32,9 @@ namespace fs = std::filesystem;
 using fivelink::testing::slurp;
 using ::testing::HasSubstr;
 
-const std::string kSource = FIVELINK_TEST_SOURCE_DIR;
+const std::string kStreamSource = FIVELINK_TEST_SOURCE_DIR;
 
-fs::path tempDir(const std::string& name) {
+fs::path streamTempDir(const std::string& name) {
   const fs::path d = fivelink::testing::tempPath("stream_test") / name;
   fs::remove_all(d);
   fs::create_directories(d);
@@ -218,7 +218,7 @@ std::vector<std::string> writeShards(const fs::path& root, const ResultTable& ta
 }
 
 TEST(StreamedMerge, SmallAwkwardShardsGiveTheWholeTableBytes) {
-  const fs::path root = tempDir("awkward");
+  const fs::path root = streamTempDir("awkward");
   const ResultTable whole = awkwardTable(50);
   // A column that only one shard's rows have (index 7 is in shard 2 of 3).
   ResultTable t = whole;
@@ -242,7 +242,7 @@ TEST(StreamedMerge, SmallAwkwardShardsGiveTheWholeTableBytes) {
   EXPECT_EQ(kept.summary, out.summary);
 }
 
-std::string errorOf(const std::function<void()>& f) {
+std::string streamErrorOf(const std::function<void()>& f) {
   try {
     f();
   } catch (const std::exception& e) {
@@ -252,13 +252,13 @@ std::string errorOf(const std::function<void()>& f) {
 }
 
 TEST(StreamedMerge, RefusesShardsOutOfOrderDuplicatedOrMissingBeforeWritingAnything) {
-  const fs::path root = tempDir("refused");
+  const fs::path root = streamTempDir("refused");
   ResultTable t = awkwardTable(12);
   for (ResultRow& r : t.rows) r.cells["fall_detail"] = "";  // one line per record
   const std::vector<std::string> dirs = writeShards(root, t, 2);
   const fs::path out = root / "out";
   // Shard 2 missing: its first index is the lowest one missing.
-  EXPECT_THAT(errorOf([&] { mergeShardsTo({dirs[0]}, out.string()); }),
+  EXPECT_THAT(streamErrorOf([&] { mergeShardsTo({dirs[0]}, out.string()); }),
               HasSubstr("index 1 is missing (shard 2/2"));
   EXPECT_FALSE(fs::exists(out));
   // Rows swapped in shard 1 (indices 0, 2, ...): index 2 before 0.
@@ -275,24 +275,24 @@ TEST(StreamedMerge, RefusesShardsOutOfOrderDuplicatedOrMissingBeforeWritingAnyth
   ASSERT_GE(swapped.size(), 3u);
   std::swap(swapped[1], swapped[2]);
   rewrite(swapped);
-  EXPECT_THAT(errorOf([&] { mergeShardsTo(dirs, out.string()); }),
+  EXPECT_THAT(streamErrorOf([&] { mergeShardsTo(dirs, out.string()); }),
               HasSubstr("index 0 comes after index 2 (results.csv rows must be in index order)"));
   std::vector<std::string> twice = lines;
   twice[2] = twice[1];
   rewrite(twice);
-  EXPECT_THAT(errorOf([&] { mergeShardsTo(dirs, out.string()); }), HasSubstr("index 0 appears twice"));
+  EXPECT_THAT(streamErrorOf([&] { mergeShardsTo(dirs, out.string()); }), HasSubstr("index 0 appears twice"));
   std::vector<std::string> gap = lines;
   gap.erase(gap.begin() + 2);  // index 2 gone
   rewrite(gap);
-  EXPECT_THAT(errorOf([&] { mergeShardsTo(dirs, out.string()); }), HasSubstr("holds 5 rows, its sweep.json says 6"));
+  EXPECT_THAT(streamErrorOf([&] { mergeShardsTo(dirs, out.string()); }), HasSubstr("holds 5 rows, its sweep.json says 6"));
   EXPECT_FALSE(fs::exists(out));
 }
 
 // ------------------------------------------------ a sweep through its journal
 
 SweepSpec fakeSweep(const std::string& name, int count) {
-  const fs::path path = tempDir("specs_" + name) / (name + ".toml");
-  std::ofstream(path) << "base = \"" << kSource << "/scenarios/baseline_muwu_stand.toml\"\n"
+  const fs::path path = streamTempDir("specs_" + name) / (name + ".toml");
+  std::ofstream(path) << "base = \"" << kStreamSource << "/scenarios/baseline_muwu_stand.toml\"\n"
                       << "name = \"" << name << "\"\nseed = 5\n"
                       << "[montecarlo]\ncount = " << count << "\n"
                       << "[[montecarlo.param]]\nkey = \"plant.friction\"\ndist = \"uniform\"\n"
@@ -301,7 +301,7 @@ SweepSpec fakeSweep(const std::string& name, int count) {
 }
 
 /// Metrics from the scenario only; low friction falls, the lowest throws.
-RunResult fakeRun(const Scenario& s, const RunOptions&) {
+RunResult streamFakeRun(const Scenario& s, const RunOptions&) {
   const double mu = s.plant.friction.value();
   if (mu < 0.25) throw std::runtime_error("fake error, mu = " + formatDouble(mu));
   RunResult r;
@@ -319,13 +319,13 @@ RunResult fakeRun(const Scenario& s, const RunOptions&) {
 TEST(StreamedSweep, RowsReadBackFromTheJournalGiveTheInMemoryOutputs) {
   const SweepSpec spec = fakeSweep("journal_back", 120);
   SweepOptions o;
-  o.run = fakeRun;
+  o.run = streamFakeRun;
   o.progress = false;
   o.jobs = 3;
   const SweepOutcome memory = runSweep(spec, o);  // no folder: rows in memory
   ASSERT_EQ(memory.table.rows.size(), 120u);
   EXPECT_EQ(memory.runs, 120);
-  o.out_dir = tempDir("journal_back").string();
+  o.out_dir = streamTempDir("journal_back").string();
   o.keep_rows = false;
   const SweepOutcome streamed = runSweep(spec, o);
   EXPECT_TRUE(streamed.table.rows.empty());
@@ -373,7 +373,7 @@ void writeSyntheticRow(std::FILE* f, int64_t i) {
 TEST(StreamedMerge, AMillionRowsMergeInBoundedMemory) {
   constexpr int64_t kTotal = 1000000;
   constexpr int kShards = 8;
-  const fs::path root = tempDir("million");
+  const fs::path root = streamTempDir("million");
   std::vector<std::string> dirs;
   for (int k = 1; k <= kShards; ++k) {
     const SweepManifest m = manifestOf("million", kTotal, ShardSpec{k, kShards});
