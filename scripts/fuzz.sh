@@ -5,13 +5,14 @@
 # an input slower than 10 s or an RSS above 2 GB fails; the input is left in
 # build-fuzz/artifacts/. Fix the reader, then keep the input as a regression
 # in tests/fuzz/<target>/ (replayed by the CTest fuzz_replay_<target>).
-# Called by scripts/test.sh; docs/testing.md.
+# Called by scripts/test.sh; docs/testing.md. Built as a unity build, like
+# scripts/sanitize.sh.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="$ROOT/build-fuzz"
 SECS="${FIVELINK_FUZZ_SECONDS:-25}"
 start=$SECONDS
-cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DFIVELINK_FUZZ=ON -DBUILD_TESTING=OFF \
+cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DFIVELINK_FUZZ=ON -DCMAKE_UNITY_BUILD=ON -DBUILD_TESTING=OFF \
   -DFIVELINK_PYTHON=OFF -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ >/dev/null
 cmake --build "$BUILD" -j"$(nproc)" --target fivelink_fuzzers >&2
 echo "fuzz: build $((SECONDS - start)) s" >&2
