@@ -57,9 +57,12 @@ std::vector<CatalogEntry> robots() {
   return out;
 }
 
-std::vector<CatalogEntry> controllerEntries() {
+/// One row per entry of a self-registering registry (controller types,
+/// observers): a map from name to a type with builtin, source_file and summary.
+template <class Registry>
+std::vector<CatalogEntry> registeredEntries(const Registry& registry) {
   std::vector<CatalogEntry> out;
-  for (const auto& [name, type] : controllers::controllerRegistry()) {
+  for (const auto& [name, type] : registry) {
     CatalogEntry e;
     e.name = name;
     e.builtin = type.builtin;
@@ -70,18 +73,9 @@ std::vector<CatalogEntry> controllerEntries() {
   return out;
 }
 
-std::vector<CatalogEntry> observerEntries() {
-  std::vector<CatalogEntry> out;
-  for (const auto& [name, type] : observerRegistry()) {
-    CatalogEntry e;
-    e.name = name;
-    e.builtin = type.builtin;
-    e.source = fmt::format("{} ({})", type.builtin ? "built-in" : "user", type.source_file);
-    e.summary = oneLine(type.summary);
-    out.push_back(std::move(e));
-  }
-  return out;
-}
+std::vector<CatalogEntry> controllerEntries() { return registeredEntries(controllers::controllerRegistry()); }
+
+std::vector<CatalogEntry> observerEntries() { return registeredEntries(observerRegistry()); }
 
 /// "control, step, touchdown": the samples an observer subscribes to.
 std::string samplesText(unsigned samples) {
