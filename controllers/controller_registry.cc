@@ -8,56 +8,31 @@ std::map<std::string, ControllerType>& registry() {
   static std::map<std::string, ControllerType> r;
   return r;
 }
-/// The fields every option kind has.
-OptionKey optionOf(std::string key, OptionType type, OptionValue fallback, std::string meaning) {
-  OptionKey k;
-  k.key = std::move(key);
-  k.type = type;
-  k.fallback = std::move(fallback);
-  k.meaning = std::move(meaning);
-  return k;
-}
 }  // namespace
 
 OptionKey numberOption(std::string key, double fallback, double lo, double hi, std::string unit,
                        std::string meaning, bool lo_open) {
-  OptionKey k = optionOf(std::move(key), OptionType::kNumber, fallback, std::move(meaning));
-  k.unit = std::move(unit);
-  k.lo = lo;
-  k.hi = hi;
-  k.lo_open = lo_open;
-  return k;
+  return config::numberKey(std::move(key), lo, hi, std::move(unit), std::move(meaning), fallback, lo_open);
 }
 
 OptionKey integerOption(std::string key, int64_t fallback, int64_t lo, int64_t hi, std::string meaning) {
-  OptionKey k = optionOf(std::move(key), OptionType::kInteger, fallback, std::move(meaning));
-  k.lo = static_cast<double>(lo);
-  k.hi = static_cast<double>(hi);
-  return k;
+  return config::integerKey(std::move(key), lo, hi, std::move(meaning), fallback);
 }
 
 OptionKey boolOption(std::string key, bool fallback, std::string meaning) {
-  return optionOf(std::move(key), OptionType::kBool, fallback, std::move(meaning));
+  return config::boolKey(std::move(key), fallback, std::move(meaning));
 }
 
 OptionKey stringOption(std::string key, std::string fallback, std::vector<std::string> allowed,
                        std::string meaning) {
-  OptionKey k = optionOf(std::move(key), OptionType::kString, std::move(fallback), std::move(meaning));
-  k.allowed = std::move(allowed);
-  return k;
+  return config::stringKey(std::move(key), std::move(allowed), std::move(fallback), std::move(meaning));
 }
 
 OptionKey numbersOption(std::string key, std::vector<double> fallback, size_t count, double lo, double hi,
                         std::string unit, std::string meaning, std::string default_doc) {
   // An empty fallback means "no default" (the builder derives one).
-  OptionKey k = optionOf(std::move(key), OptionType::kNumberList,
-                         fallback.empty() ? OptionValue{} : OptionValue{std::move(fallback)}, std::move(meaning));
-  k.unit = std::move(unit);
-  k.lo = lo;
-  k.hi = hi;
-  k.count = count;
-  k.default_doc = std::move(default_doc);
-  return k;
+  return config::fixedNumberListKey(std::move(key), std::move(fallback), count, lo, hi, std::move(unit),
+                                    std::move(meaning), std::move(default_doc));
 }
 
 const OptionValue& Options::at(const std::string& key) const {

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "controllers/controller.h"
+#include "config/key_spec.h"
 #include "controllers/time_scale_tracker.h"
 #include "gait/gait_file.h"
 #include "model/five_link_model.h"
@@ -62,26 +63,16 @@ struct BuildError : std::invalid_argument {
 
 // ---------------------------------------------------------------- options
 
-enum class OptionType { kNumber, kInteger, kBool, kString, kNumberList };
-
+/// A declared [controller.options] key is a row of the one key type of every
+/// key table (config/key_spec.h): name (the leaf), type, unit, range,
+/// default and meaning. The harness reads, checks, resolves and documents it
+/// as it does a scenario key.
+using OptionKey = config::KeySpec;
+using OptionType = config::KeyType;
 /// An option's value; monostate = none (a derived default).
-using OptionValue = std::variant<std::monostate, double, int64_t, bool, std::string, std::vector<double>>;
+using OptionValue = config::KeyValue;
 
-/// One declared [controller.options] key: the same fields as a row of the
-/// scenario key table (harness/config/scenario_keys.h).
-struct OptionKey {
-  std::string key;  ///< leaf name, e.g. "kp"
-  OptionType type = OptionType::kNumber;
-  std::string unit;  ///< printed after ranges
-  double lo = 0.0, hi = 0.0;  ///< kNumber, kInteger, kNumberList (each element)
-  bool lo_open = false;       ///< kNumber: (lo, hi]
-  size_t count = 0;           ///< kNumberList: number of elements
-  std::vector<std::string> allowed;  ///< kString: allowed values (empty = any)
-  OptionValue fallback;              ///< default; monostate = derived (default_doc says how)
-  std::string default_doc;           ///< docs text of a derived default
-  std::string meaning;               ///< one line for the docs
-};
-
+/// The rows of OptionKey, in the argument order of a controller file.
 OptionKey numberOption(std::string key, double fallback, double lo, double hi, std::string unit,
                        std::string meaning, bool lo_open = false);
 OptionKey integerOption(std::string key, int64_t fallback, int64_t lo, int64_t hi, std::string meaning);

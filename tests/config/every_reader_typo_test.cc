@@ -13,10 +13,14 @@
 #include <functional>
 #include <sstream>
 #include <string>
+#include <type_traits>
 
 #include "controllers/signal_quantities.h"
 #include "gait/posture_spec.h"
+#include "config/key_spec.h"
 #include "harness/config/controller_options.h"
+#include "harness/config/disturbance_kind.h"
+#include "harness/config/scenario_keys.h"
 #include "harness/config/scenario.h"
 #include "harness/sweep/sweep.h"
 #include "model/robot_file.h"
@@ -94,6 +98,50 @@ TEST(EveryReaderTypo, DisturbanceKey) {
   const std::string e = errorOf([&] { loadScenario(path); });
   EXPECT_THAT(e, HasSubstr(path + ":4: unknown key 'disturbance[0].magnitud' (allowed: "));
   EXPECT_THAT(e, HasSubstr("; did you mean 'disturbance[0].magnitude'?"));
+}
+
+// Scenario keys, controller options and disturbance keys are rows of the one
+// key type (config/key_spec.h), read by one function: a value outside its
+// range gets the same one-line message from each table.
+static_assert(std::is_base_of_v<config::KeySpec, ScenarioKey>);
+static_assert(std::is_same_v<controllers::OptionKey, config::KeySpec>);
+static_assert(std::is_same_v<DisturbanceKey, config::KeySpec>);
+
+TEST(OneKeyRow, AValueOutOfRangeReadsTheSameInEveryKeyTable) {
+  const std::string path = write(scratch("one_row") / "r.toml",
+                                 "name = \"t\"\n"                                     // 1
+                                 "[controller]\n"                                     // 2
+                                 "type = \"pd_walk\"\n"                               // 3
+                                 "[controller.options]\n"                             // 4
+                                 "kd = -1.0\n"                                        // 5
+                                 "[initial]\n"                                        // 6
+                                 "gait = \"models/gaits/dehghani_step035.json\"\n"    // 7
+                                 "[stop]\n"                                           // 8
+                                 "duration = -1.0\n");                                // 9
+  EXPECT_EQ(errorOf([&] { loadScenario(path); }), path + ":9: key 'stop.duration' = -1 is outside (0, 600] s");
+  const std::string fixed = write(scratch("one_row") / "r2.toml",
+                                  "name = \"t\"\n"                                    // 1
+                                  "[controller]\n"                                    // 2
+                                  "type = \"pd_walk\"\n"                              // 3
+                                  "[controller.options]\n"                            // 4
+                                  "kd = -1.0\n"                                       // 5
+                                  "[initial]\n"                                       // 6
+                                  "gait = \"models/gaits/dehghani_step035.json\"\n"   // 7
+                                  "[[disturbance]]\n"                                 // 8
+                                  "kind = \"push\"\n"                                 // 9
+                                  "magnitude = -1.0\n");                              // 10
+  EXPECT_EQ(errorOf([&] { loadScenario(fixed); }),
+            fixed + ":10: key 'disturbance[0].magnitude' = -1 is outside [0, 10000] N");
+  const std::string options = write(scratch("one_row") / "r3.toml",
+                                    "name = \"t\"\n"                                  // 1
+                                    "[controller]\n"                                  // 2
+                                    "type = \"pd_walk\"\n"                            // 3
+                                    "[controller.options]\n"                          // 4
+                                    "kd = -1.0\n"                                     // 5
+                                    "[initial]\n"                                     // 6
+                                    "gait = \"models/gaits/dehghani_step035.json\"\n");  // 7
+  EXPECT_EQ(errorOf([&] { resolveControllerOptions(loadScenario(options)); }),
+            options + ":5: key 'controller.options.kd' = -1 is outside [0, 10000] N·m·s/rad");
 }
 
 TEST(EveryReaderTypo, SweepKeyAndSweptScenarioKey) {

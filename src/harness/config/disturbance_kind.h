@@ -18,39 +18,22 @@
 #include <variant>
 #include <vector>
 
+#include "config/key_spec.h"
+
 namespace fivelink::harness {
 
 struct DisturbanceSpec;
 
+/// A disturbance kind's key is a row of the one key type of every key table
+/// (config/key_spec.h): its name in the entry, type, unit, range, default
+/// and meaning. Kinds build their rows with the config constructors below.
+using DisturbanceKey = config::KeySpec;
 /// A value of one disturbance key.
-using DisturbanceValue = std::variant<double, int64_t, std::string, std::vector<double>>;
-
-enum class DisturbanceKeyType { kNumber, kInteger, kString, kNumberList };
-
-struct DisturbanceKey {
-  std::string key{};
-  DisturbanceKeyType type = DisturbanceKeyType::kNumber;
-  double lo = 0.0, hi = 0.0;
-  bool lo_open = false;
-  std::string unit{};
-  std::vector<std::string> allowed{};  ///< kString: the allowed values
-  bool has_default = false;
-  DisturbanceValue fallback = 0.0;
-  std::string default_doc{};           ///< docs text when there is no plain default
-  std::string meaning{};
-};
-
-/// A number in [lo, hi] (or (lo, hi] with `lo_open`); without `fallback` the
-/// key has no value unless given (or a rule gives one; `default_doc` says which).
-DisturbanceKey numberKey(std::string key, double lo, double hi, std::string unit, std::string meaning,
-                         std::optional<double> fallback = std::nullopt, bool lo_open = false,
-                         std::string default_doc = "");
-DisturbanceKey integerKey(std::string key, int64_t lo, int64_t hi, std::string meaning,
-                          std::optional<int64_t> fallback = std::nullopt, std::string default_doc = "");
-DisturbanceKey stringKey(std::string key, std::vector<std::string> allowed, std::string fallback,
-                         std::string meaning);
-/// 1 to 100 numbers, each in [lo, hi]; no default.
-DisturbanceKey numberListKey(std::string key, double lo, double hi, std::string unit, std::string meaning);
+using DisturbanceValue = config::KeyValue;
+using config::integerKey;
+using config::numberKey;
+using config::numberListKey;
+using config::stringKey;
 
 /// Rules between the keys of one entry, after every key is read: throws
 /// ScenarioError (requireRule) or completes defaults that depend on other keys.

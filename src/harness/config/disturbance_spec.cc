@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "config/key_spec.h"
 #include "config/key_suggestion.h"
 #include "harness/config/file_paths.h"
 #include "harness/config/scenario.h"
@@ -16,26 +17,6 @@
 
 namespace fivelink::harness {
 namespace {
-
-using T = DisturbanceKeyType;
-
-/// Reads a variable-length array of numbers in [lo, hi].
-std::vector<double> readList(TomlReader& r, const DisturbanceKey& k) {
-  const toml::node* n = r.node(k.key);
-  const toml::array* a = n ? n->as_array() : nullptr;
-  if (!a || a->empty() || a->size() > 100)
-    throw ScenarioError(fmt::format("{} must be a list of 1 to 100 numbers", r.where(k.key)));
-  std::vector<double> out;
-  for (const auto& e : *a) {
-    const auto v = e.value<double>();
-    if (!v || !(e.is_floating_point() || e.is_integer()))
-      throw ScenarioError(fmt::format("{} must hold numbers only", r.where(k.key)));
-    if (!(std::isfinite(*v) && *v >= k.lo && *v <= k.hi))
-      throw ScenarioError(fmt::format("{} holds {}, outside [{}, {}] {}", r.where(k.key), *v, k.lo, k.hi, k.unit));
-    out.push_back(*v);
-  }
-  return out;
-}
 
 const DisturbanceKey* findKey(const DisturbanceKind& kind, const std::string& key) {
   for (const DisturbanceKey& k : kind.keys)
@@ -49,28 +30,12 @@ std::vector<std::string> allowedKeys(const DisturbanceKind& kind) {
   return out;
 }
 
-/// Reads one key of an entry into `d`.
+/// Reads one key of an entry into `d` (its default when absent, if it has one).
 void readOne(TomlReader& r, const DisturbanceKey& k, DisturbanceSpec& d) {
   d.key_where[k.key] = r.where(k.key);
-  if (!r.has(k.key)) {
-    if (k.has_default) d.values[k.key] = k.fallback;
-    return;
-  }
-  d.given.insert(k.key);
-  switch (k.type) {
-    case T::kNumber:
-      d.values[k.key] = r.number(k.key, 0.0, k.lo, k.hi, k.unit, k.lo_open);
-      break;
-    case T::kInteger:
-      d.values[k.key] = r.integer64(k.key, 0, static_cast<int64_t>(k.lo), static_cast<int64_t>(k.hi));
-      break;
-    case T::kString:
-      d.values[k.key] = r.string(k.key, "", k.allowed);
-      break;
-    case T::kNumberList:
-      d.values[k.key] = readList(r, k);
-      break;
-  }
+  if (r.has(k.key)) d.given.insert(k.key);
+  DisturbanceValue v = config::readKeyValue(k, r);
+  if (!std::holds_alternative<std::monostate>(v)) d.values[k.key] = std::move(v);
 }
 
 bool isName(const std::string& s) {
@@ -160,19 +125,7 @@ toml::array resolvedDisturbances(const std::vector<DisturbanceSpec>& specs) {
     t.insert("name", d.name);
     for (const DisturbanceKey& k : findDisturbanceKind(d.kind)->keys) {
       const auto it = d.values.find(k.key);
-      if (it == d.values.end()) continue;
-      std::visit(
-          [&](const auto& v) {
-            using V = std::decay_t<decltype(v)>;
-            if constexpr (std::is_same_v<V, std::vector<double>>) {
-              toml::array a;
-              for (double x : v) a.push_back(x);
-              t.insert(k.key, a);
-            } else {
-              t.insert(k.key, v);
-            }
-          },
-          it->second);
+      if (it != d.values.end()) config::insertKeyValue(t, k.key, it->second);
     }
     arr.push_back(t);
   }

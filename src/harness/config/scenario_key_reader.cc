@@ -48,36 +48,14 @@ KeyRead readKey(const ScenarioKey& k, TomlReader& r, const std::string& leaf) {
   out.given = r.has(leaf);
   out.where = r.where(leaf);
   out.source = r.source();
-  const bool optional = std::holds_alternative<std::monostate>(k.fallback);
-  if (optional && !out.given && k.type != KeyType::kTable) {
-    r.take(leaf);
+  if (k.type == KeyType::kTable) {  // free-form: the row's owner checks the sub-keys
+    if (const toml::table* t = r.rawTable(leaf)) {
+      out.value = *t;
+      for (const auto& [key, v] : *t) out.lines[std::string(key.str())] = v.source().begin.line;
+    }
     return out;
   }
-  switch (k.type) {
-    case KeyType::kNumber:
-      out.value = r.number(leaf, optional ? 0.0 : std::get<double>(k.fallback), k.lo, k.hi, k.unit, k.lo_open);
-      break;
-    case KeyType::kInteger:
-      out.value = r.integer64(leaf, optional ? 0 : std::get<int64_t>(k.fallback), static_cast<int64_t>(k.lo),
-                              static_cast<int64_t>(k.hi));
-      break;
-    case KeyType::kBool:
-      out.value = r.boolean(leaf, optional ? false : std::get<bool>(k.fallback));
-      break;
-    case KeyType::kString:
-    case KeyType::kPath:
-      out.value = r.string(leaf, optional ? "" : std::get<std::string>(k.fallback), k.allowed);
-      break;
-    case KeyType::kNumberList:
-      out.value = r.numbers(leaf, std::get<std::vector<double>>(k.fallback), k.count, k.lo, k.hi, k.unit);
-      break;
-    case KeyType::kTable:
-      if (const toml::table* t = r.rawTable(leaf)) {
-        out.value = *t;
-        for (const auto& [key, v] : *t) out.lines[std::string(key.str())] = v.source().begin.line;
-      }
-      break;
-  }
+  std::visit([&out](auto&& v) { out.value = std::move(v); }, config::readKeyValue(k, r, leaf));
   return out;
 }
 
@@ -128,7 +106,7 @@ const ScenarioKey& checkScenarioKey(const std::string& dotted, const toml::node&
 toml::table resolvedScenarioTable(const Scenario& s) {
   toml::table out;
   for (const ScenarioKey& k : scenarioKeys()) {
-    const KeyValue v = k.resolved(s);
+    const ScenarioValue v = k.resolved(s);
     std::visit(
         [&](const auto& x) {
           using T = std::decay_t<decltype(x)>;

@@ -44,41 +44,41 @@ ScenarioKey bound(ScenarioKey k, Field field) {
   k.store = [field](Scenario& s, const KeyRead& r) {
     if (const T* v = as<T>(r)) field(s) = *v;
   };
-  k.resolved = [field](const Scenario& s) -> KeyValue { return field(s); };
+  k.resolved = [field](const Scenario& s) -> ScenarioValue { return field(s); };
   return k;
 }
 
 template <class Field>
 ScenarioKey number(std::string key, double fallback, double lo, double hi, std::string unit,
                    std::string meaning, Field field, bool lo_open = false) {
-  ScenarioKey k{.key = std::move(key), .type = KeyType::kNumber, .unit = std::move(unit),
+  ScenarioKey k{config::KeySpec{.key = std::move(key), .type = KeyType::kNumber, .unit = std::move(unit),
                 .lo = lo, .hi = hi, .lo_open = lo_open, .fallback = fallback,
-                .meaning = std::move(meaning)};
+                .meaning = std::move(meaning)}};
   return bound<double>(std::move(k), field);
 }
 
 template <class Field>
 ScenarioKey integer(std::string key, int64_t fallback, int64_t lo, int64_t hi, std::string meaning,
                     Field field) {
-  ScenarioKey k{.key = std::move(key), .type = KeyType::kInteger, .lo = double(lo), .hi = double(hi),
-                .fallback = fallback, .meaning = std::move(meaning)};
+  ScenarioKey k{config::KeySpec{.key = std::move(key), .type = KeyType::kInteger, .lo = double(lo), .hi = double(hi),
+                .fallback = fallback, .meaning = std::move(meaning)}};
   k.store = [field](Scenario& s, const KeyRead& r) { field(s) = static_cast<int>(std::get<int64_t>(r.value)); };
-  k.resolved = [field](const Scenario& s) -> KeyValue { return int64_t{field(s)}; };
+  k.resolved = [field](const Scenario& s) -> ScenarioValue { return int64_t{field(s)}; };
   return k;
 }
 
 template <class Field>
 ScenarioKey boolean(std::string key, bool fallback, std::string meaning, Field field) {
-  ScenarioKey k{.key = std::move(key), .type = KeyType::kBool, .fallback = fallback,
-                .meaning = std::move(meaning)};
+  ScenarioKey k{config::KeySpec{.key = std::move(key), .type = KeyType::kBool, .fallback = fallback,
+                .meaning = std::move(meaning)}};
   return bound<bool>(std::move(k), field);
 }
 
 template <class Field>
-ScenarioKey text(std::string key, KeyValue fallback, std::vector<std::string> allowed,
+ScenarioKey text(std::string key, config::KeyValue fallback, std::vector<std::string> allowed,
                  std::string meaning, Field field) {
-  ScenarioKey k{.key = std::move(key), .type = KeyType::kString, .allowed = std::move(allowed),
-                .fallback = std::move(fallback), .meaning = std::move(meaning)};
+  ScenarioKey k{config::KeySpec{.key = std::move(key), .type = KeyType::kString, .allowed = std::move(allowed),
+                .fallback = std::move(fallback), .meaning = std::move(meaning)}};
   return bound<std::string>(std::move(k), field);
 }
 
@@ -86,12 +86,12 @@ ScenarioKey text(std::string key, KeyValue fallback, std::vector<std::string> al
 template <class Field>
 ScenarioKey optionalNumber(std::string key, double lo, double hi, std::string unit,
                            std::string default_doc, std::string meaning, Field field) {
-  ScenarioKey k{.key = std::move(key), .type = KeyType::kNumber, .unit = std::move(unit), .lo = lo,
-                .hi = hi, .default_doc = std::move(default_doc), .meaning = std::move(meaning)};
+  ScenarioKey k{config::KeySpec{.key = std::move(key), .type = KeyType::kNumber, .unit = std::move(unit), .lo = lo,
+                .hi = hi, .default_doc = std::move(default_doc), .meaning = std::move(meaning)}};
   k.store = [field](Scenario& s, const KeyRead& r) {
     if (const double* v = as<double>(r)) field(s) = *v;
   };
-  k.resolved = [field](const Scenario& s) -> KeyValue {
+  k.resolved = [field](const Scenario& s) -> ScenarioValue {
     if (field(s)) return *field(s);
     return {};
   };
@@ -101,14 +101,14 @@ ScenarioKey optionalNumber(std::string key, double lo, double hi, std::string un
 ScenarioKey vector5(std::string key, std::vector<double> fallback, double lo, double hi,
                     std::string unit, std::string default_doc, std::string meaning,
                     model::Vec5 InitialSpec::*member) {
-  ScenarioKey k{.key = std::move(key), .type = KeyType::kNumberList, .unit = std::move(unit), .lo = lo,
+  ScenarioKey k{config::KeySpec{.key = std::move(key), .type = KeyType::kNumberList, .unit = std::move(unit), .lo = lo,
                 .hi = hi, .count = 5, .fallback = std::move(fallback), .default_doc = std::move(default_doc),
-                .meaning = std::move(meaning)};
+                .meaning = std::move(meaning)}};
   k.store = [member](Scenario& s, const KeyRead& r) {
     const auto& v = std::get<std::vector<double>>(r.value);
     for (int i = 0; i < 5; ++i) (s.initial.*member)(i) = v[i];
   };
-  k.resolved = [member](const Scenario& s) -> KeyValue {
+  k.resolved = [member](const Scenario& s) -> ScenarioValue {
     std::vector<double> v(5);
     for (int i = 0; i < 5; ++i) v[i] = (s.initial.*member)(i);
     return v;
@@ -134,23 +134,25 @@ void addFactors(std::vector<ScenarioKey>& keys, const std::string& prefix, bool 
                                       fmt::join(fields, ", "), fmt::join(kLinks, ", "));
   bool first = true;
   for (const std::string& f : fields) {
-    ScenarioKey all{.key = prefix + "." + f, .type = KeyType::kNumber, .unit = kFactor, .lo = kScaleLo,
-                    .hi = kScaleHi, .fallback = 1.0, .meaning = doc, .doc_key = first ? family : "-"};
+    ScenarioKey all{config::KeySpec{.key = prefix + "." + f, .type = KeyType::kNumber, .unit = kFactor, .lo = kScaleLo,
+                    .hi = kScaleHi, .fallback = 1.0, .meaning = doc}};
+    all.doc_key = first ? family : "-";
     first = false;
     all.store = [of, f](Scenario& s, const KeyRead& r) {
       for (int k = 0; k < 5; ++k) scaleField(of(s).link(k), f) *= std::get<double>(r.value);
     };
-    all.resolved = [](const Scenario&) -> KeyValue { return {}; };  // folded into the link keys
+    all.resolved = [](const Scenario&) -> ScenarioValue { return {}; };  // folded into the link keys
     keys.push_back(std::move(all));
   }
   for (const std::string& f : fields) {
     for (int link = 0; link < 5; ++link) {
-      ScenarioKey k{.key = prefix + "." + kLinks[link] + "_" + f, .type = KeyType::kNumber, .unit = kFactor,
-                    .lo = kScaleLo, .hi = kScaleHi, .fallback = 1.0, .meaning = doc, .doc_key = "-"};
+      ScenarioKey k{config::KeySpec{.key = prefix + "." + kLinks[link] + "_" + f, .type = KeyType::kNumber, .unit = kFactor,
+                    .lo = kScaleLo, .hi = kScaleHi, .fallback = 1.0, .meaning = doc}};
+      k.doc_key = "-";
       k.store = [of, f, link](Scenario& s, const KeyRead& r) {
         scaleField(of(s).link(link), f) *= std::get<double>(r.value);
       };
-      k.resolved = [of, f, link](const Scenario& s) -> KeyValue {
+      k.resolved = [of, f, link](const Scenario& s) -> ScenarioValue {
         return scaleField(of(const_cast<Scenario&>(s)).link(link), f);
       };
       keys.push_back(std::move(k));
@@ -167,7 +169,7 @@ ScenarioKey huntCrossley(std::string leaf, double fallback, double lo, double hi
                          std::string meaning, Field field, bool lo_open = false) {
   ScenarioKey k = number("plant.hunt_crossley." + leaf, fallback, lo, hi, std::move(unit), std::move(meaning),
                          field, lo_open);
-  k.resolved = [field](const Scenario& s) -> KeyValue {
+  k.resolved = [field](const Scenario& s) -> ScenarioValue {
     if (s.plant.contact != "hunt_crossley") return {};
     return field(s);
   };
@@ -177,8 +179,8 @@ ScenarioKey huntCrossley(std::string leaf, double fallback, double lo, double hi
 /// A path key: the written value is looked up by the rule of file_paths.h.
 ScenarioKey path(std::string key, std::string default_doc, std::string meaning, std::string what,
                  std::string& (*field)(Scenario&)) {
-  ScenarioKey k{.key = std::move(key), .type = KeyType::kPath, .default_doc = std::move(default_doc),
-                .meaning = std::move(meaning)};
+  ScenarioKey k{config::KeySpec{.key = std::move(key), .type = KeyType::kPath, .default_doc = std::move(default_doc),
+                .meaning = std::move(meaning)}};
   k.store = [field, what](Scenario& s, const KeyRead& r) {
     const std::string* written = as<std::string>(r);
     if (!written || written->empty()) return;
@@ -188,7 +190,7 @@ ScenarioKey path(std::string key, std::string default_doc, std::string meaning, 
                                       f.triedList()));
     field(s) = f.path;
   };
-  k.resolved = [field](const Scenario& s) -> KeyValue {
+  k.resolved = [field](const Scenario& s) -> ScenarioValue {
     const std::string& v = field(const_cast<Scenario&>(s));
     if (v.empty()) return {};
     return v;
@@ -199,8 +201,9 @@ ScenarioKey path(std::string key, std::string default_doc, std::string meaning, 
 /// A deprecated name of a robot key: its value goes to `field`, with one
 /// deprecation line per key and process on stderr.
 ScenarioKey robotAlias(std::string key, std::string replacement) {
-  ScenarioKey k{.key = key, .type = KeyType::kString, .default_doc = "-",
-                .meaning = fmt::format("deprecated name of `{}`", replacement), .doc_key = "-"};
+  ScenarioKey k{config::KeySpec{.key = key, .type = KeyType::kString, .default_doc = "-",
+                .meaning = fmt::format("deprecated name of `{}`", replacement)}};
+  k.doc_key = "-";
   k.store = [key, replacement](Scenario& s, const KeyRead& r) {
     const std::string* v = as<std::string>(r);
     if (!v) return;
@@ -213,7 +216,7 @@ ScenarioKey robotAlias(std::string key, std::string replacement) {
     }
     s.alias_values[replacement] = {r.where, *v};  // resolved by the key that follows
   };
-  k.resolved = [](const Scenario&) -> KeyValue { return {}; };
+  k.resolved = [](const Scenario&) -> ScenarioValue { return {}; };
   return k;
 }
 
@@ -223,8 +226,8 @@ ScenarioKey robotAlias(std::string key, std::string replacement) {
 ScenarioKey robotKey(std::string key, std::string default_doc, std::string meaning,
                      std::string& (*field)(Scenario&), std::string& (*fallback_field)(Scenario&),
                      ReadRobot& (*read)(Scenario&), ReadRobot& (*fallback_read)(Scenario&)) {
-  ScenarioKey k{.key = std::move(key), .type = KeyType::kString, .default_doc = std::move(default_doc),
-                .meaning = std::move(meaning)};
+  ScenarioKey k{config::KeySpec{.key = std::move(key), .type = KeyType::kString, .default_doc = std::move(default_doc),
+                .meaning = std::move(meaning)}};
   const std::string name = k.key;
   k.store = [field, fallback_field, read, fallback_read, name](Scenario& s, const KeyRead& r) {
     std::string& out = field(s);
@@ -258,7 +261,7 @@ ScenarioKey robotKey(std::string key, std::string default_doc, std::string meani
     }
     out = written;
   };
-  k.resolved = [field](const Scenario& s) -> KeyValue { return field(const_cast<Scenario&>(s)); };
+  k.resolved = [field](const Scenario& s) -> ScenarioValue { return field(const_cast<Scenario&>(s)); };
   return k;
 }
 
@@ -369,15 +372,15 @@ std::vector<ScenarioKey> buildKeys() {
                [](Scenario& s) -> ReadRobot& { return s.plant.robot_read; }));
   addFactors(keys, "controller.mismatch", true, controllerMismatch, "factors of the controller's model");
   {
-    ScenarioKey k{.key = "controller.options", .type = KeyType::kTable, .default_doc = "{}",
-                  .meaning = "the keys the controller type declares (below)"};
+    ScenarioKey k{config::KeySpec{.key = "controller.options", .type = KeyType::kTable, .default_doc = "{}",
+                  .meaning = "the keys the controller type declares (below)"}};
     k.store = [](Scenario& s, const KeyRead& r) {
       if (const toml::table* t = as<toml::table>(r)) {
         s.controller.options = *t;
         s.controller.option_lines = r.lines;
       }
     };
-    k.resolved = [](const Scenario& s) -> KeyValue { return resolvedControllerOptions(s); };
+    k.resolved = [](const Scenario& s) -> ScenarioValue { return resolvedControllerOptions(s); };
     add(k);
   }
 
@@ -440,7 +443,7 @@ std::vector<ScenarioKey> buildKeys() {
         throw ScenarioError(fmt::format("{} = \"{}\" must name a scenario ([A-Za-z0-9_-]+)", r.where,
                                         s.record.compare_with));
     };
-    k.resolved = [](const Scenario& s) -> KeyValue {
+    k.resolved = [](const Scenario& s) -> ScenarioValue {
       if (s.record.compare_with.empty()) return {};
       return s.record.compare_with;
     };

@@ -11,6 +11,7 @@
 #include <variant>
 #include <vector>
 
+#include "config/key_spec.h"
 #include "config/toml_reader.h"
 #include "harness/config/scenario.h"
 
@@ -22,47 +23,32 @@ namespace fivelink::harness {
 
 using config::TomlReader;
 
-enum class KeyType {
-  kNumber,      ///< double (an integer literal is accepted), range [lo, hi] or (lo, hi]
-  kInteger,     ///< int64 in [lo, hi]
-  kBool,
-  kString,      ///< free text, or one of `allowed`
-  kNumberList,  ///< an array of exactly `count` numbers, each in [lo, hi]
-  kPath,        ///< a file, found by the rule of harness/file_paths.h
-  kTable,       ///< a free-form sub-table checked elsewhere (controller options)
-};
+using config::KeyType;
 
-/// A key's value; monostate = none (no fixed default, or not written).
-using KeyValue =
+/// A scenario key's read or resolved value: a row's value (config::KeyValue)
+/// or, for the kTable row controller.options, the free-form table.
+using ScenarioValue =
     std::variant<std::monostate, double, int64_t, bool, std::string, std::vector<double>, config::Table>;
 
 /// One key as read from a scenario table, handed to ScenarioKey::store.
 struct KeyRead {
-  KeyValue value;            ///< the file's value, else the key's default (may be monostate)
+  ScenarioValue value;       ///< the file's value, else the key's default (may be monostate)
   bool given = false;        ///< the key is in the table
   std::string where;         ///< "FILE:LINE: key 'a.b'" for messages
   std::string source;        ///< the scenario file (relative paths start from it)
   std::map<std::string, uint32_t> lines;  ///< kTable: source line of each sub-key
 };
 
-struct ScenarioKey {
-  std::string key;   ///< dotted, e.g. "plant.step.height"
-  KeyType type = KeyType::kNumber;
-  std::string unit;  ///< printed after ranges, e.g. "m", "(factor 1+E)"
-  double lo = 0.0, hi = 0.0;
-  bool lo_open = false;
-  size_t count = 0;                  ///< kNumberList: number of elements
-  std::vector<std::string> allowed;  ///< kString: the allowed values (empty = any)
-  KeyValue fallback;                 ///< the default; monostate = derived or absent
-  std::string default_doc;           ///< docs text of a derived default
-  std::string meaning;               ///< one line for the docs
+/// A scenario key: the one key row (config/key_spec.h, with the dotted key as
+/// its name) and where its value goes in a Scenario.
+struct ScenarioKey : config::KeySpec {
   /// Docs row label relative to the section; "" = the key itself, "-" = not
   /// listed (a member of a family documented by its first key).
   std::string doc_key;
   /// Writes the read value into the scenario (may throw ScenarioError).
   std::function<void(Scenario&, const KeyRead&)> store;
   /// The value the run used, for scenario.resolved.toml; monostate = not written.
-  std::function<KeyValue(const Scenario&)> resolved;
+  std::function<ScenarioValue(const Scenario&)> resolved;
 };
 
 /// Every scenario key, in file order (sections top level, plant, controller,

@@ -170,7 +170,11 @@ json summaryJson(const RunSummary& r) {
       json keys = json::object(), applied = json::object();
       for (const auto& entry : d.values) {  // no structured binding: clang 14 cannot capture one
         const std::string& k = entry.first;
-        std::visit([&](const auto& x) { keys[k] = x; }, entry.second);
+        std::visit(
+            [&](const auto& x) {
+              if constexpr (!std::is_same_v<std::decay_t<decltype(x)>, std::monostate>) keys[k] = x;
+            },
+            entry.second);
       }
       for (const auto& [k, v] : d.applied) applied[k] = v;
       list.push_back({{"kind", d.kind}, {"name", d.name}, {"keys", keys}, {"applied", applied}});
