@@ -16,7 +16,7 @@ if(TARGET fivelink_harness)
   # the prefix "with_user_type/".
   add_executable(plugin_user_type_tests extra_user_controller.cc user_disturbance_kind.cc
                  user_disturbance_test.cc registry_test.cc
-                 peak_hip_observer.cc user_observer_test.cc observer_registry_test.cc
+                 peak_hip_observer.cc user_observer_test.cc user_observer_sweep_test.cc observer_registry_test.cc
                  ${CMAKE_SOURCE_DIR}/tests/harness/scenario_errors_test.cc
                  ${CMAKE_SOURCE_DIR}/tests/disturbance/keys_test.cc
                  ${CMAKE_SOURCE_DIR}/tests/harness/output_schema_test.cc
