@@ -6,6 +6,16 @@ if(TARGET fivelink_harness)
   fivelink_add_test(plugin_tests SOURCES registry_test.cc pd_walk_test.cc observer_registry_test.cc
                     LIBS fivelink_harness)
 
+  # A program linking a user's observer named like a key the harness writes
+  # in metrics (clashing_observer_program.cc) must stop before main() with the
+  # registry's message; plugin_clash_tests runs it as a child process.
+  add_executable(clashing_observer_program clashing_observer_program.cc)
+  fivelink_sanitizer_options(clashing_observer_program)
+  target_link_libraries(clashing_observer_program PRIVATE fivelink_harness_output)
+  fivelink_add_test(plugin_clash_tests SOURCES clashing_observer_test.cc)
+  target_compile_definitions(plugin_clash_tests PRIVATE FIVELINK_BINARY="$<TARGET_FILE:clashing_observer_program>")
+  add_dependencies(plugin_clash_tests clashing_observer_program)
+
   # The tests that know the controller types, the disturbance kinds and the
   # observers (registries, scenario errors, disturbance keys, summary and
   # schema keys, the generated docs) once more with a user's own controller

@@ -1,6 +1,7 @@
 #include "harness/metrics/observer_registry.h"
 
 #include <algorithm>
+#include <set>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -11,6 +12,17 @@ namespace {
 std::map<std::string, ObserverType>& registry() {
   static std::map<std::string, ObserverType> r;  // built on first use: safe from static initialisers
   return r;
+}
+
+std::set<std::string>& reservedNames() {
+  static std::set<std::string> r;  // built on first use, as registry()
+  return r;
+}
+
+std::logic_error clash(const ObserverType& type) {
+  return std::logic_error(fmt::format(
+      "{}: observer '{}' has the name of a key the harness writes in metrics (metrics.{}); choose another name",
+      type.source_file, type.name, type.name));
 }
 
 }  // namespace
@@ -43,8 +55,16 @@ bool registerObserver(ObserverType type) {
   if (type.keys.empty())
     throw std::logic_error(fmt::format("{}: observer '{}' declares no schema entry", file, name));
   if (!type.make) throw std::logic_error(fmt::format("{}: observer '{}' has no factory", file, name));
+  if (reservedNames().count(name)) throw clash(type);
   if (!registry().emplace(name, std::move(type)).second)
     throw std::logic_error(fmt::format("{}: observer '{}' registered twice", file, name));
+  return true;
+}
+
+bool reserveMetricsNames(const std::vector<std::string>& names) {
+  for (const std::string& name : names)
+    if (const auto it = registry().find(name); it != registry().end()) throw clash(it->second);
+  reservedNames().insert(names.begin(), names.end());
   return true;
 }
 

@@ -85,8 +85,17 @@ std::vector<const ObserverType*> observerTypesInOrder();
 /// Names of the built-ins, sorted.
 std::vector<std::string> builtinObserverNames();
 /// Registers an observer (used by FIVELINK_REGISTER_OBSERVER); throws
-/// std::logic_error on a duplicate or empty name, no samples or no keys.
+/// std::logic_error on a duplicate or empty name, a name reserved by
+/// reserveMetricsNames, no samples or no keys.
 bool registerObserver(ObserverType type);
+/// Reserves the names of the keys the harness itself writes under "metrics"
+/// (the output layer's list: this layer may not include it, so the output
+/// layer hands it down from a static initialiser, before main()). Both
+/// orders refuse a clash: a later registerObserver of a reserved name
+/// throws, and so does this call when an observer of one of `names` is
+/// registered already. Either throws std::logic_error, one
+/// line naming the observer's file, its name and the harness key.
+bool reserveMetricsNames(const std::vector<std::string>& names);
 
 /// The summary.json key of an entry: "metrics.<name>" or "metrics.<name>.<key>".
 std::string observerSummaryKey(const ObserverType& type, const ObserverKey& key);

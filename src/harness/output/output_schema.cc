@@ -1,10 +1,14 @@
 #include "harness/output/output_schema.h"
 
+#include <set>
+
 #include "harness/metrics/observer_registry.h"
 
 namespace fivelink::harness {
+namespace {
 
-const std::vector<SummaryKey>& summaryKeys() {
+/// The keys the harness writes itself, without the registered observers'.
+const std::vector<SummaryKey>& harnessKeys() {
   static const std::vector<SummaryKey> keys = {
       {"scenario", "", "scenario name"},
       {"status", "", "completed | fell | diverged | error"},
@@ -87,7 +91,23 @@ const std::vector<SummaryKey>& summaryKeys() {
       {"metrics.zeta0_engine_vs_analytic_steps_compared", "", "steps in that comparison"},
       {"metrics.analytic_failure", "", "why the analytic replay stopped early"},
   };
+  return keys;
+}
+
+}  // namespace
+
+std::vector<std::string> harnessMetricsNames() {
+  const std::string prefix = "metrics.";
+  std::set<std::string> names;
+  for (const SummaryKey& k : harnessKeys())
+    if (k.key.compare(0, prefix.size(), prefix) == 0)
+      names.insert(k.key.substr(prefix.size(), k.key.find_first_of(".[", prefix.size()) - prefix.size()));
+  return {names.begin(), names.end()};
+}
+
+const std::vector<SummaryKey>& summaryKeys() {
   static const std::vector<SummaryKey> all = [] {
+    const std::vector<SummaryKey>& keys = harnessKeys();
     // The walking keys are repeated at the top level of summary.json.
     std::vector<SummaryKey> out = keys;
     // The registered observers' blocks, in the registry's order (the built-ins first).

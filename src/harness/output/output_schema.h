@@ -22,6 +22,12 @@ struct SummaryKey {
 /// it (e.g. the per-foot {left, right} objects).
 const std::vector<SummaryKey>& summaryKeys();
 
+/// The names of the keys the harness itself writes in "metrics" (the first
+/// segment of its own "metrics." entries above, the observers' left out),
+/// sorted. No observer may take one (observer_registry.h,
+/// reserveMetricsNames). Safe to call from a static initialiser.
+std::vector<std::string> harnessMetricsNames();
+
 /// {"schema_version": 1, "trace": [...], "summary": [...]}.
 nlohmann::json schemaJson(const std::vector<TraceColumn>& trace_columns);
 

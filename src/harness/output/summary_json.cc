@@ -8,11 +8,18 @@
 #include <fmt/format.h>
 
 #include "harness/metrics/observer_registry.h"
+#include "harness/output/output_schema.h"
 
 namespace fivelink::harness {
 namespace {
 
 using nlohmann::json;
+
+// The names this file writes in "metrics" are reserved in the observer
+// registry before main(), so an observer that takes one is refused where it
+// registers (or, registered first, here), not by the first run that happens
+// to write both. This object is linked wherever a summary can be written.
+const bool kHarnessMetricsNamesReserved = reserveMetricsNames(harnessMetricsNames());
 
 json perFoot(const std::array<double, 2>& v) { return {{"left", v[0]}, {"right", v[1]}}; }
 
@@ -76,6 +83,8 @@ void addObserverBlock(json& m, const ObserverBlock& b) {
   if (it == observerRegistry().end())
     throw std::logic_error(fmt::format("summary: block '{}' is not a registered observer's", b.name));
   const ObserverType& type = it->second;
+  // Refused at registration already (kHarnessMetricsNamesReserved); kept
+  // for a key written here that output_schema.cc does not list.
   if (m.contains(b.name))
     throw std::logic_error(fmt::format("{}: observer '{}' has the name of a key the harness writes in metrics",
                                        type.source_file, b.name));
