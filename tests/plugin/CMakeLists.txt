@@ -6,6 +6,16 @@ if(TARGET fivelink_harness)
   fivelink_add_test(plugin_tests SOURCES registry_test.cc pd_walk_test.cc observer_registry_test.cc
                     LIBS fivelink_harness)
 
+  # A program linking a user's observer named like a key the harness writes
+  # in metrics (clashing_observer_program.cc) must stop before main() with the
+  # registry's message; plugin_clash_tests runs it as a child process.
+  add_executable(clashing_observer_program clashing_observer_program.cc)
+  fivelink_sanitizer_options(clashing_observer_program)
+  target_link_libraries(clashing_observer_program PRIVATE fivelink_harness_output)
+  fivelink_add_test(plugin_clash_tests SOURCES clashing_observer_test.cc)
+  target_compile_definitions(plugin_clash_tests PRIVATE FIVELINK_BINARY="$<TARGET_FILE:clashing_observer_program>")
+  add_dependencies(plugin_clash_tests clashing_observer_program)
+
   # The tests that know the controller types, the disturbance kinds and the
   # observers (registries, scenario errors, disturbance keys, summary and
   # schema keys, the generated docs) once more with a user's own controller
@@ -16,7 +26,7 @@ if(TARGET fivelink_harness)
   # the prefix "with_user_type/".
   add_executable(plugin_user_type_tests extra_user_controller.cc user_disturbance_kind.cc
                  user_disturbance_test.cc registry_test.cc
-                 peak_hip_observer.cc user_observer_test.cc observer_registry_test.cc
+                 peak_hip_observer.cc user_observer_test.cc user_observer_sweep_test.cc observer_registry_test.cc
                  ${CMAKE_SOURCE_DIR}/tests/harness/scenario_errors_test.cc
                  ${CMAKE_SOURCE_DIR}/tests/disturbance/keys_test.cc
                  ${CMAKE_SOURCE_DIR}/tests/harness/output_schema_test.cc
