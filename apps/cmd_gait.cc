@@ -1,5 +1,5 @@
 // `fivelink gait optimize|analyze|front`: seed 002 stable-gait design (§3.2, eqs. (12)-(34))
-// and the front of actuator work against convergence rate (harness/gait_front.h).
+// and the front of actuator work against convergence rate (studies/gait_front.h).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

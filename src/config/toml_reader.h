@@ -9,7 +9,8 @@
 /// nearest known key when one is close (config/key_suggestion.h).
 ///
 /// This header is the one file that includes toml++: every other file sees
-/// a parsed file through the names below (config::Table, ...).
+/// a parsed file through it. The names below (config::Table, ...) are
+/// aliases of toml++'s types, which older code spells directly.
 #include <cstdint>
 #include <map>
 #include <optional>

@@ -1,7 +1,7 @@
 # The harness as libraries, one folder and one static target per concern,
 # each linking only the targets below it (the order of the layer table in
 # tests/repo/check_layers.py, printed in docs/architecture.md):
-#   config -> core -> disturbance, metrics -> output -> run -> sweep
+#   config, core (siblings) -> disturbance, metrics -> output -> run -> sweep
 # (src/studies sits above sweep). fivelink_harness is all of them.
 
 # One library per folder: its *.cc, the include roots src/ and the repository,

@@ -61,7 +61,10 @@ TOML_INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]toml\+\+/')
 TOML_PARSE = re.compile(r'\btoml::parse(_file)?\s*\(')
 TOML_PARSERS = ("src/config/toml_reader.h", "src/config/toml_reader.cc")
 SUFFIXES = (".h", ".hpp", ".cc", ".cpp")
-INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"')
+# "a/b.h" or <a/b.h>: an angle-bracket include of a project header compiles
+# too (every library exports src/ and the root), so both forms are checked;
+# a system or third-party header resolves to no file of the tree and is skipped.
+INCLUDE = re.compile(r'^\s*#\s*include\s*(?:"([^"]+)"|<([^>]+)>)')
 
 
 def layer_of(rel):
@@ -105,7 +108,7 @@ def scan(root):
                 m = INCLUDE.match(line)
                 if not m:
                     continue
-                target = resolve(root, rel, m.group(1))
+                target = resolve(root, rel, m.group(1) or m.group(2))
                 if target is None:
                     continue  # a system or third-party header
                 other = layer_of(target)
@@ -167,6 +170,11 @@ def self_test():
         found = scan(root)
         if len(found) != 1 or not found[0].startswith("src/harness/metrics/bad.cc:2:"):
             failures.append(f"a metric including a sweep header is not found as bad.cc:2: {found}")
+        write(root, "src/harness/metrics/bad.cc", '// a metric\n#include <vector>\n#include <harness/sweep/sweep.h>\n')
+        found = scan(root)
+        if len(found) != 1 or not found[0].startswith("src/harness/metrics/bad.cc:3:"):
+            failures.append(f"an angle-bracket include of a sweep header is not found as bad.cc:3: {found}")
+        os.remove(os.path.join(root, "src/harness/metrics/bad.cc"))
         write(root, TOML_OWNER, "#include <toml++/toml.h>\n")
         if toml_findings(root):
             failures.append(f"the reader's own toml++ include is flagged: {toml_findings(root)}")
@@ -179,7 +187,7 @@ def self_test():
         found = toml_findings(root)
         if len(found) != 1 or not found[0].startswith("tests/x/t.cc:2:"):
             failures.append(f"a toml::parse call outside the reader is not found as tests/x/t.cc:2: {found}")
-    print("self-test: " + ("finds an include of a higher layer, a second toml++ include and a toml::parse call"
+    print("self-test: " + ("finds an include of a higher layer (quoted or angle-bracket), a second toml++ include and a toml::parse call"
                            if not failures
                            else "FAILED: " + "; ".join(failures)))
     return 1 if failures else 0

@@ -12,12 +12,18 @@ import sys
 
 SCANNED = ["src", "apps", "controllers", os.path.join("python", "src")]
 OWNER = os.path.join("src", "common", "parallel_for.cc")
-# A vector of threads is a pool; an atomic size_t / index, or fetch_add whose
+# A vector of threads is a pool; an atomic integer, or fetch_add whose
 # result is compared with a bound or taken as an index, hands out work.
-# (Atomic statistics counters, e.g. the engine's warning count, are fine.)
+# The engine's two statistics counters (MuJoCo warnings, compiled models) are
+# the only atomic integers allowed, by name.
+INTEGRAL = (r"(?:unsigned\s+|signed\s+)?(?:long\s+long|long|int|short|char|unsigned|size_t|ptrdiff_t|"
+            r"u?int(?:8|16|32|64)_t|u?intptr_t)")
+ALLOWED_COUNTERS = re.compile(r"\b(g_warning_count|g_compiled)\b")
 PATTERNS = [
     (re.compile(r"std::vector<\s*std::j?thread\s*>"), "a pool of std::thread workers"),
-    (re.compile(r"std::atomic<\s*(std::)?(size_t|int64_t|uint64_t|ptrdiff_t)\s*>"), "an atomic work counter"),
+    (re.compile(r"std::atomic<\s*(std::)?" + INTEGRAL + r"\s*>"), "an atomic work counter"),
+    (re.compile(r"std::atomic_(?:u?int|u?long|u?llong|size_t|ptrdiff_t|u?int\d+_t|u?intptr_t)\b"),
+     "an atomic work counter"),
     (re.compile(r"fetch_add\s*\([^)]*\)\s*\)?\s*<"), "a work index taken with fetch_add"),
     (re.compile(r"size_t\s+\w+\s*=\s*\w+\.fetch_add"), "a work index taken with fetch_add"),
 ]
@@ -27,6 +33,8 @@ def problems_in(path, text):
     out = []
     for n, line in enumerate(text.splitlines(), 1):
         code = line.split("//", 1)[0]
+        if ALLOWED_COUNTERS.search(code):
+            continue
         for pattern, what in PATTERNS:
             if pattern.search(code):
                 out.append(f"{path}:{n}: {what}; use common::parallelFor (src/common/parallel_for.h)")
@@ -53,9 +61,13 @@ def self_test():
     pool = ("std::atomic<size_t> next{0};\nstd::vector<std::thread> pool;\n"
             "for (size_t i; (i = next.fetch_add(1)) < n;) {}\nconst size_t slot = next.fetch_add(1);\n")
     found = problems_in("x.cc", pool)
-    fine = "// std::vector<std::thread> in a comment\ng_warnings.fetch_add(1);\n"
-    ok = len(found) == 4 and not problems_in("y.cc", fine)
-    print("self-test: " + ("finds a hand-written pool" if ok else f"FAILED: {found}"))
+    counters = ("std::atomic<int> a;\nstd::atomic<long> b;\nstd::atomic<unsigned> c;\nstd::atomic_size_t d;\n"
+                "std::atomic<std::uint32_t> e;\nstd::atomic<unsigned long long> f;\n")
+    fine = ("// std::vector<std::thread> in a comment\ng_warnings.fetch_add(1);\n"
+            "std::atomic<long> g_warning_count{0};\nstd::atomic<bool> stop{false};\n")
+    ok = (len(found) == 4 and len(problems_in("z.cc", counters)) == 6 and not problems_in("y.cc", fine))
+    print("self-test: " + ("finds a hand-written pool and atomic integer counters" if ok
+                           else f"FAILED: {found} {problems_in('z.cc', counters)} {problems_in('y.cc', fine)}"))
     return 0 if ok else 1
 
 
