@@ -8,9 +8,8 @@
 /// line, the dotted key and the allowed range; an unknown key also names the
 /// nearest known key when one is close (config/key_suggestion.h).
 ///
-/// This header is the one file that includes toml++: every other file sees
-/// a parsed file through it. The names below (config::Table, ...) are
-/// aliases of toml++'s types, which older code spells directly.
+/// The one file that includes toml++: others see a parsed file through it, by
+/// the aliases below (config::Table, ...) or, in older code, toml++'s names.
 #include <cstdint>
 #include <map>
 #include <optional>
