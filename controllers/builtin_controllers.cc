@@ -9,6 +9,8 @@
 #include "controllers/dsp_analytic_loop.h"
 #include "controllers/dsp_factory.h"
 #include "controllers/dsp_harness_controller.h"
+#include "controllers/gait_fixed_point.h"
+#include "controllers/time_scale_replay.h"
 #include "controllers/walking_harness_controller.h"
 
 namespace fivelink::controllers {
@@ -157,11 +159,11 @@ ControllerBuild buildLaw40(const BuildInputs& in) {
   // q_d past s = 1 when the foot lands late (walking_harness_controller.h).
   w.past_end = o.string("late_touchdown") == "quintic" ? PastEnd::kQuintic : PastEnd::kQuadratic;
   const int analytic_steps = static_cast<int>(o.integer("analytic_steps"));
-  w.zeta_scale = in.zeta_scale;
-  if (!in.gait)
+  w.zeta_scale = in.gait_start.zeta_scale;
+  if (!in.gait_start.gait)
     throw BuildError(fmt::format("{}: controller.type = \"law40\" needs initial.gait (a gait JSON file)",
                                  in.source));
-  const gait::GaitFile& gait = *in.gait;
+  const gait::GaitFile& gait = *in.gait_start.gait;
   auto c = std::make_unique<WalkingHarnessController>(in.believed, gait, in.initial.stance, w);
   ControllerBuild b;
   b.initial = in.initial;
@@ -169,15 +171,15 @@ ControllerBuild buildLaw40(const BuildInputs& in) {
   b.initial.theta = x0.theta;
   b.initial.dtheta = x0.dtheta;
   b.initial.v_W_base.setZero();
-  b.zeta0_predicted = predictedZeta0(gait, in.truth, in.initial.stance);
+  b.evaluation.add(GaitFixedPoint{predictedZeta0(gait, in.truth, in.initial.stance)});
   if (analytic_steps > 0) {
-    ReplaySpec r;
+    TimeScaleReplay r;
     r.tracker = std::make_shared<TimeScaleTracker>(in.believed, gait.trajectory, w.gains, w.past_end);
     r.x0 = x0;
     r.stance0 = in.initial.stance;
     r.phase0 = c->initialPhase();
     r.steps = analytic_steps;
-    b.replay = r;
+    b.evaluation.add(std::move(r));
   }
   b.controller = std::move(c);
   return b;

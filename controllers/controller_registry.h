@@ -8,9 +8,11 @@
 /// documents them per type in docs/scenarios.md.
 ///
 /// A builder sees model-side inputs only (BuildInputs): the believed robot,
-/// the true plant model for evaluation facts, the gait, the initial state,
-/// the run's duration and the resolved options. It never sees the simulation
-/// engine. This header depends on controllers/, src/model and src/gait only.
+/// the true plant model for evaluation facts, the gait start, the initial
+/// state, the run's duration and the resolved options. It never sees the
+/// simulation engine. What it hands the harness for evaluation goes into the
+/// type-keyed list ControllerBuild::evaluation (controllers/evaluation_facts.h).
+/// This header depends on controllers/, src/model and src/gait only.
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -23,32 +25,21 @@
 #include <vector>
 
 #include "controllers/controller.h"
-#include "controllers/time_scale_tracker.h"
-#include "gait/gait_file.h"
+#include "controllers/evaluation_facts.h"
+#include "gait/gait_start.h"
 #include "model/five_link_model.h"
 
 namespace fivelink::controllers {
-
-/// What a time-scale walking controller's builder hands the harness so that
-/// the harness can replay its start in the analytic hybrid simulation
-/// (harness/metrics/analytic_replay.h).
-struct ReplaySpec {
-  std::shared_ptr<const TimeScaleTracker> tracker;  ///< a copy of the controller's law
-  model::ChainState x0;                             ///< pinned-chain start
-  model::Leg stance0 = model::Leg::kLeft;
-  TimeScaleState phase0;
-  int steps = 0;  ///< controller.options.analytic_steps; 0 = no replay
-};
 
 /// What a builder returns.
 struct ControllerBuild {
   std::unique_ptr<Controller> controller;
   model::FloatingState initial;  ///< state the run starts from
-  /// Model-side facts for the harness's evaluation (never used to control):
-  /// the fixed point ζ0* of the tracked gait's Poincaré map, and what the
-  /// analytic replay needs.
-  std::optional<double> zeta0_predicted;
-  std::optional<ReplaySpec> replay;
+  /// Model-side facts for the harness's evaluation (never used to control),
+  /// one per type, e.g. the walking controllers' GaitFixedPoint
+  /// (controllers/gait_fixed_point.h) and law (40)'s TimeScaleReplay
+  /// (controllers/time_scale_replay.h). Empty for a controller with none.
+  EvaluationFacts evaluation;
   /// The value the builder gave each number option left at an input-
   /// dependent default (std::monostate, e.g. pd_walk's sdot = the gait's
   /// sdot0): scenario.resolved.toml writes them, so that it holds every key.
@@ -132,8 +123,9 @@ struct BuildInputs {
   /// The robot has actuated ankles with flat feet (muwu2004); otherwise point
   /// feet with passive ankles (dehghani).
   bool actuated_ankles = false;
-  const gait::GaitFile* gait = nullptr;  ///< initial.gait, loaded; nullptr when unset
-  double zeta_scale = 1.0;               ///< initial.zeta_scale
+  /// [initial]'s "start on this gait": initial.gait (loaded, or nullptr) and
+  /// initial.zeta_scale (gait/gait_start.h).
+  gait::GaitStart gait_start;
   model::FloatingState initial;          ///< from [initial]
   double duration = 0.0;                 ///< stop.duration, s
   std::string duration_where;            ///< "FILE:LINE: key 'stop.duration'"

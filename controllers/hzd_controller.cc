@@ -22,6 +22,7 @@
 #include "common/data_paths.h"
 #include "controllers/controller.h"
 #include "controllers/controller_registry.h"
+#include "controllers/gait_fixed_point.h"
 #include "controllers/hzd_output_law.h"
 #include "controllers/walking_signals.h"
 #include "gait/gait_robot.h"
@@ -140,7 +141,7 @@ ControllerBuild buildHzd(const BuildInputs& in) {
   if (!a.exists)
     throw BuildError(fmt::format("{}: the gait has no periodic orbit on the plant's model (zeta2-* = {})",
                                  o.where("gait"), a.zeta2_minus_star));
-  const double sigma0 = in.zeta_scale * a.sigma_plus_star;
+  const double sigma0 = in.gait_start.zeta_scale * a.sigma_plus_star;
   const gait::TrajectoryPoint p = file.gait.manifold(file.gait.thetaPlus());
   const double inertia = (in.truth.chain(in.initial.stance).massMatrix(p.q) * p.dq).sum();
   ControllerBuild b;
@@ -148,7 +149,7 @@ ControllerBuild buildHzd(const BuildInputs& in) {
   b.initial.theta = p.q;
   b.initial.dtheta = p.dq * (sigma0 / inertia);
   b.initial.v_W_base.setZero();
-  b.zeta0_predicted = a.sigma_plus_star;
+  b.evaluation.add(GaitFixedPoint{a.sigma_plus_star});
   b.controller = std::make_unique<HzdController>(in.believed, file.gait, in.initial.stance, h, limit);
   return b;
 }

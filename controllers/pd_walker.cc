@@ -29,6 +29,7 @@
 
 #include "controllers/controller.h"
 #include "controllers/controller_registry.h"
+#include "controllers/gait_fixed_point.h"
 #include "controllers/walking_signals.h"
 #include "gait/gait_file.h"
 #include "gait/gait_start.h"
@@ -146,11 +147,11 @@ std::vector<OptionKey> pdWalkerOptions() {
 }
 
 ControllerBuild buildPdWalker(const BuildInputs& in) {
-  if (!in.gait)
+  if (!in.gait_start.gait)
     throw BuildError(fmt::format("{}: controller.type = \"pd_walk\" needs initial.gait (a gait JSON file)",
                                  in.source));
   const Options& o = in.options;
-  const gait::GaitFile& gait = *in.gait;
+  const gait::GaitFile& gait = *in.gait_start.gait;
   PdWalkerOptions w;
   w.kp = o.number("kp");
   w.kd = o.number("kd");
@@ -161,14 +162,14 @@ ControllerBuild buildPdWalker(const BuildInputs& in) {
   ControllerBuild b;
   if (!o.given("sdot")) b.derived_options["sdot"] = w.sdot;
   // Start on the gait: θ = q_d(0), θ̇ = q_d'(0)·k·ṡ0 (k = initial.zeta_scale).
-  const model::ChainState x0 = gait::gaitStartState(gait, in.zeta_scale);
+  const model::ChainState x0 = gait::gaitStartState(gait, in.gait_start.zeta_scale);
   b.initial = in.initial;
   b.initial.theta = x0.theta;
   b.initial.dtheta = x0.dtheta;
   b.initial.v_W_base.setZero();
   // The gait's fixed point ζ0* on the true model, for the harness's ζ0 per step.
   if (gait.record.contains("predicted") && gait.record["predicted"].contains("zeta0_star"))
-    b.zeta0_predicted = gait.record["predicted"]["zeta0_star"].get<double>();
+    b.evaluation.add(GaitFixedPoint{gait.record["predicted"]["zeta0_star"].get<double>()});
   b.controller = std::make_unique<PdWalker>(in.believed, gait, in.initial.stance, w);
   return b;
 }

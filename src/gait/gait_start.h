@@ -10,6 +10,15 @@
 
 namespace fivelink::gait {
 
+/// A scenario's [initial] "start on this gait" facts, as a controller's
+/// builder sees them: the gait (initial.gait) and k (initial.zeta_scale).
+/// A walking controller that names its own gait (hzd: controller.options.gait)
+/// still reads k, as σ = k·σ⁺*.
+struct GaitStart {
+  const GaitFile* gait = nullptr;  ///< initial.gait, loaded; nullptr when unset
+  double zeta_scale = 1.0;         ///< k: start with ζ0 = k·ζ0*
+};
+
 model::ChainState gaitStartState(const GaitFile& gait, double zeta_scale);
 
 }  // namespace fivelink::gait

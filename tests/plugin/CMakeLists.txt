@@ -4,6 +4,7 @@
 # kind, and the observer registry.
 if(TARGET fivelink_harness)
   fivelink_add_test(plugin_tests SOURCES registry_test.cc pd_walk_test.cc observer_registry_test.cc
+                    evaluation_facts_test.cc builder_facts_test.cc
                     LIBS fivelink_harness)
 
   # The tests that know the controller types, the disturbance kinds and the

@@ -7,7 +7,7 @@
 
 namespace fivelink::harness {
 
-ReplayResult replayAnalytic(const ReplaySpec& spec, const model::FiveLinkModel& truth,
+ReplayResult replayAnalytic(const TimeScaleReplay& spec, const model::FiveLinkModel& truth,
                             const std::vector<double>& zeta0_engine) {
   controllers::HybridSimOptions ho;
   ho.steps = spec.steps;

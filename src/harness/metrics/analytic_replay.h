@@ -8,14 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "controllers/controller_registry.h"
+#include "controllers/time_scale_replay.h"
 #include "model/five_link_model.h"
 
 namespace fivelink::harness {
 
-/// The replay's specification, given by the walking controller's builder
-/// (controllers/controller_registry.h).
-using controllers::ReplaySpec;
+/// The replay's specification: the evaluation fact law (40)'s builder adds
+/// (controllers/time_scale_replay.h).
+using controllers::TimeScaleReplay;
 
 struct ReplayResult {
   std::vector<double> zeta0_analytic;  ///< same layout as the engine's zeta0
@@ -24,7 +24,7 @@ struct ReplayResult {
   std::string failure;                 ///< why the replay stopped early ("" if it did not)
 };
 
-ReplayResult replayAnalytic(const ReplaySpec& spec, const model::FiveLinkModel& truth,
+ReplayResult replayAnalytic(const TimeScaleReplay& spec, const model::FiveLinkModel& truth,
                             const std::vector<double>& zeta0_engine);
 
 }  // namespace fivelink::harness

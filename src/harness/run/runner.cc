@@ -10,6 +10,7 @@
 
 #include "common/data_paths.h"
 #include "config/toml_writer.h"
+#include "controllers/time_scale_replay.h"
 #include "harness/output/output_files.h"
 #include "harness/output/output_schema.h"
 #include "harness/output/plot_script.h"
@@ -61,8 +62,9 @@ RunResult finishRun(const Session& session, const RunOptions& options, double st
   result.wall.stepping = stepping_s;
   auto t0 = Clock::now();
 
-  if (session.replaySpec() && result.walk) {
-    result.replay = replayAnalytic(*session.replaySpec(), session.truth(), result.walk->zeta0);
+  const auto* replay = session.evaluationFacts().find<controllers::TimeScaleReplay>();
+  if (replay && result.walk) {
+    result.replay = replayAnalytic(*replay, session.truth(), result.walk->zeta0);
     result.wall.replay = since(t0);
   }
   result.metrics = metricsJson(result);

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "controllers/gait_fixed_point.h"
 #include "controllers/signal_quantities.h"
 #include "harness/run/controller_factory.h"
 
@@ -30,7 +31,7 @@ Session::Session(const Scenario& s, bool record_trace, bool record_snapshots,
 
   ControllerBuild build = controller ? controller(s, setup_.start) : buildController(s, setup_);
   controller_ = std::move(build.controller);
-  replay_ = std::move(build.replay);
+  evaluation_ = std::move(build.evaluation);
   derived_options_ = std::move(build.derived_options);
   setup_.plant.setState(build.initial);
   signal_info_ = controller_->signals();
@@ -68,8 +69,10 @@ Session::Session(const Scenario& s, bool record_trace, bool record_snapshots,
     int phase = -1;
     for (size_t i = 0; i < signal_info_.size(); ++i)
       if (signal_info_[i].quantity == "phase") phase = static_cast<int>(i);
-    walking_ = std::make_unique<WalkingMetrics>(setup_.truth, *contact_, build.zeta0_predicted,
-                                                setup_.terrain.first_riser, phase, s.stop.max_steps);
+    std::optional<double> zeta0_star;  // the gait's fixed point, when the builder gave it
+    if (const auto* fp = evaluation_.find<controllers::GaitFixedPoint>()) zeta0_star = fp->zeta0;
+    walking_ = std::make_unique<WalkingMetrics>(setup_.truth, *contact_, zeta0_star, setup_.terrain.first_riser,
+                                                phase, s.stop.max_steps);
     evaluators_.push_back(walking_.get());
   }
   registered_ = std::make_unique<RegisteredObservers>(

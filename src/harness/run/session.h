@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "controllers/controller.h"
+#include "controllers/evaluation_facts.h"
 #include "engine/hunt_crossley_ground.h"
 #include "engine/plant.h"
 #include "engine/plant_physics.h"
@@ -96,8 +97,10 @@ class Session {
   const Scenario& scenario() const { return scenario_; }
   const engine::Plant& plant() const { return setup_.plant; }
   const model::FiveLinkModel& truth() const { return setup_.truth; }
-  /// The analytic replay the walking controller's builder asked for, if any.
-  const std::optional<ReplaySpec>& replaySpec() const { return replay_; }
+  /// The model-side facts the controller's builder handed over for the
+  /// evaluation (ControllerBuild::evaluation), e.g. law (40)'s
+  /// TimeScaleReplay when it asks for the analytic replay.
+  const controllers::EvaluationFacts& evaluationFacts() const { return evaluation_; }
   /// Controller options the builder derived (ControllerBuild::derived_options).
   const std::map<std::string, double>& derivedOptions() const { return derived_options_; }
   int touchdowns() const { return walking_ ? walking_->touchdowns() : 0; }
@@ -134,7 +137,7 @@ class Session {
   RunSetup setup_;  ///< the plant, truth model, terrain and start state, resolved once
   std::unique_ptr<engine::HuntCrossleyGround> hunt_crossley_;  ///< plant.contact = "hunt_crossley"
   std::unique_ptr<controllers::Controller> controller_;
-  std::optional<ReplaySpec> replay_;
+  controllers::EvaluationFacts evaluation_;
   std::map<std::string, double> derived_options_;
   std::vector<controllers::SignalInfo> signal_info_;
   std::vector<std::string> actuators_;
