@@ -104,7 +104,7 @@ TEST(DocsExtendingMd, NamesEveryProjectHeaderItsExampleIncludes) {
   EXPECT_GE(expectHeadersNamed(page, "controllers/pd_walker.cc"), 3);
 }
 
-TEST(DocsExtendingMd, NamesEveryProjectHeaderItsDisturbanceExampleIncludesAndItsRegistration) {
+TEST(DocsExtendingMd, NamesEveryProjectHeaderItsDisturbanceExampleIncludesAndHoldsItsRegistrationAndLeaves) {
   const std::string page = readPage(kSource / "docs/extending.md");
   EXPECT_GE(expectHeadersNamed(page, "tests/plugin/user_disturbance_kind.cc"), 2);
   // The page shows the example's registration line as the file has it.
@@ -112,6 +112,14 @@ TEST(DocsExtendingMd, NamesEveryProjectHeaderItsDisturbanceExampleIncludesAndIts
   const std::string line = "FIVELINK_REGISTER_DISTURBANCE(SteadyForce, steadyForceKind());";
   EXPECT_THAT(example, HasSubstr(line));
   EXPECT_THAT(page, HasSubstr(line));
+  // Its rules and declared applied leaves as the file has them, byte for byte.
+  const size_t from = example.find("      .rules = [](DisturbanceSpec& d) {");
+  const size_t to = example.find("}}};\n", from);
+  ASSERT_NE(from, std::string::npos);
+  ASSERT_NE(to, std::string::npos);
+  const std::string tail = example.substr(from, to + 5 - from);
+  EXPECT_THAT(tail, HasSubstr(".applied = {{\"engine_steps_applied\""));
+  EXPECT_THAT(page, HasSubstr(tail)) << "docs/extending.md does not hold the example's rules and applied leaves";
 }
 
 // The observer example of "Writing an observer" is the file the extra-type

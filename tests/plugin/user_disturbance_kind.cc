@@ -53,7 +53,10 @@ DisturbanceKind steadyForceKind() {
                numberKey("start", 0.0, 600.0, "s", "when it starts", 0.0)},
       .rules = [](DisturbanceSpec& d) {
         requireRule(d.number("force_x") != 0.0, fmt::format("{} = 0 is no force", d.whereOf("force_x")));
-      }};
+      },
+      // The leaves record() writes: summary.json refuses any other.
+      .applied = {{"engine_steps_applied", "", "engine steps the force acted on"},
+                  {"impulse_x_Ns", "N·s", "the force's impulse, sum of F dt, world x"}}};
 }
 
 }  // namespace

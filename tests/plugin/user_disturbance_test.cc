@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 
 #include "disturbance/disturbance_fixture.h"
 #include "harness/config/scenario_keys.h"
@@ -97,6 +98,20 @@ TEST(UserDisturbanceKind, RunsOnTheEngineAndSummaryJsonReportsItsKeysAndImpulse)
   const long before = std::lround(0.1 / dt);
   EXPECT_EQ(d["applied"]["engine_steps_applied"].get<double>(), static_cast<double>(r.engine_steps - before));
   EXPECT_NEAR(d["applied"]["impulse_x_Ns"].get<double>(), 60.0 * dt * (r.engine_steps - before), 1e-9);
+  // schema.json lists the user kind and joins its leaves' meanings to push's
+  // (the same names, the same unit).
+  std::ifstream schema_in(out / "schema.json");
+  const nlohmann::json schema = nlohmann::json::parse(schema_in);
+  std::map<std::string, nlohmann::json> entry;
+  for (const auto& e : schema["summary"]) entry[e["key"].get<std::string>()] = e;
+  EXPECT_THAT(entry.at("disturbances[].kind")["meaning"].get<std::string>(), HasSubstr(", steady_force"));
+  const nlohmann::json& impulse = entry.at("disturbances[].applied.impulse_x_Ns");
+  EXPECT_EQ(impulse["unit"], "N·s");
+  EXPECT_THAT(impulse["meaning"].get<std::string>(), HasSubstr("push: the force's impulse"));
+  EXPECT_THAT(impulse["meaning"].get<std::string>(),
+              HasSubstr("; steady_force: the force's impulse, sum of F dt, world x"));
+  EXPECT_THAT(entry.at("disturbances[].applied.engine_steps_applied")["meaning"].get<std::string>(),
+              HasSubstr("steady_force: engine steps the force acted on"));
 }
 
 TEST(UserDisturbanceKind, TheRobotsMomentumChangesByItsImpulse) {

@@ -31,12 +31,34 @@ bool docsBefore(const DisturbanceKind& a, const DisturbanceKind& b) {
   return a.source_file < b.source_file;
 }
 
+/// The rules of registerDisturbanceKind for the declared applied leaves.
+void checkAppliedLeaves(const DisturbanceKind& kind) {
+  auto refuse = [&](const DisturbanceLeaf& leaf, const std::string& why) {
+    throw std::logic_error(
+        fmt::format("{}: disturbance kind '{}', applied leaf '{}': {}", kind.source_file, kind.kind, leaf.key, why));
+  };
+  for (size_t i = 0; i < kind.applied.size(); ++i) {
+    const DisturbanceLeaf& leaf = kind.applied[i];
+    if (leaf.key.empty() || leaf.key.find_first_of(".[]") != std::string::npos)
+      refuse(leaf, "a leaf needs a name without '.', '[' or ']'");
+    if (leaf.meaning.empty()) refuse(leaf, "a leaf needs a meaning (schema.json)");
+    for (size_t j = 0; j < i; ++j)
+      if (kind.applied[j].key == leaf.key) refuse(leaf, "declared twice");
+    for (const DisturbanceKind& other : registry())
+      for (const DisturbanceLeaf& o : other.applied)
+        if (o.key == leaf.key && o.unit != leaf.unit)
+          refuse(leaf, fmt::format("unit '{}', but kind '{}' ({}) declares it in '{}' (one unit per leaf name)",
+                                   leaf.unit, other.kind, other.source_file, o.unit));
+  }
+}
+
 }  // namespace
 
 void registerDisturbanceKind(DisturbanceKind kind) {
   std::vector<DisturbanceKind>& kinds = registry();
   if (findDisturbanceKind(kind.kind))
     throw std::logic_error(fmt::format("disturbance kind '{}' registered twice", kind.kind));
+  checkAppliedLeaves(kind);
   // After every kind that sorts before or with it: a file's kinds keep their order.
   const auto at = std::upper_bound(kinds.begin(), kinds.end(), kind, docsBefore);
   kinds.insert(at, std::move(kind));
@@ -63,6 +85,14 @@ std::vector<std::string> builtinDisturbanceKinds() {
   return out;
 }
 
+std::vector<const DisturbanceKind*> disturbanceKindsBuiltinsFirst() {
+  std::vector<const DisturbanceKind*> out;
+  for (const bool builtin : {true, false})
+    for (const DisturbanceKind& k : registry())
+      if (k.builtin == builtin) out.push_back(&k);
+  return out;
+}
+
 void requireRule(bool ok, const std::string& message) {
   if (!ok) throw ScenarioError(message);
 }
@@ -76,6 +106,16 @@ std::string disturbanceKeysMarkdown() {
     for (const DisturbanceKey& k : kind.keys)
       md << fmt::format("| `{}` | {} | {} | {} |\n", k.key, config::keyDefaultText(k), config::keyRangeText(k),
                         k.meaning);
+    if (!kind.applied.empty()) {
+      md << "\nsummary.json `applied`:";
+      for (size_t i = 0; i < kind.applied.size(); ++i) {
+        const DisturbanceLeaf& leaf = kind.applied[i];
+        md << (i ? "; `" : " `") << leaf.key << '`';
+        if (!leaf.unit.empty()) md << " (" << leaf.unit << ')';
+        md << ": " << leaf.meaning;
+      }
+      md << ".\n";
+    }
   }
   return md.str();
 }

@@ -39,6 +39,13 @@ using config::stringKey;
 /// ScenarioError (requireRule) or completes defaults that depend on other keys.
 using DisturbanceRules = std::function<void(DisturbanceSpec&)>;
 
+/// One leaf of an entry's "applied" object in summary.json (what the run
+/// did, as the kind's record() measures it): its name, unit and meaning.
+/// schema.json lists it as `disturbances[].applied.<key>`.
+struct DisturbanceLeaf {
+  std::string key{}, unit{}, meaning{};
+};
+
 struct DisturbanceKind {
   std::string kind{};
   std::string family{};   ///< push | terrain | sensing | actuation: where it acts (docs, lists)
@@ -46,12 +53,18 @@ struct DisturbanceKind {
   std::string meaning{};  ///< one paragraph for docs/scenarios.md
   std::vector<DisturbanceKey> keys{};
   DisturbanceRules rules{};    ///< may be empty
+  /// Every leaf record() writes in "applied", in its order (none: an empty
+  /// object). summary.json refuses a leaf the kind does not declare.
+  std::vector<DisturbanceLeaf> applied{};
   int max_entries = 0;         ///< at most this many entries of the kind in a file; 0 = any
   bool builtin = false;        ///< set by the registration (FIVELINK_BUILTIN_DISTURBANCE)
   std::string source_file{};   ///< the registering file, without its folder
 };
 
-/// Registers a kind (throws std::logic_error on a duplicate name). Kinds are
+/// Registers a kind. Throws std::logic_error, one line naming the kind's
+/// file, on a duplicate name, an applied leaf without a name or a meaning,
+/// one declared twice, or a leaf name another kind declares in another unit
+/// (schema.json has one entry, one unit, per leaf name). Kinds are
 /// kept in docs order: by family (push, terrain, sensing, actuation, then any
 /// other), then by registering file, then in the file's order.
 void registerDisturbanceKind(DisturbanceKind kind);
@@ -63,6 +76,9 @@ const DisturbanceKind* findDisturbanceKind(const std::string& kind);
 std::vector<std::string> disturbanceKindNames();
 /// The names of the built-in kinds, in docs order.
 std::vector<std::string> builtinDisturbanceKinds();
+/// Every registered kind in the order schema.json lists them: the built-ins
+/// in docs order, then the others (a user's own) in docs order.
+std::vector<const DisturbanceKind*> disturbanceKindsBuiltinsFirst();
 
 /// Throws ScenarioError(message) unless `ok` (for DisturbanceKind::rules).
 void requireRule(bool ok, const std::string& message);

@@ -62,7 +62,9 @@ DisturbanceKind torqueLimitKind() {
         auto given = [&](const char* k) { return d.given.count(k) > 0; };
         requireRule(given("limit") || given("hip") || given("knee") || given("ankle"),
                     fmt::format("{}: needs 'limit' or one of 'hip', 'knee', 'ankle'", d.where));
-      }};
+      },
+      .applied = {{"joint_steps_clipped", "",
+                   "joint torques clipped, counted per engine step and joint (|torque| above its limit)"}}};
 }
 
 class MotorLag final : public Disturbance {

@@ -137,7 +137,14 @@ DisturbanceKind pushKind() {
                numberKey("phase", 0.0, 1.0, "(fraction)",
                          "with `after_touchdown`, instead of `delay`: the fraction of the step it ended",
                          std::nullopt, false, "none")},
-      .rules = pushRules};
+      .rules = pushRules,
+      .applied = {{"started_at_s", "s", "time of the first engine step the force acted on (-1: never)"},
+                  {"engine_steps_applied", "", "engine steps the force acted on"},
+                  {"impulse_x_Ns", "N·s", "the force's impulse, sum of F dt over those steps, world x"},
+                  {"impulse_z_Ns", "N·s", "the same, world z"},
+                  {"body_link", "",
+                   "the link pushed: 0 torso, 1 left thigh, 2 left shank, 3 right thigh, 4 right shank "
+                   "(-1: never started)"}}};
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 #include "harness/output/output_schema.h"
 
+#include <algorithm>
 #include <set>
 
+#include "harness/config/disturbance_kind.h"
 #include "harness/metrics/observer_registry.h"
 
 namespace fivelink::harness {
@@ -26,15 +28,9 @@ const std::vector<SummaryKey>& harnessKeys() {
       {"real_time_factor_stepping", "", "duration_s / wall_time_per_phase_s.stepping"},
       {"mu", "", "the ground's friction coefficient (the LuGre beta on Hunt-Crossley ground)"},
       {"renders", "", "frames written and the stick diagram's path (--render)"},
-      {"disturbances", "", "the scenario's [[disturbance]] entries, in file order (absent without any)"},
-      {"disturbances[].kind", "", "push, stairs, slope, rough, sensor_noise, quantization, sensor_delay, "
-                                  "torque_limit, motor_lag, control_rate"},
-      {"disturbances[].name", "", "the entry's name (sweeps: disturbance.<name>.<key>)"},
-      {"disturbances[].keys", "", "every key of the entry with the value the run used (docs/scenarios.md)"},
-      {"disturbances[].applied", "",
-       "what it did: push started_at_s (-1: never), engine_steps_applied, impulse_x_Ns, impulse_z_Ns, "
-       "body_link (0 torso, 1 left thigh, 2 left shank, 3 right thigh, 4 right shank); torque_limit "
-       "joint_steps_clipped"},
+      {"disturbances", "",
+       "the scenario's [[disturbance]] entries, in file order (absent without any): kind, name, keys and "
+       "applied (what the entry did, as its kind measures it; {} for a kind that reports nothing)"},
       {"plots_error", "", "set when scripts/plots.py failed"},
       {"metrics.controller", "", "controller name"},
       {"metrics.max_abs_torque", "N·m", "largest |ctrl| per actuator"},
@@ -94,6 +90,29 @@ const std::vector<SummaryKey>& harnessKeys() {
   return keys;
 }
 
+/// The entries below "disturbances", from the registered kinds (built-ins
+/// first, as the observers' blocks): the kinds, and one entry per applied
+/// leaf name, its unit (one per name: registration refuses two) and each
+/// declaring kind's meaning, "kind: meaning", joined by "; ".
+std::vector<SummaryKey> disturbanceKeys() {
+  std::vector<SummaryKey> out;
+  std::string kinds;
+  for (const DisturbanceKind* k : disturbanceKindsBuiltinsFirst()) kinds += (kinds.empty() ? "" : ", ") + k->kind;
+  out.push_back({"disturbances[].kind", "", "one of the registered kinds: " + kinds});
+  out.push_back({"disturbances[].name", "", "the entry's name (sweeps: disturbance.<name>.<key>)"});
+  out.push_back({"disturbances[].keys", "", "every key of the entry with the value the run used (docs/scenarios.md)"});
+  const size_t first_leaf = out.size();
+  for (const DisturbanceKind* k : disturbanceKindsBuiltinsFirst())
+    for (const DisturbanceLeaf& leaf : k->applied) {
+      const std::string key = "disturbances[].applied." + leaf.key, meaning = k->kind + ": " + leaf.meaning;
+      const auto same = std::find_if(out.begin() + first_leaf, out.end(),
+                                     [&](const SummaryKey& e) { return e.key == key; });
+      if (same == out.end()) out.push_back({key, leaf.unit, meaning});
+      else same->meaning += "; " + meaning;
+    }
+  return out;
+}
+
 }  // namespace
 
 std::vector<std::string> harnessMetricsNames() {
@@ -108,11 +127,15 @@ std::vector<std::string> harnessMetricsNames() {
 const std::vector<SummaryKey>& summaryKeys() {
   static const std::vector<SummaryKey> all = [] {
     const std::vector<SummaryKey>& keys = harnessKeys();
-    // The walking keys are repeated at the top level of summary.json.
     std::vector<SummaryKey> out = keys;
+    // The registered disturbance kinds' entries, after "disturbances".
+    const auto at = std::find_if(out.begin(), out.end(), [](const SummaryKey& k) { return k.key == "disturbances"; });
+    const std::vector<SummaryKey> disturbances = disturbanceKeys();
+    out.insert(at + 1, disturbances.begin(), disturbances.end());
     // The registered observers' blocks, in the registry's order (the built-ins first).
     for (const ObserverType* type : observerTypesInOrder())
       for (const ObserverKey& k : type->keys) out.push_back({observerSummaryKey(*type, k), k.unit, k.meaning});
+    // The walking keys are repeated at the top level of summary.json.
     for (const char* k : {"zeta0", "zeta0_predicted", "zeta0_converged", "zeta0_offset", "steps_to_converge",
                           "zeta0_engine_vs_analytic_max_rel", "zeta0_analytic", "per_step", "max_friction_ratio",
                           "min_normal_force", "zeta0_settled", "steps_to_reconverge", "stair_touchdown"})

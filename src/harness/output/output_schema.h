@@ -18,8 +18,11 @@ struct SummaryKey {
   std::string meaning;
 };
 
-/// Every key summary.json can hold. An entry covers the whole subtree below
-/// it (e.g. the per-foot {left, right} objects).
+/// Every key summary.json can hold: the harness's own, the registered
+/// disturbance kinds' ("disturbances[].applied.<leaf>") and observers'
+/// ("metrics.<name>..."), so call it after static initialisation. An entry
+/// covers the whole subtree below it (e.g. the per-foot {left, right}
+/// objects).
 const std::vector<SummaryKey>& summaryKeys();
 
 /// The names of the keys the harness itself writes in "metrics" (the first

@@ -1,5 +1,6 @@
 #include "harness/output/summary_json.h"
 
+#include <algorithm>
 #include <set>
 #include <stdexcept>
 #include <type_traits>
@@ -7,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "harness/config/disturbance_kind.h"
 #include "harness/metrics/observer_registry.h"
 #include "harness/output/output_schema.h"
 
@@ -109,6 +111,25 @@ void addObserverBlock(json& m, const ObserverBlock& b) {
   m[b.name] = std::move(block);
 }
 
+/// An entry's "applied": its leaves must be the ones its kind declared
+/// (DisturbanceKind::applied), so that schema.json describes every key written.
+json appliedJson(const DisturbanceRecord& d) {
+  const DisturbanceKind* kind = findDisturbanceKind(d.kind);
+  if (!kind)
+    throw std::logic_error(fmt::format("summary: disturbance '{}' has kind '{}', which is not registered", d.name,
+                                       d.kind));
+  json applied = json::object();
+  for (const auto& [k, v] : d.applied) {
+    const bool declared = std::any_of(kind->applied.begin(), kind->applied.end(),
+                                      [&](const DisturbanceLeaf& leaf) { return leaf.key == k; });
+    if (!declared)
+      throw std::logic_error(fmt::format("{}: disturbance kind '{}' writes applied leaf '{}', which it does not declare",
+                                         kind->source_file, d.kind, k));
+    applied[k] = v;
+  }
+  return applied;
+}
+
 }  // namespace
 
 json metricsJson(const RunSummary& r) {
@@ -176,7 +197,7 @@ json summaryJson(const RunSummary& r) {
   if (!r.disturbances.empty()) {
     json list = json::array();
     for (const DisturbanceRecord& d : r.disturbances) {
-      json keys = json::object(), applied = json::object();
+      json keys = json::object();
       for (const auto& entry : d.values) {  // no structured binding: clang 14 cannot capture one
         const std::string& k = entry.first;
         std::visit(
@@ -185,8 +206,7 @@ json summaryJson(const RunSummary& r) {
             },
             entry.second);
       }
-      for (const auto& [k, v] : d.applied) applied[k] = v;
-      list.push_back({{"kind", d.kind}, {"name", d.name}, {"keys", keys}, {"applied", applied}});
+      list.push_back({{"kind", d.kind}, {"name", d.name}, {"keys", keys}, {"applied", appliedJson(d)}});
     }
     j["disturbances"] = list;
   }
