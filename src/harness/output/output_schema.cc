@@ -90,10 +90,12 @@ const std::vector<SummaryKey>& harnessKeys() {
   return keys;
 }
 
-/// The entries below "disturbances", from the registered kinds (built-ins
-/// first, as the observers' blocks): the kinds, and one entry per applied
-/// leaf name, its unit (one per name: registration refuses two) and each
-/// declaring kind's meaning, "kind: meaning", joined by "; ".
+/// The entries below "disturbances": kind (the registered kinds, built-ins
+/// first as the observers' blocks), name, keys, and one entry per applied
+/// leaf name the registered kinds declare, with its unit (one per name:
+/// registration refuses two) and each declaring kind's "kind: meaning",
+/// joined by "; ". No entry covers "applied" as a whole, so a leaf no kind
+/// declares is one the schema test finds undescribed.
 std::vector<SummaryKey> disturbanceKeys() {
   std::vector<SummaryKey> out;
   std::string kinds;
