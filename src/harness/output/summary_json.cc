@@ -119,9 +119,11 @@ json appliedJson(const DisturbanceRecord& d) {
     throw std::logic_error(fmt::format("summary: disturbance '{}' has kind '{}', which is not registered", d.name,
                                        d.kind));
   json applied = json::object();
-  for (const auto& [k, v] : d.applied) {
+  for (const auto& entry : d.applied) {  // no structured binding: clang 14 cannot capture one
+    const std::string& k = entry.first;
+    const double v = entry.second;
     const bool declared = std::any_of(kind->applied.begin(), kind->applied.end(),
-                                      [&](const DisturbanceLeaf& leaf) { return leaf.key == k; });
+                                      [&k](const DisturbanceLeaf& leaf) { return leaf.key == k; });
     if (!declared)
       throw std::logic_error(fmt::format("{}: disturbance kind '{}' writes applied leaf '{}', which it does not declare",
                                          kind->source_file, d.kind, k));
