@@ -108,38 +108,24 @@ static_assert(std::is_same_v<controllers::OptionKey, config::KeySpec>);
 static_assert(std::is_same_v<DisturbanceKey, config::KeySpec>);
 
 TEST(OneKeyRow, AValueOutOfRangeReadsTheSameInEveryKeyTable) {
-  const std::string path = write(scratch("one_row") / "r.toml",
-                                 "name = \"t\"\n"                                     // 1
-                                 "[controller]\n"                                     // 2
-                                 "type = \"pd_walk\"\n"                               // 3
-                                 "[controller.options]\n"                             // 4
-                                 "kd = -1.0\n"                                        // 5
-                                 "[initial]\n"                                        // 6
-                                 "gait = \"models/gaits/dehghani_step035.json\"\n"    // 7
-                                 "[stop]\n"                                           // 8
-                                 "duration = -1.0\n");                                // 9
+  // A pd_walk scenario with kd = -1 on line 5; `tail` starts on line 8.
+  const auto scenario = [](const std::string& file, const std::string& tail) {
+    return write(scratch("one_row") / file,
+                 "name = \"t\"\n"                                    // 1
+                 "[controller]\n"                                    // 2
+                 "type = \"pd_walk\"\n"                              // 3
+                 "[controller.options]\n"                            // 4
+                 "kd = -1.0\n"                                       // 5
+                 "[initial]\n"                                       // 6
+                 "gait = \"models/gaits/dehghani_step035.json\"\n" +  // 7
+                     tail);
+  };
+  const std::string path = scenario("r.toml", "[stop]\nduration = -1.0\n");  // 8, 9
   EXPECT_EQ(errorOf([&] { loadScenario(path); }), path + ":9: key 'stop.duration' = -1 is outside (0, 600] s");
-  const std::string fixed = write(scratch("one_row") / "r2.toml",
-                                  "name = \"t\"\n"                                    // 1
-                                  "[controller]\n"                                    // 2
-                                  "type = \"pd_walk\"\n"                              // 3
-                                  "[controller.options]\n"                            // 4
-                                  "kd = -1.0\n"                                       // 5
-                                  "[initial]\n"                                       // 6
-                                  "gait = \"models/gaits/dehghani_step035.json\"\n"   // 7
-                                  "[[disturbance]]\n"                                 // 8
-                                  "kind = \"push\"\n"                                 // 9
-                                  "magnitude = -1.0\n");                              // 10
+  const std::string fixed = scenario("r2.toml", "[[disturbance]]\nkind = \"push\"\nmagnitude = -1.0\n");  // 8-10
   EXPECT_EQ(errorOf([&] { loadScenario(fixed); }),
             fixed + ":10: key 'disturbance[0].magnitude' = -1 is outside [0, 10000] N");
-  const std::string options = write(scratch("one_row") / "r3.toml",
-                                    "name = \"t\"\n"                                  // 1
-                                    "[controller]\n"                                  // 2
-                                    "type = \"pd_walk\"\n"                            // 3
-                                    "[controller.options]\n"                          // 4
-                                    "kd = -1.0\n"                                     // 5
-                                    "[initial]\n"                                     // 6
-                                    "gait = \"models/gaits/dehghani_step035.json\"\n");  // 7
+  const std::string options = scenario("r3.toml", "");
   EXPECT_EQ(errorOf([&] { resolveControllerOptions(loadScenario(options)); }),
             options + ":5: key 'controller.options.kd' = -1 is outside [0, 10000] N·m·s/rad");
 }
