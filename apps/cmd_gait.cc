@@ -16,17 +16,17 @@
 #include "controllers/analytic_hybrid_sim.h"
 #include "controllers/hzd_hybrid_sim.h"
 #include "controllers/time_scale_tracker.h"
-#include "gait/gait_analysis.h"
+#include "gait/timescale/gait_analysis.h"
 #include "gait/gait_file.h"
-#include "gait/gait_report.h"
-#include "gait/hzd_design.h"
-#include "gait/hzd_gait_file.h"
-#include "gait/hzd_report.h"
-#include "gait/hzd_zero_dynamics.h"
+#include "gait/timescale/gait_report.h"
+#include "gait/hzd/hzd_design.h"
+#include "gait/hzd/hzd_gait_file.h"
+#include "gait/hzd/hzd_report.h"
+#include "gait/hzd/hzd_zero_dynamics.h"
 #include "cli_options.h"
 #include "gait/inverse_kinematics.h"
-#include "gait/gait_design.h"
-#include "gait/optimize.h"
+#include "gait/timescale/gait_design.h"
+#include "gait/timescale/optimize.h"
 #include "gait/posture_spec.h"
 #include "studies/gait_front.h"
 #include "model/five_link_model.h"
@@ -52,7 +52,7 @@ struct OptimizeArgs {
   /// Constraint margins (gait::OptimizeOptions; defaults are the dehghani design's).
   double mu_margin = 0.05, min_normal_force_frac = 0.2, min_forward = 0.5, clearance = 0.01,
          max_torso = 0.3;
-  /// --method hzd (gait/hzd_design.h): Bézier degree, speed target, start gait.
+  /// --method hzd (gait/hzd/hzd_design.h): Bézier degree, speed target, start gait.
   std::string method = "time_scale";
   int degree = 7;
   double speed = 0.0;

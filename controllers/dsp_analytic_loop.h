@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "controllers/dsp_controller.h"
-#include "gait/dsp_reference.h"
+#include "gait/dsp/dsp_reference.h"
 
 namespace fivelink::controllers {
 

@@ -14,7 +14,7 @@
 #include "controllers/controller.h"
 #include "controllers/dsp_controller.h"
 #include "controllers/dsp_factory.h"
-#include "gait/dsp_reference.h"
+#include "gait/dsp/dsp_reference.h"
 #include "model/five_link_model.h"
 
 namespace fivelink::controllers {

@@ -26,8 +26,8 @@
 #include "controllers/hzd_output_law.h"
 #include "controllers/walking_signals.h"
 #include "gait/gait_robot.h"
-#include "gait/hzd_gait_file.h"
-#include "gait/hzd_zero_dynamics.h"
+#include "gait/hzd/hzd_gait_file.h"
+#include "gait/hzd/hzd_zero_dynamics.h"
 #include "model/robot_file.h"
 
 namespace fivelink::controllers {

@@ -14,7 +14,7 @@
 /// Optionally u is clipped to ±torque_limit (the robot's actuator limit).
 #include <limits>
 
-#include "gait/hzd_gait.h"
+#include "gait/hzd/hzd_gait.h"
 #include "model/five_link_model.h"
 
 namespace fivelink::controllers {

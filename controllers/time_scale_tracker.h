@@ -13,7 +13,7 @@
 ///
 /// s and ṡ are explicit controller state (TimeScaleState), integrated by the
 /// caller alongside the plant (ṡ' = s̈) and reset at each impact.
-#include "gait/trajectory.h"
+#include "gait/timescale/trajectory.h"
 #include "model/five_link_model.h"
 
 namespace fivelink::controllers {

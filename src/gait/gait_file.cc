@@ -92,7 +92,7 @@ GaitFile parseGait(const nlohmann::json& doc, const std::string& origin) {
   if (doc.contains("method") && doc.at("method") != "time_scale")
     fail(origin, "method",
          fmt::format("{} is not a time-scale gait (allowed here: \"time_scale\" or no key; an \"hzd\" gait "
-                     "is read by gait/hzd_gait_file.h, controller.type = \"hzd\")",
+                     "is read by gait/hzd/hzd_gait_file.h, controller.type = \"hzd\")",
                      doc.at("method").dump()));
   GaitFile g;
   g.robot = parseGaitRobot(doc, origin);

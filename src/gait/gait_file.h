@@ -23,7 +23,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "gait/trajectory.h"
+#include "gait/timescale/trajectory.h"
 #include "model/types.h"
 
 namespace fivelink::gait {

@@ -14,7 +14,7 @@
 
 #include "common/data_paths.h"
 #include "common/parallel_for.h"
-#include "gait/gait_design.h"
+#include "gait/timescale/gait_design.h"
 #include "gait/posture_spec.h"
 #include "gait/steps_to_converge.h"
 #include "harness/config/scenario.h"

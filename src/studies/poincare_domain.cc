@@ -10,7 +10,7 @@
 
 #include "common/data_paths.h"
 #include "common/parallel_for.h"
-#include "gait/gait_analysis.h"
+#include "gait/timescale/gait_analysis.h"
 #include "gait/gait_file.h"
 #include "gait/gait_robot.h"
 #include "harness/config/file_paths.h"

@@ -10,7 +10,7 @@
 
 #include "controllers/dsp_factory.h"
 #include "dsp_fixtures.h"
-#include "gait/dsp_reference.h"
+#include "gait/dsp/dsp_reference.h"
 
 // Counts heap allocations in this test binary (checked around control steps).
 static std::atomic<long> g_allocations{0};

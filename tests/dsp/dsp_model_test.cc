@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "dsp_fixtures.h"
-#include "gait/dsp_reference.h"
+#include "gait/dsp/dsp_reference.h"
 #include "model/floating_model.h"
 
 namespace fivelink {

@@ -1,4 +1,4 @@
-// The DSP references (src/gait/dsp_reference.h): boundary states, C² smoothness, reach,
+// The DSP references (src/gait/dsp/dsp_reference.h): boundary states, C² smoothness, reach,
 // knee direction, trunk posture.
 #include <cmath>
 
@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "dsp_fixtures.h"
-#include "gait/dsp_reference.h"
+#include "gait/dsp/dsp_reference.h"
 
 namespace fivelink {
 namespace {

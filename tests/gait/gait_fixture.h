@@ -2,10 +2,10 @@
 // Shared fixture: the committed seed 002 gait and its analysis (loaded once).
 #include <string>
 
-#include "gait/gait_analysis.h"
+#include "gait/timescale/gait_analysis.h"
 #include "gait/gait_file.h"
 #include "gait/gait_robot.h"
-#include "gait/optimize.h"
+#include "gait/timescale/optimize.h"
 #include "gait/posture_spec.h"
 #include "model/five_link_model.h"
 #include "model/params.h"

@@ -8,7 +8,7 @@
 #include "controllers/analytic_hybrid_sim.h"
 #include "controllers/hzd_output_law.h"
 #include "controllers/time_scale_tracker.h"
-#include "gait/gait_dynamics.h"
+#include "gait/timescale/gait_dynamics.h"
 #include "gait_fixture.h"
 #include "hzd_fixture.h"
 

@@ -1,10 +1,10 @@
 #pragma once
-// Shared fixture: HZD gaits fitted to the committed time-scale gaits (gait/hzd_fit.h).
+// Shared fixture: HZD gaits fitted to the committed time-scale gaits (gait/hzd/hzd_fit.h).
 #include <string>
 
 #include "gait/gait_file.h"
 #include "gait/gait_robot.h"
-#include "gait/hzd_fit.h"
+#include "gait/hzd/hzd_fit.h"
 #include "model/five_link_model.h"
 
 namespace fivelink::gait::testing {

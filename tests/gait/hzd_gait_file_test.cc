@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "gait/bezier.h"
-#include "gait/hzd_gait_file.h"
+#include "gait/hzd/bezier.h"
+#include "gait/hzd/hzd_gait_file.h"
 #include "hzd_fixture.h"
 
 namespace fivelink::gait {

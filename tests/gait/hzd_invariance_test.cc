@@ -7,9 +7,9 @@
 
 #include <Eigen/LU>
 
-#include "gait/gait_analysis.h"
-#include "gait/hzd_invariance.h"
-#include "gait/hzd_zero_dynamics.h"
+#include "gait/timescale/gait_analysis.h"
+#include "gait/hzd/hzd_invariance.h"
+#include "gait/hzd/hzd_zero_dynamics.h"
 #include "hzd_fixture.h"
 #include "model/impact.h"
 

@@ -8,7 +8,7 @@
 
 #include "controllers/hzd_hybrid_sim.h"
 #include "controllers/hzd_output_law.h"
-#include "gait/hzd_zero_dynamics.h"
+#include "gait/hzd/hzd_zero_dynamics.h"
 #include "hzd_fixture.h"
 
 namespace fivelink::controllers {

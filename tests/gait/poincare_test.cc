@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "gait/gait_design.h"
-#include "gait/gait_report.h"
-#include "gait/optimize.h"
+#include "gait/timescale/gait_design.h"
+#include "gait/timescale/gait_report.h"
+#include "gait/timescale/optimize.h"
 #include "gait_fixture.h"
 
 namespace fivelink::gait {

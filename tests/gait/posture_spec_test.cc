@@ -7,7 +7,7 @@
 #include <string>
 
 #include "config/toml_reader.h"
-#include "gait/optimize.h"
+#include "gait/timescale/optimize.h"
 #include "gait/posture_spec.h"
 #include "gait_fixture.h"
 #include "model/five_link_model.h"

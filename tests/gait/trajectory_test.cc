@@ -5,7 +5,7 @@
 #include <random>
 
 #include "gait/inverse_kinematics.h"
-#include "gait/trajectory.h"
+#include "gait/timescale/trajectory.h"
 #include "gait_fixture.h"
 #include "model/five_link_model.h"
 #include "model/params.h"

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "gait/gait_dynamics.h"
+#include "gait/timescale/gait_dynamics.h"
 #include "gait_fixture.h"
 #include "model/impact.h"
 

@@ -7,8 +7,8 @@
 #include <cstdio>
 
 #include "gait/gait_robot.h"
-#include "gait/hzd_gait_file.h"
-#include "gait/hzd_zero_dynamics.h"
+#include "gait/hzd/hzd_gait_file.h"
+#include "gait/hzd/hzd_zero_dynamics.h"
 #include "gait/steps_to_converge.h"
 #include "harness/harness_fixture.h"
 #include "model/robot_file.h"

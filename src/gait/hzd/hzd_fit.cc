@@ -1,11 +1,11 @@
-#include "gait/hzd_fit.h"
+#include "gait/hzd/hzd_fit.h"
 
 #include <stdexcept>
 
 #include <Eigen/QR>
 #include <fmt/format.h>
 
-#include "gait/hzd_invariance.h"
+#include "gait/hzd/hzd_invariance.h"
 
 namespace fivelink::gait {
 

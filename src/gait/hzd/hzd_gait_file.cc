@@ -1,4 +1,4 @@
-#include "gait/hzd_gait_file.h"
+#include "gait/hzd/hzd_gait_file.h"
 
 #include <cmath>
 #include <fstream>

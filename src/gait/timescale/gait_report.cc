@@ -1,4 +1,4 @@
-#include "gait/gait_report.h"
+#include "gait/timescale/gait_report.h"
 
 #include <cmath>
 #include <filesystem>

@@ -1,4 +1,4 @@
-#include "gait/hzd_zero_dynamics.h"
+#include "gait/hzd/hzd_zero_dynamics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <Eigen/LU>
 #include <fmt/format.h>
 
-#include "gait/hzd_invariance.h"
+#include "gait/hzd/hzd_invariance.h"
 
 namespace fivelink::gait {
 namespace {

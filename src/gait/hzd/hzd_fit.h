@@ -4,10 +4,10 @@
 /// With the given coordinates, θ⁻ = c0 + c·q_d(1) and α_M = h0 + H0 q_d(1) (the
 /// same pre-impact posture, hence the same step length), α_{M−1} from the
 /// slope dy/dθ of the time-scale gait at s = 1, θ⁺, α_0, α_1 by hybrid
-/// invariance (gait/hzd_invariance.h), and α_2 .. α_{M−2} by least squares on
+/// invariance (gait/hzd/hzd_invariance.h), and α_2 .. α_{M−2} by least squares on
 /// y(q_d(s_k)) at 201 samples of s. Deterministic.
-#include "gait/hzd_gait.h"
-#include "gait/trajectory.h"
+#include "gait/hzd/hzd_gait.h"
+#include "gait/timescale/trajectory.h"
 #include "model/five_link_model.h"
 
 namespace fivelink::gait {

@@ -1,4 +1,4 @@
-#include "gait/dsp_reference.h"
+#include "gait/dsp/dsp_reference.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "gait/trajectory.h"
+#include "gait/timescale/trajectory.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "gait/gait_dynamics.h"
+#include "gait/timescale/gait_dynamics.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "gait/bezier.h"
+#include "gait/hzd/bezier.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "gait/hzd_report.h"
+#include "gait/hzd/hzd_report.h"
 
 #include <cmath>
 

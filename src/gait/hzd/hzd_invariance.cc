@@ -1,4 +1,4 @@
-#include "gait/hzd_invariance.h"
+#include "gait/hzd/hzd_invariance.h"
 
 #include <cmath>
 #include <stdexcept>

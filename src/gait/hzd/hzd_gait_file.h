@@ -18,7 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gait/gait_file.h"
-#include "gait/hzd_gait.h"
+#include "gait/hzd/hzd_gait.h"
 
 namespace fivelink::gait {
 

@@ -1,4 +1,4 @@
-#include "gait/optimize.h"
+#include "gait/timescale/optimize.h"
 
 #include <algorithm>
 #include <chrono>
@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-#include "gait/slsqp_solve.h"
+#include "gait/optim/slsqp_solve.h"
 #include "model/impact.h"
 
 namespace fivelink::gait {

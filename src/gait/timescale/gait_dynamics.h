@@ -9,7 +9,7 @@
 /// view) rotation (model::ChainModel::zeta). The seed's ζ has the opposite
 /// sign (its ζ0c = −8.01 for forward walking), and so do its φ1 and B⊥Mq';
 /// ζ², φ2, Δζ, η and the Poincaré map are the same in both conventions.
-#include "gait/trajectory.h"
+#include "gait/timescale/trajectory.h"
 #include "model/five_link_model.h"
 
 namespace fivelink::gait {

@@ -3,7 +3,7 @@
 /// joint torque per unit distance on the periodic orbit of the zero dynamics,
 ///   J = ∫ Σ_j u_j² dt / L,
 /// over θ⁻ and the Bézier columns α_2 .. α_M; θ⁺, α_0, α_1 follow by hybrid
-/// invariance (gait/hzd_invariance.h). Constraints, on the orbit at ζ2⁻*:
+/// invariance (gait/hzd/hzd_invariance.h). Constraints, on the orbit at ζ2⁻*:
 ///  - 0 < δ²_zero ≤ max_delta_sq, and ζ2⁺* ≥ (1 + fixed_point_margin) V_max
 ///    in the smooth form δ²V⁻ + (1 − δ²)V_max ≤ −margin·δ²|V⁻|, also from
 ///    σ⁺ = domain_lo_factor·σ⁺* (so the step from there completes), and the
@@ -21,8 +21,8 @@
 #include <string>
 #include <vector>
 
-#include "gait/hzd_gait_file.h"
-#include "gait/hzd_zero_dynamics.h"
+#include "gait/hzd/hzd_gait_file.h"
+#include "gait/hzd/hzd_zero_dynamics.h"
 #include "model/robot_file.h"
 
 namespace fivelink::gait {

@@ -8,7 +8,7 @@
 ///   α_1 = α_0 + (θ⁻ − θ⁺)/M · H0 q̇⁺ / (c·q̇⁺),
 /// which does not depend on θ̇⁻ (both sides scale with it). α_2 .. α_M and θ⁻
 /// stay free.
-#include "gait/hzd_gait.h"
+#include "gait/hzd/hzd_gait.h"
 #include "model/five_link_model.h"
 
 namespace fivelink::gait {

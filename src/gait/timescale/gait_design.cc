@@ -1,10 +1,10 @@
-#include "gait/gait_design.h"
+#include "gait/timescale/gait_design.h"
 
 #include <filesystem>
 
 #include <fmt/format.h>
 
-#include "gait/gait_report.h"
+#include "gait/timescale/gait_report.h"
 #include "gait/gait_robot.h"
 #include "gait/inverse_kinematics.h"
 #include "model/five_link_model.h"

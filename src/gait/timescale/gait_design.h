@@ -4,9 +4,9 @@
 /// blocks (predicted quantities, margins, targets, solver status).
 #include <string>
 
-#include "gait/gait_analysis.h"
+#include "gait/timescale/gait_analysis.h"
 #include "gait/gait_file.h"
-#include "gait/optimize.h"
+#include "gait/timescale/optimize.h"
 
 namespace fivelink::gait {
 

@@ -5,11 +5,11 @@
 ///   phase    θ(q) = c0 + c·q,  from θ⁺ (just after impact) to θ⁻ (just before),
 ///   s(q)   = (θ(q) − θ⁺)/(θ⁻ − θ⁺) ∈ [0, 1],
 ///   outputs  y = h0 + H0 q − h_d(s(q)),  H0 4×5, H = [H0; c] invertible,
-///   h_d      Bézier of degree M (gait/bezier.h).
+///   h_d      Bézier of degree M (gait/hzd/bezier.h).
 /// On the zero-dynamics manifold (y = 0) the configuration is a function of θ:
 ///   q(θ) = H⁻¹ [h_d(s(θ)) − h0; θ − c0],  λ(θ) = dq/dθ = H⁻¹ [h_d'(s)/(θ⁻ − θ⁺); 1].
-#include "gait/bezier.h"
-#include "gait/trajectory.h"
+#include "gait/hzd/bezier.h"
+#include "gait/timescale/trajectory.h"
 #include "model/types.h"
 
 namespace fivelink::gait {

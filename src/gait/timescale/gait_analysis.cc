@@ -1,4 +1,4 @@
-#include "gait/gait_analysis.h"
+#include "gait/timescale/gait_analysis.h"
 
 #include <algorithm>
 #include <cmath>

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "gait/gait_dynamics.h"
+#include "gait/timescale/gait_dynamics.h"
 #include "gait/poincare.h"
 
 namespace fivelink::gait {

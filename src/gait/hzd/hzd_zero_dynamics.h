@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "gait/hzd_gait.h"
+#include "gait/hzd/hzd_gait.h"
 #include "gait/poincare.h"
 #include "model/five_link_model.h"
 
@@ -79,7 +79,7 @@ struct HzdAnalysis {
   double min_interior_clearance = 0.0, peak_clearance = 0.0;
   double min_knee_flexion = 0.0, max_knee_flexion = 0.0;
   /// Hybrid invariance residuals of the gait as written: |s(q⁺)| and
-  /// ‖y(q⁺)‖∞, ‖ẏ(q⁺, q̇⁺)‖∞ per unit θ̇⁻ (gait/hzd_invariance.h).
+  /// ‖y(q⁺)‖∞, ‖ẏ(q⁺, q̇⁺)‖∞ per unit θ̇⁻ (gait/hzd/hzd_invariance.h).
   double invariance_residual = 0.0;
   std::vector<HzdSample> samples;
 };

@@ -1,4 +1,4 @@
-#include "gait/hzd_gait.h"
+#include "gait/hzd/hzd_gait.h"
 
 #include <cmath>
 #include <stdexcept>

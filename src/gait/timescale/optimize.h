@@ -21,7 +21,7 @@
 
 #include <vector>
 
-#include "gait/gait_analysis.h"
+#include "gait/timescale/gait_analysis.h"
 #include "gait/inverse_kinematics.h"
 #include "gait/posture_spec.h"
 

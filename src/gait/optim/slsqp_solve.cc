@@ -1,4 +1,4 @@
-#include "gait/slsqp_solve.h"
+#include "gait/optim/slsqp_solve.h"
 
 #include <algorithm>
 #include <cmath>

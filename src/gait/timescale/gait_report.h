@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "gait/gait_analysis.h"
+#include "gait/timescale/gait_analysis.h"
 
 namespace fivelink::gait {
 

@@ -1,12 +1,12 @@
 #pragma once
-/// JSON and text views of an HZD gait analysis (gait/hzd_zero_dynamics.h),
+/// JSON and text views of an HZD gait analysis (gait/hzd/hzd_zero_dynamics.h),
 /// shared by `fivelink gait analyze` on an HZD gait and `gait optimize
 /// --method hzd` (the file's `predicted` block).
 #include <string>
 
 #include <nlohmann/json.hpp>
 
-#include "gait/hzd_zero_dynamics.h"
+#include "gait/hzd/hzd_zero_dynamics.h"
 
 namespace fivelink::gait {
 

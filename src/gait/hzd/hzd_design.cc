@@ -1,4 +1,4 @@
-#include "gait/hzd_design.h"
+#include "gait/hzd/hzd_design.h"
 
 #include <algorithm>
 #include <chrono>
@@ -9,10 +9,10 @@
 #include <fmt/format.h>
 
 #include "gait/gait_robot.h"
-#include "gait/hzd_fit.h"
-#include "gait/hzd_invariance.h"
-#include "gait/hzd_report.h"
-#include "gait/slsqp_solve.h"
+#include "gait/hzd/hzd_fit.h"
+#include "gait/hzd/hzd_invariance.h"
+#include "gait/hzd/hzd_report.h"
+#include "gait/optim/slsqp_solve.h"
 
 namespace fivelink::gait {
 namespace {
