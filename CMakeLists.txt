@@ -40,9 +40,9 @@ include(tests/sanitizers/sanitizers.cmake)
 # FIVELINK_FUZZ: the libFuzzer build with clang (fuzz/, docs/testing.md).
 include(fuzz/fuzzing.cmake)
 
-# Layers (README "Layout and layers"): model <- gait <- controllers; engine, render
+# Layers (README "Layout and layers"): model <- gait <- controllers <- hybrid; engine, render
 # <- harness (its sub-libraries) <- card <- studies <- apps. Only src/engine and src/render include MuJoCo.
-foreach(dir src/common src/config src/model src/gait controllers src/engine src/render src/harness src/card src/studies apps)
+foreach(dir src/common src/config src/model src/gait controllers src/hybrid src/engine src/render src/harness src/card src/studies apps)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -13,9 +13,9 @@
 
 #include "command_registry.h"
 #include "common/data_paths.h"
-#include "controllers/analytic_hybrid_sim.h"
-#include "controllers/hzd_hybrid_sim.h"
-#include "controllers/time_scale_tracker.h"
+#include "hybrid/analytic_hybrid_sim.h"
+#include "hybrid/hzd_hybrid_sim.h"
+#include "controllers/walking/time_scale_tracker.h"
 #include "gait/timescale/gait_analysis.h"
 #include "gait/gait_file.h"
 #include "gait/timescale/gait_report.h"

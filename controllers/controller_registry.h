@@ -39,8 +39,8 @@ struct ControllerBuild {
   model::FloatingState initial;  ///< state the run starts from
   /// Model-side facts for the harness's evaluation (never used to control),
   /// one per type, e.g. the walking controllers' GaitFixedPoint
-  /// (controllers/gait_fixed_point.h) and law (40)'s TimeScaleReplay
-  /// (controllers/time_scale_replay.h). Empty for a controller with none.
+  /// (controllers/walking/gait_fixed_point.h) and law (40)'s TimeScaleReplay
+  /// (controllers/walking/time_scale_replay.h). Empty for a controller with none.
   EvaluationFacts evaluation;
   /// The value the builder gave each number option left at an input-
   /// dependent default (std::monostate, e.g. pd_walk's sdot = the gait's
@@ -137,7 +137,7 @@ struct ControllerType {
   /// a user's own, gives a type that runs like the built-ins but stays out of
   /// the generated docs and the tests' lists of known types.
   bool builtin = false;
-  std::string source_file;  ///< name of the registering .cc file, without its folder
+  std::string source_file;  ///< name of the registering .cc file, without its folder (a built-in's: below controllers/)
 };
 
 /// Every registered type, by name.
@@ -159,8 +159,11 @@ bool registerController(ControllerType type);
 #else
 #define FIVELINK_CONTROLLER_IS_BUILTIN false
 #endif
-// The file's name only: the binary must not carry the source folder.
-#ifdef __FILE_NAME__
+// The file's name only: the binary must not carry the source folder. A
+// built-in's path below controllers/ comes from controllers/CMakeLists.txt.
+#if defined(FIVELINK_BUILTIN_CONTROLLER_FILE)
+#define FIVELINK_CONTROLLER_SOURCE_FILE FIVELINK_BUILTIN_CONTROLLER_FILE
+#elif defined(__FILE_NAME__)
 #define FIVELINK_CONTROLLER_SOURCE_FILE __FILE_NAME__
 #else
 #define FIVELINK_CONTROLLER_SOURCE_FILE ""

@@ -1,5 +1,5 @@
 """Python twin of the C++ posture computed-torque baseline
-(controllers/baseline_controllers.cc, PostureComputedTorque):
+(controllers/baseline/baseline_controllers.cc, PostureComputedTorque):
 
     a         = kp (theta_d - theta) - kd dtheta
     tau_gen   = D(theta) a + C(theta, dtheta) dtheta + G(theta)    (seed 000 (2a) without lambda)

@@ -4,8 +4,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "controllers/dsp_analytic_loop.h"
-#include "controllers/dsp_factory.h"
+#include "controllers/dsp/dsp_analytic_loop.h"
+#include "controllers/dsp/dsp_factory.h"
 #include "dsp_fixtures.h"
 
 namespace fivelink {

@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "controllers/dsp_factory.h"
+#include "controllers/dsp/dsp_factory.h"
 #include "dsp_fixtures.h"
 #include "gait/dsp/dsp_reference.h"
 

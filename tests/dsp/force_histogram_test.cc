@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "controllers/force_histogram.h"
+#include "controllers/dsp/force_histogram.h"
 
 namespace fivelink::controllers {
 namespace {

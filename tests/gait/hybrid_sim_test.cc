@@ -5,9 +5,9 @@
 #include <cmath>
 #include <new>
 
-#include "controllers/analytic_hybrid_sim.h"
-#include "controllers/hzd_output_law.h"
-#include "controllers/time_scale_tracker.h"
+#include "hybrid/analytic_hybrid_sim.h"
+#include "controllers/walking/hzd_output_law.h"
+#include "controllers/walking/time_scale_tracker.h"
 #include "gait/timescale/gait_dynamics.h"
 #include "gait_fixture.h"
 #include "hzd_fixture.h"

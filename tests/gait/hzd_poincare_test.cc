@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "controllers/hzd_hybrid_sim.h"
-#include "controllers/hzd_output_law.h"
+#include "hybrid/hzd_hybrid_sim.h"
+#include "controllers/walking/hzd_output_law.h"
 #include "gait/hzd/hzd_zero_dynamics.h"
 #include "hzd_fixture.h"
 

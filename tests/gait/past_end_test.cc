@@ -3,7 +3,7 @@
 // than (s − 1)²; the quintic mode is the gait polynomial itself.
 #include <gtest/gtest.h>
 
-#include "controllers/time_scale_tracker.h"
+#include "controllers/walking/time_scale_tracker.h"
 #include "gait_fixture.h"
 
 namespace fivelink::gait::testing {

@@ -101,7 +101,7 @@ int expectHeadersNamed(const std::string& page, const std::string& example_file)
 
 TEST(DocsExtendingMd, NamesEveryProjectHeaderItsExampleIncludes) {
   const std::string page = readPage(kSource / "docs/extending.md");
-  EXPECT_GE(expectHeadersNamed(page, "controllers/pd_walker.cc"), 3);
+  EXPECT_GE(expectHeadersNamed(page, "controllers/walking/pd_walker.cc"), 3);
 }
 
 TEST(DocsExtendingMd, NamesEveryProjectHeaderItsDisturbanceExampleIncludesAndHoldsItsRegistrationAndLeaves) {

@@ -8,8 +8,8 @@
 
 #include <cmath>
 
-#include "controllers/gait_fixed_point.h"
-#include "controllers/time_scale_replay.h"
+#include "controllers/walking/gait_fixed_point.h"
+#include "controllers/walking/time_scale_replay.h"
 #include "gait/gait_start.h"
 #include "harness/harness_fixture.h"
 #include "harness/run/controller_factory.h"

@@ -9,8 +9,8 @@
 #include <utility>
 
 #include "controllers/evaluation_facts.h"
-#include "controllers/gait_fixed_point.h"
-#include "controllers/time_scale_replay.h"
+#include "controllers/walking/gait_fixed_point.h"
+#include "controllers/walking/time_scale_replay.h"
 
 namespace fivelink::controllers {
 namespace {

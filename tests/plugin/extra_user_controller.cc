@@ -5,7 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "controllers/baseline_controllers.h"
+#include "controllers/baseline/baseline_controllers.h"
 #include "controllers/controller_registry.h"
 #include "harness/config/scenario_keys.h"
 #include "studies/catalog.h"

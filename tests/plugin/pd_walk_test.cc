@@ -1,4 +1,4 @@
-// The PD walking example (controllers/pd_walker.cc, scenario
+// The PD walking example (controllers/walking/pd_walker.cc, scenario
 // scenarios/dehghani_pd_walk.toml) on the rigid engine: it walks a few steps,
 // and its signals reach the summary metrics (tracking-error statistics, ζ0
 // per step) through the harness.

@@ -1,7 +1,7 @@
 # The evaluating observers and their typed results, the observer registry
 # and its built-in observers, the stop rules and the analytic replay.
 fivelink_layer_library(fivelink_harness_metrics
-  LINKS fivelink_harness_config fivelink_harness_core fivelink_gait fmt::fmt)
+  LINKS fivelink_harness_config fivelink_harness_core fivelink_gait fivelink_hybrid fmt::fmt)
 # The files that register the built-in observers. An observer registered from
 # any other file (a user's own) runs the same, but the generated docs and the
 # tests' lists of known observers keep to these (observer_registry.h).

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "controllers/analytic_hybrid_sim.h"
+#include "hybrid/analytic_hybrid_sim.h"
 
 namespace fivelink::harness {
 

@@ -8,13 +8,13 @@
 #include <string>
 #include <vector>
 
-#include "controllers/time_scale_replay.h"
+#include "controllers/walking/time_scale_replay.h"
 #include "model/five_link_model.h"
 
 namespace fivelink::harness {
 
 /// The replay's specification: the evaluation fact law (40)'s builder adds
-/// (controllers/time_scale_replay.h).
+/// (controllers/walking/time_scale_replay.h).
 using controllers::TimeScaleReplay;
 
 struct ReplayResult {

@@ -13,7 +13,7 @@
 #include <cmath>
 #include <optional>
 
-#include "controllers/force_histogram.h"
+#include "controllers/dsp/force_histogram.h"
 #include "harness/metrics/observer_registry.h"
 
 namespace fivelink::harness {

@@ -10,7 +10,7 @@
 
 #include "common/data_paths.h"
 #include "config/toml_writer.h"
-#include "controllers/time_scale_replay.h"
+#include "controllers/walking/time_scale_replay.h"
 #include "harness/output/output_files.h"
 #include "harness/output/output_schema.h"
 #include "harness/output/plot_script.h"

@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "controllers/gait_fixed_point.h"
+#include "controllers/walking/gait_fixed_point.h"
 #include "controllers/signal_quantities.h"
 #include "harness/run/controller_factory.h"
 

@@ -9,7 +9,7 @@
 /// on the true model. Metrics carry the summary.json names of the engine runs.
 #include <vector>
 
-#include "controllers/dsp_controller.h"
+#include "controllers/dsp/dsp_controller.h"
 #include "gait/dsp/dsp_reference.h"
 
 namespace fivelink::controllers {

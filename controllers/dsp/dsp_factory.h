@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "controllers/dsp_joint_pd.h"
-#include "controllers/dsp_sliding_mode.h"
+#include "controllers/dsp/dsp_joint_pd.h"
+#include "controllers/dsp/dsp_sliding_mode.h"
 
 namespace fivelink::controllers {
 

@@ -1,4 +1,4 @@
-#include "controllers/analytic_hybrid_sim.h"
+#include "hybrid/analytic_hybrid_sim.h"
 
 namespace fivelink::controllers {
 namespace {

@@ -1,4 +1,4 @@
-#include "controllers/baseline_controllers.h"
+#include "controllers/baseline/baseline_controllers.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -29,8 +29,8 @@
 
 #include "controllers/controller.h"
 #include "controllers/controller_registry.h"
-#include "controllers/gait_fixed_point.h"
-#include "controllers/walking_signals.h"
+#include "controllers/walking/gait_fixed_point.h"
+#include "controllers/walking/walking_signals.h"
 #include "gait/gait_file.h"
 #include "gait/gait_start.h"
 #include "model/five_link_model.h"

@@ -1,4 +1,4 @@
-#include "controllers/dsp_sliding_mode.h"
+#include "controllers/dsp/dsp_sliding_mode.h"
 
 #include <cmath>
 #include <stdexcept>

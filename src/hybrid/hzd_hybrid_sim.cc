@@ -1,4 +1,4 @@
-#include "controllers/hzd_hybrid_sim.h"
+#include "hybrid/hzd_hybrid_sim.h"
 
 namespace fivelink::controllers {
 namespace {

@@ -1,4 +1,4 @@
-#include "controllers/dsp_analytic_loop.h"
+#include "controllers/dsp/dsp_analytic_loop.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,8 +4,8 @@
 /// pinned_hybrid_loop.h with the law evaluated at every RK4 stage and its
 /// phase s(q) deciding a touchdown. The law has no state of its own, so
 /// nothing is reset at impact.
-#include "controllers/hzd_output_law.h"
-#include "controllers/pinned_hybrid_loop.h"
+#include "controllers/walking/hzd_output_law.h"
+#include "hybrid/pinned_hybrid_loop.h"
 
 namespace fivelink::controllers {
 

@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "controllers/controller.h"
-#include "controllers/time_scale_tracker.h"
+#include "controllers/walking/time_scale_tracker.h"
 #include "gait/gait_file.h"
 
 namespace fivelink::controllers {

@@ -4,8 +4,8 @@
 /// pinned_hybrid_loop.h with ṡ' = s̈ (seed 002 eq. 40) integrated alongside
 /// the chain, the tracker evaluated at every RK4 stage (continuous-time law)
 /// and reset at every impact (TimeScaleTracker::resetAtImpact).
-#include "controllers/pinned_hybrid_loop.h"
-#include "controllers/time_scale_tracker.h"
+#include "hybrid/pinned_hybrid_loop.h"
+#include "controllers/walking/time_scale_tracker.h"
 
 namespace fivelink::controllers {
 

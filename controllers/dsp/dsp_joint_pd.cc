@@ -1,4 +1,4 @@
-#include "controllers/dsp_joint_pd.h"
+#include "controllers/dsp/dsp_joint_pd.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -6,7 +6,7 @@
 #include <Eigen/LU>
 #include <fmt/format.h>
 
-#include "controllers/dsp_sliding_mode.h"
+#include "controllers/dsp/dsp_sliding_mode.h"
 
 namespace fivelink::controllers {
 

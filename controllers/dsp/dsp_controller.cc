@@ -1,4 +1,4 @@
-#include "controllers/dsp_controller.h"
+#include "controllers/dsp/dsp_controller.h"
 
 #include <Eigen/LU>
 

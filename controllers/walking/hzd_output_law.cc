@@ -1,4 +1,4 @@
-#include "controllers/hzd_output_law.h"
+#include "controllers/walking/hzd_output_law.h"
 
 #include <cmath>
 #include <stdexcept>

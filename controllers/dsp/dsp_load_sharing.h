@@ -17,7 +17,7 @@
 ///   (S⁻¹T')_0 = 0            (no leading-ankle torque: CoP under the ankle)
 ///   λ̂ × F̂_tot = 0            (λ̂ parallel to F̂_tot: equal friction ratios)
 /// which also fixes the split between the feet (the moment balance).
-#include "controllers/dsp_controller.h"
+#include "controllers/dsp/dsp_controller.h"
 
 namespace fivelink::controllers {
 

@@ -7,7 +7,7 @@
 /// (controller.options.analytic_steps > 0).
 #include <memory>
 
-#include "controllers/time_scale_tracker.h"
+#include "controllers/walking/time_scale_tracker.h"
 #include "model/types.h"
 
 namespace fivelink::controllers {

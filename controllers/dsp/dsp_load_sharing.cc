@@ -1,4 +1,4 @@
-#include "controllers/dsp_load_sharing.h"
+#include "controllers/dsp/dsp_load_sharing.h"
 
 #include <algorithm>
 #include <cmath>

@@ -18,8 +18,8 @@
 /// v ∈ (0, 1)³ the ratio of (20).
 /// Ĉ, B̂, Ĥ are evaluated on the estimated model at the measured θ, θ̇; e and
 /// B̂ṗ use the measured p, ṗ.
-#include "controllers/dsp_controller.h"
-#include "controllers/dsp_load_sharing.h"
+#include "controllers/dsp/dsp_controller.h"
+#include "controllers/dsp/dsp_load_sharing.h"
 
 namespace fivelink::controllers {
 

@@ -1,7 +1,7 @@
 // HZD walking (Westervelt, Grizzle and Koditschek 2003) as one self-registering
 // controller type, `controller.type = "hzd"` (docs/hzd.md "The controller").
 //
-// The law is controllers/hzd_output_law.h: input-output linearisation of the
+// The law is controllers/walking/hzd_output_law.h: input-output linearisation of the
 // gait's outputs y = h0 + H0 q − h_d(s(q)) on the believed model,
 //   u = (L_gL_f h)⁻¹ (v − L_f²h),  v = −K_P y/ε² − K_D ẏ/ε,
 // optionally clipped to the robot's torque limit. The phase θ(q) = c0 + c·q
@@ -22,9 +22,9 @@
 #include "common/data_paths.h"
 #include "controllers/controller.h"
 #include "controllers/controller_registry.h"
-#include "controllers/gait_fixed_point.h"
-#include "controllers/hzd_output_law.h"
-#include "controllers/walking_signals.h"
+#include "controllers/walking/gait_fixed_point.h"
+#include "controllers/walking/hzd_output_law.h"
+#include "controllers/walking/walking_signals.h"
 #include "gait/gait_robot.h"
 #include "gait/hzd/hzd_gait_file.h"
 #include "gait/hzd/hzd_zero_dynamics.h"

@@ -11,8 +11,8 @@
 /// virtual work with T = S τ). Everything on the estimated model, so a
 /// dimension error makes θ_d inconsistent with the true constraint and the
 /// PD fights it — that is the point of the comparison.
-#include "controllers/dsp_controller.h"
-#include "controllers/dsp_load_sharing.h"
+#include "controllers/dsp/dsp_controller.h"
+#include "controllers/dsp/dsp_load_sharing.h"
 
 namespace fivelink::controllers {
 

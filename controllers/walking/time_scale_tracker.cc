@@ -1,4 +1,4 @@
-#include "controllers/time_scale_tracker.h"
+#include "controllers/walking/time_scale_tracker.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -12,8 +12,8 @@
 #include <memory>
 
 #include "controllers/controller.h"
-#include "controllers/dsp_controller.h"
-#include "controllers/dsp_factory.h"
+#include "controllers/dsp/dsp_controller.h"
+#include "controllers/dsp/dsp_factory.h"
 #include "gait/dsp/dsp_reference.h"
 #include "model/five_link_model.h"
 

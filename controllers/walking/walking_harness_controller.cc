@@ -1,6 +1,6 @@
-#include "controllers/walking_harness_controller.h"
+#include "controllers/walking/walking_harness_controller.h"
 
-#include "controllers/walking_signals.h"
+#include "controllers/walking/walking_signals.h"
 #include "gait/gait_start.h"
 
 #include <algorithm>

@@ -1,8 +1,8 @@
-#include "controllers/dsp_harness_controller.h"
+#include "controllers/dsp/dsp_harness_controller.h"
 
 #include <algorithm>
 
-#include "controllers/dsp_factory.h"
+#include "controllers/dsp/dsp_factory.h"
 
 namespace fivelink::controllers {
 

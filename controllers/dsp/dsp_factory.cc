@@ -1,4 +1,4 @@
-#include "controllers/dsp_factory.h"
+#include "controllers/dsp/dsp_factory.h"
 
 #include <stdexcept>
 
