@@ -1,4 +1,7 @@
-file(GLOB GAIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+# The folders mirror src/gait: the shared parts here, timescale/, hzd/, dsp/.
+file(GLOB GAIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc
+     ${CMAKE_CURRENT_SOURCE_DIR}/timescale/*_test.cc ${CMAKE_CURRENT_SOURCE_DIR}/hzd/*_test.cc
+     ${CMAKE_CURRENT_SOURCE_DIR}/dsp/*_test.cc)
 fivelink_add_test(gait_tests SOURCES ${GAIT_TEST_SOURCES}
                   LIBS fivelink_gait fivelink_controllers fivelink_hybrid fivelink_model)
 # `fivelink gait optimize|front` option errors end to end (runs the built `fivelink`).
@@ -15,7 +18,7 @@ if(TARGET fivelink)
 endif()
 # `fivelink gait optimize --method hzd` reproduces models/gaits/*_hzd.json (runs the built `fivelink`).
 if(TARGET fivelink)
-  fivelink_add_test(hzd_design_cli_test SOURCES hzd_cli/hzd_design_cli_test.cc)
+  fivelink_add_test(hzd_design_cli_test SOURCES hzd/hzd_cli/hzd_design_cli_test.cc)
   target_compile_definitions(hzd_design_cli_test PRIVATE FIVELINK_BINARY="$<TARGET_FILE:fivelink>")
   add_dependencies(hzd_design_cli_test fivelink)
 endif()

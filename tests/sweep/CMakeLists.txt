@@ -1,8 +1,8 @@
-# Sweeps, merge, bench plumbing and the no-allocation check of the harness
+# Sweeps, merge and the no-allocation check of the harness
 # step. Needs the harness library.
 if(TARGET fivelink_harness)
   fivelink_add_test(sweep_test
-    SOURCES sweep_spec_test.cc sweep_results_test.cc sweep_run_test.cc sweep_journal_test.cc bench_test.cc
+    SOURCES sweep_spec_test.cc sweep_results_test.cc sweep_run_test.cc sweep_journal_test.cc
             sweep_stream_test.cc
     LIBS fivelink_harness fivelink_studies)
   # Own executable: it replaces the global operator new/delete.

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "controllers/dsp/dsp_factory.h"
-#include "dsp_fixtures.h"
+#include "model/dsp_fixtures.h"
 #include "gait/dsp/dsp_reference.h"
 
 // Counts heap allocations in this test binary (checked around control steps).

@@ -6,7 +6,7 @@
 #include "gait/timescale/gait_design.h"
 #include "gait/timescale/gait_report.h"
 #include "gait/timescale/optimize.h"
-#include "gait_fixture.h"
+#include "gait/gait_fixture.h"
 
 namespace fivelink::gait {
 namespace {

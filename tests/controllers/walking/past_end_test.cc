@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "controllers/walking/time_scale_tracker.h"
-#include "gait_fixture.h"
+#include "gait/gait_fixture.h"
 
 namespace fivelink::gait::testing {
 namespace {

@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "dsp_fixtures.h"
+#include "model/dsp_fixtures.h"
 #include "gait/dsp/dsp_reference.h"
 
 namespace fivelink {

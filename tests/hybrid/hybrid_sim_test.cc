@@ -9,8 +9,8 @@
 #include "controllers/walking/hzd_output_law.h"
 #include "controllers/walking/time_scale_tracker.h"
 #include "gait/timescale/gait_dynamics.h"
-#include "gait_fixture.h"
-#include "hzd_fixture.h"
+#include "gait/gait_fixture.h"
+#include "gait/hzd/hzd_fixture.h"
 
 // Counts heap allocations while `g_counting` is set (allocation-free check).
 static std::atomic<bool> g_counting{false};

@@ -6,7 +6,7 @@
 
 #include "controllers/dsp/dsp_analytic_loop.h"
 #include "controllers/dsp/dsp_factory.h"
-#include "dsp_fixtures.h"
+#include "model/dsp_fixtures.h"
 
 namespace fivelink {
 namespace {

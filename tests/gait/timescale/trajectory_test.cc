@@ -6,7 +6,7 @@
 
 #include "gait/inverse_kinematics.h"
 #include "gait/timescale/trajectory.h"
-#include "gait_fixture.h"
+#include "gait/gait_fixture.h"
 #include "model/five_link_model.h"
 #include "model/params.h"
 

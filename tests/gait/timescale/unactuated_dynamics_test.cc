@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "gait/timescale/gait_dynamics.h"
-#include "gait_fixture.h"
+#include "gait/gait_fixture.h"
 #include "model/impact.h"
 
 namespace fivelink::gait {
