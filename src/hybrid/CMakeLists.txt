@@ -6,4 +6,5 @@
 file(GLOB FIVELINK_HYBRID_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(fivelink_hybrid STATIC ${FIVELINK_HYBRID_SOURCES})
 target_include_directories(fivelink_hybrid PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR})
-target_link_libraries(fivelink_hybrid PUBLIC fivelink_model fivelink_gait fivelink_controllers)
+# The whole controllers archive, as the harness links it (one link feature per item).
+target_link_libraries(fivelink_hybrid PUBLIC fivelink_model fivelink_gait fivelink_controllers_all)

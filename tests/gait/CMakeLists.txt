@@ -3,7 +3,7 @@ file(GLOB GAIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test
      ${CMAKE_CURRENT_SOURCE_DIR}/timescale/*_test.cc ${CMAKE_CURRENT_SOURCE_DIR}/hzd/*_test.cc
      ${CMAKE_CURRENT_SOURCE_DIR}/dsp/*_test.cc)
 fivelink_add_test(gait_tests SOURCES ${GAIT_TEST_SOURCES}
-                  LIBS fivelink_gait fivelink_controllers fivelink_hybrid fivelink_model)
+                  LIBS fivelink_gait fivelink_hybrid fivelink_model)
 # `fivelink gait optimize|front` option errors end to end (runs the built `fivelink`).
 if(TARGET fivelink)
   fivelink_add_test(gait_cli_test SOURCES gait_cli/gait_cli_test.cc)
