@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "card/card_terrain.h"
 #include "common/data_paths.h"
 #include "common/parallel_for.h"
 #include "config/config_error.h"
@@ -120,27 +121,18 @@ void placeRiser(const CardOptions& o, const Family& f, toml::table& t, const Und
   harness::setValue(t, "plant.step.x_start", 0.5 * (u.x_touchdown[1] + u.x_touchdown[2]));
 }
 
-nlohmann::json scoreFamily(const CardOptions& o, const Family& f) {
-  const auto t0 = std::chrono::steady_clock::now();
-  toml::table t = familyTable(o, f);
-  const Undisturbed u = runUndisturbed(t, f, o.scenario, o.controller);
-  placeRiser(o, f, t, u);
-  nlohmann::json probes = nlohmann::json::array();
-  SearchSpec spec = f.search;
-  if (f.snap) spec.snap = [&](double v) { return f.snap(v, t); };
-  SearchResult s;
-  if (u.outcome.survived) {
-    s = searchThreshold(spec, [&](double v) {
-      const KeyValues keys = f.keys(v, t);
-      const ProbeOutcome p = runProbe(t, keys, o.scenario, f, &u, o.controller);
-      nlohmann::json j = outcomeJson(p);
-      j["value"] = v;
-      j["keys"] = keysJson(keys);
-      probes.push_back(j);
-      return p.survived;
-    });
-    for (size_t i = 0; i < s.probes.size(); ++i) probes[i]["role"] = s.probes[i].role;
-  }
+/// The keys the card computes from a family's undisturbed walk (the riser,
+/// the covering terrain length), as its probes ran them in card.json's keys.
+std::vector<std::string> computedKeys(const Family& f) {
+  std::vector<std::string> out;
+  if (f.riser_from_walk) out.push_back("plant.step.x_start");
+  if (f.terrain) out.push_back(f.terrain->length_key);
+  return out;
+}
+
+/// The keys a family sets in every probe (its entries, fixed keys, the
+/// card's run length, the placed riser and the covering terrain length).
+nlohmann::json familyKeys(const Family& f, const toml::table& t) {
   KeyValues set_keys;
   for (const FamilyEntry& e : f.entries) {
     set_keys.emplace_back(fmt::format("disturbance.{}.kind", e.name), e.kind);
@@ -150,7 +142,50 @@ nlohmann::json scoreFamily(const CardOptions& o, const Family& f) {
   nlohmann::json keys = keysJson(set_keys);
   keys["stop.max_steps"] = kCardMaxSteps;
   keys["stop.duration"] = kCardDuration;
-  if (f.riser_from_walk) keys["plant.step.x_start"] = numberAt(t, "plant.step.x_start").value_or(0.0);
+  for (const std::string& key : computedKeys(f))
+    if (const auto v = numberAt(t, key)) keys[key] = *v;
+  return keys;
+}
+
+/// The family's note: why it has no threshold, or what to read it with.
+std::string familyNote(const Undisturbed& u, const SearchResult& s, bool whole_range, const nlohmann::json& terrain) {
+  std::string note;
+  if (!u.outcome.survived) note = "the undisturbed walk does not survive: " + u.outcome.reason;
+  else if (whole_range) note = "survives the whole range: the threshold is the range's end";
+  else if (!s.monotone) note = "non-monotone: a probe survived that is harder than one that did not";
+  else if (!s.last_pass) note = "only the undisturbed walk survives";
+  if (terrain.is_object() && !terrain["covers_probe"].get<bool>())
+    note += fmt::format("{}a probe came within a step of the terrain's far edge at x = {:.3g} m: the threshold may "
+                        "measure that edge too",
+                        note.empty() ? "" : "; ", terrain["far_edge_x"].get<double>());
+  return note;
+}
+
+nlohmann::json scoreFamily(const CardOptions& o, const Family& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  toml::table t = familyTable(o, f);
+  const Undisturbed u = runUndisturbed(t, f, o.scenario, o.controller);
+  placeRiser(o, f, t, u);
+  coverProbe(o, f, t, u);
+  nlohmann::json probes = nlohmann::json::array();
+  SearchSpec spec = f.search;
+  if (f.snap) spec.snap = [&](double v) { return f.snap(v, t); };
+  SearchResult s;
+  std::optional<double> farthest;  // the farthest touchdown of any probe, m
+  if (u.outcome.survived) {
+    s = searchThreshold(spec, [&](double v) {
+      const KeyValues keys = f.keys(v, t);
+      std::vector<double> x_touchdown;
+      const ProbeOutcome p = runProbe(t, keys, o.scenario, f, &u, o.controller, nullptr, &x_touchdown);
+      for (double x : x_touchdown) farthest = std::max(farthest.value_or(x), x);
+      nlohmann::json j = outcomeJson(p);
+      j["value"] = v;
+      j["keys"] = keysJson(keys);
+      probes.push_back(j);
+      return p.survived;
+    });
+    for (size_t i = 0; i < s.probes.size(); ++i) probes[i]["role"] = s.probes[i].role;
+  }
   nlohmann::json overrides = nlohmann::json::object();
   for (const auto& [k, v] : o.sets)
     if (setApplies(t, k)) overrides[k] = v;
@@ -158,11 +193,7 @@ nlohmann::json scoreFamily(const CardOptions& o, const Family& f) {
   nlohmann::json threshold = nullptr;
   if (s.last_pass) threshold = *s.last_pass;
   else if (u.outcome.survived && s.first_fail) threshold = f.search.harder == Harder::kLarger ? nlohmann::json(0.0) : nlohmann::json();
-  std::string note;
-  if (!u.outcome.survived) note = "the undisturbed walk does not survive: " + u.outcome.reason;
-  else if (whole_range) note = "survives the whole range: the threshold is the range's end";
-  else if (!s.monotone) note = "non-monotone: a probe survived that is harder than one that did not";
-  else if (!s.last_pass) note = "only the undisturbed walk survives";
+  const nlohmann::json terrain = terrainJson(f, t, u, farthest);
   return {{"name", f.name},
           {"meaning", f.meaning},
           {"unit", f.unit},
@@ -173,8 +204,9 @@ nlohmann::json scoreFamily(const CardOptions& o, const Family& f) {
           {"range", {f.search.lo, f.search.hi}},
           {"resolution", {{"relative", f.search.rel_resolution}, {"absolute", f.search.abs_resolution}}},
           {"base_scenario", o.scenario},
-          {"keys", keys},
+          {"keys", familyKeys(f, t)},
           {"set", overrides},
+          {"terrain", terrain},
           {"undisturbed", {{"keys", keysJson(f.undisturbed)},
                            {"outcome", outcomeJson(u.outcome)},
                            {"zeta0_fixed", u.fixed ? nlohmann::json(*u.fixed) : nlohmann::json()}}},
@@ -185,7 +217,7 @@ nlohmann::json scoreFamily(const CardOptions& o, const Family& f) {
           {"monotone", s.monotone},
           {"resolved", s.resolved},
           {"whole_range_survived", whole_range},
-          {"note", note},
+          {"note", familyNote(u, s, whole_range, terrain)},
           {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
 }
 
@@ -330,6 +362,7 @@ ProbeOutcome rerunProbe(const CardOptions& o, const nlohmann::json& fj, double v
   toml::table t = familyTable(o, *f);
   const Undisturbed u = runUndisturbed(t, *f, o.scenario, o.controller);
   placeRiser(o, *f, t, u);
+  coverProbe(o, *f, t, u);
   return runProbe(t, f->keys(value, t), o.scenario, *f, &u, o.controller);
 }
 
@@ -393,8 +426,8 @@ nlohmann::json scoreCard(const CardOptions& o) {
     harness::ensureDirectory((dir / "families").string());
     for (size_t i = 0; i < fams.size(); ++i) {
       toml::table t = familyTable(o, *fams[i]);
-      if (fams[i]->riser_from_walk && results[i]["keys"].contains("plant.step.x_start"))
-        harness::setValue(t, "plant.step.x_start", results[i]["keys"]["plant.step.x_start"].get<double>());
+      for (const std::string& key : computedKeys(*fams[i]))
+        if (results[i]["keys"].contains(key)) harness::setValue(t, key, results[i]["keys"][key].get<double>());
       harness::writeFileAtomic((dir / "families" / (fams[i]->name + ".toml")).string(), familyToml(t));
     }
     const fs::path json_path = dir / "card.json";

@@ -112,6 +112,7 @@ Family step(bool up) {
   f.undisturbed = {{"plant.step.enabled", false}};
   f.keys = linearKeys({{"plant.step.height", up ? 1.0 : -1.0, 1000.0}});
   f.riser_from_walk = true;
+  f.terrain = TerrainSpan{"plant.step.x_start", "plant.step.length", up};
   return f;
 }
 
@@ -122,6 +123,7 @@ Family slope(bool up) {
   f.entries = {{"slope", "slope", {{"angle_deg", 0.0}, {"x_start", 0.5}}}};
   f.undisturbed_drops_entries = true;
   f.keys = linearKeys({{"disturbance.slope.angle_deg", up ? 1.0 : -1.0}});
+  f.terrain = TerrainSpan{"disturbance.slope.x_start", "disturbance.slope.length", !up};
   return f;
 }
 

@@ -34,6 +34,18 @@ struct FamilyEntry {
   KeyValues keys;
 };
 
+/// Where a terrain family's terrain begins (`start_key`, m) and the key of
+/// its unswept length (`length_key`, m), which the card sets from the
+/// undisturbed walk so that the terrain covers the whole probe
+/// (card_terrain.h). `ends_ahead`: that length ends ahead of the start in a
+/// second edge (an up-step's tread steps down again, a downhill slope drops
+/// off); else it lies behind the start (a down-step's platform) or never
+/// ends (the uphill plane).
+struct TerrainSpan {
+  std::string start_key, length_key;
+  bool ends_ahead = false;
+};
+
 struct Family {
   std::string name;     ///< e.g. "push_forward"
   std::string meaning;  ///< one line: what is swept
@@ -57,6 +69,8 @@ struct Family {
   /// The stair families: the riser goes where touchdown 3 of the undisturbed
   /// walk lands unless plant.step.x_start is set with --set.
   bool riser_from_walk = false;
+  /// The terrain families' extent (card_terrain.h); empty for the others.
+  std::optional<TerrainSpan> terrain;
   /// Part of a card without --families (false: the double-support push,
   /// which only a double-support controller's card names).
   bool in_default = true;

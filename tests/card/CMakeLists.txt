@@ -1,10 +1,12 @@
 # The robustness card (src/card, docs/card.md): the threshold search on
 # known predicates, a reduced card of law (40) on dehghani whose recorded
 # probes around each threshold rerun to the same verdicts from the written
-# files, and each family against the robustness map of its own axis.
+# files, each family against the robustness map of its own axis, and each
+# terrain family's threshold unmoved by its terrain's unswept length.
 if(TARGET fivelink_card)
   fivelink_add_test(card_tests
     SOURCES threshold_search_test.cc card_rerun_test.cc card_map_test.cc card_input_test.cc leaderboard_test.cc
+            card_terrain_test.cc
     LIBS fivelink_card fivelink_studies)
 endif()
 # The command line end to end (runs the built `fivelink`).

@@ -13,16 +13,15 @@ namespace fivelink::harness {
 namespace {
 
 constexpr double kRunOn = 20.0;  ///< m, length of a last tread / a run-in platform
-constexpr double kSlope = 30.0;  ///< m, length of a downhill slope's face
 /// m: a run-in platform reaches back at least this far behind the run's
 /// start (its base foot; the other foot is within a step of it), so a slope
 /// or a flight down that begins more than kRunOn ahead still has the robot
 /// start on the flat run-in, not on the tilted or lowered plane behind it.
 constexpr double kRunInBehindStart = 5.0;
 
-/// Where the run-in platform before `x` begins: kRunOn before it, or earlier.
-double runInStart(const TerrainPlan& plan, double x) {
-  return std::min(x - kRunOn, plan.start_x - kRunInBehindStart);
+/// Where the run-in platform before `x` begins: `length` (kRunOn) before it, or earlier.
+double runInStart(const TerrainPlan& plan, double x, double length = kRunOn) {
+  return std::min(x - length, plan.start_x - kRunInBehindStart);
 }
 
 class Stairs final : public Disturbance {
@@ -95,15 +94,22 @@ DisturbanceKind stairsKind() {
       .rules = stairsRules};
 }
 
-/// One box step from the ground: an up-step of `length` from x_start, or a
-/// down-step's platform of kRunOn ending at x_start (the plane stays).
+/// One box step from the ground: an up-step's tread of `length` from x_start
+/// (its far end is a step down of the same height), or a down-step's
+/// platform of `length` ending at x_start and reaching back past the run's
+/// start (the plane stays, so the ground after the edge does not end).
 class Step final : public Disturbance {
  public:
   using Disturbance::Disturbance;
   void addTerrain(TerrainPlan& plan) const override {
     const double x = spec().number("x_start"), h = spec().number("height"), z = plan.ground_z;
-    if (h > 0.0) plan.boxes.push_back({x, spec().number("length"), z, z + h});
-    else plan.boxes.push_back({x - kRunOn, kRunOn, z, z - h});
+    const double length = spec().number("length");
+    if (h > 0.0) {
+      plan.boxes.push_back({x, length, z, z + h});
+    } else {
+      const double from = runInStart(plan, x, length);
+      plan.boxes.push_back({from, x - from, z, z - h});
+    }
     if (!plan.first_riser) plan.first_riser = x;
   }
 };
@@ -114,12 +120,14 @@ DisturbanceKind stepKind() {
       .family = "terrain",
       .summary = "one box step up or down (what [plant.step] is read as)",
       .meaning = "one box step on the ground: `height` > 0 an up-step `length` long from "
-                 "`x_start`; `height` < 0 a down-step: the robot starts on a 20 m platform "
-                 "|height| high that ends at `x_start` (the ground plane stays where it is). "
+                 "`x_start` (its far end is a step down of the same height: a walk meant to meet "
+                 "one step ends before it); `height` < 0 a down-step: the robot starts on a "
+                 "platform |height| high, `length` long (and reaching at least 5 m behind the "
+                 "start), that ends at `x_start` (the ground plane stays where it is). "
                  "[plant.step] is this entry written under [plant]",
       .keys = {numberKey("x_start", -5.0, 50.0, "m", "the step edge", 0.5),
                numberKey("height", -0.1, 0.1, "m", "up (> 0) or down (< 0)", 0.02),
-               numberKey("length", 0.0, 50.0, "m", "tread length of an up-step", 5.0, true)},
+               numberKey("length", 0.0, 200.0, "m", "an up-step's tread, a down-step's platform", 5.0, true)},
       .rules = [](DisturbanceSpec& d) {
         requireRule(d.number("height") != 0.0, fmt::format("{} = 0 is no step", d.whereOf("height")));
       }};
@@ -137,12 +145,15 @@ class Slope final : public Disturbance {
       const double from = runInStart(plan, x0), len = x0 - from;
       plan.boxes.push_back({from, len, plan.ground_z - len * std::tan(a) - 0.1, plan.ground_z});
     } else {
-      // Downhill: a plane cannot end, so the slope is a pitched box of kSlope m
-      // from (x0, 0) down, after a flat run-in box, over the plane lowered below both.
-      const double low = plan.ground_z + kSlope * std::sin(a) - 1.0, top = plan.ground_z;
+      // Downhill: a plane cannot end, so the slope is a pitched box whose face
+      // runs `length` m in x from (x0, 0) down, after a flat run-in box, over
+      // the plane lowered 1 m below the face's far end (a drop a walk meant to
+      // meet one slope ends before).
+      const double face = spec().number("length") / std::cos(a);
+      const double low = plan.ground_z + face * std::sin(a) - 1.0, top = plan.ground_z;
       const double from = runInStart(plan, x0);
       plan.boxes.push_back({from, x0 - from, low, top});
-      plan.boxes.push_back({x0, kSlope, top - 0.5, top, a});
+      plan.boxes.push_back({x0, face, top - 0.5, top, a});
       plan.ground_z = low;
     }
   }
@@ -155,10 +166,11 @@ DisturbanceKind slopeKind() {
       .summary = "the ground tilted up or down from a point after a flat run-in",
       .meaning = "a slope from (x_start, 0) after a flat run-in (a box whose top is z = 0): "
                  "uphill (> 0) the ground plane tilted (its geom_quat) through that point, "
-                 "downhill (a plane cannot end) a 30 m box pitched by the angle, over the plane "
-                 "lowered below it",
+                 "without end; downhill (a plane cannot end) a box pitched by the angle whose "
+                 "face runs `length` in x, over the plane lowered 1 m below its far end",
       .keys = {numberKey("angle_deg", -20.0, 20.0, "deg", "inclination, uphill in +x > 0", 2.0),
-               numberKey("x_start", -5.0, 50.0, "m", "where the slope crosses z = 0", 0.0)},
+               numberKey("x_start", -5.0, 50.0, "m", "where the slope crosses z = 0", 0.0),
+               numberKey("length", 0.0, 200.0, "m", "a downhill slope's length in x (uphill: unused)", 30.0, true)},
       .rules = [](DisturbanceSpec& d) {
         requireRule(d.number("angle_deg") != 0.0, fmt::format("{} = 0 is flat ground", d.whereOf("angle_deg")));
       }};
