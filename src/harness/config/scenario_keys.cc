@@ -326,8 +326,8 @@ std::vector<ScenarioKey> buildKeys() {
              "up (> 0) or down (< 0: the robot starts on a platform that ends at `x_start`)",
              [](auto& s) -> auto& { return s.plant.step.height; }));
   add(number("plant.step.length", 5.0, 0.0, 200.0, "m",
-             "an up-step's tread (its far end steps down again), a down-step's platform (it reaches at "
-             "least 5 m behind the start)",
+             "an up-step's tread (its far end steps down again), a down-step's platform (at least 20 m, "
+             "and reaching 5 m behind the start)",
              [](auto& s) -> auto& { return s.plant.step.length; }, true));
   addFactors(keys, "plant.scale", false, plantScale, "plant-only factors");
   add(huntCrossley("k_v", hc.k_v, 0.0, 1e9, "N/m^n", "seed 002 Table 3; only with contact = \"hunt_crossley\"",

@@ -96,8 +96,9 @@ DisturbanceKind stairsKind() {
 
 /// One box step from the ground: an up-step's tread of `length` from x_start
 /// (its far end is a step down of the same height), or a down-step's
-/// platform of `length` ending at x_start and reaching back past the run's
-/// start (the plane stays, so the ground after the edge does not end).
+/// platform of `length`, at least kRunOn, ending at x_start and reaching
+/// back past the run's start (the plane stays, so the ground after the
+/// edge does not end).
 class Step final : public Disturbance {
  public:
   using Disturbance::Disturbance;
@@ -107,8 +108,8 @@ class Step final : public Disturbance {
     if (h > 0.0) {
       plan.boxes.push_back({x, length, z, z + h});
     } else {
-      const double from = runInStart(plan, x, length);
-      plan.boxes.push_back({from, x - from, z, z - h});
+      const double platform = std::max(length, kRunOn), from = runInStart(plan, x, platform);
+      plan.boxes.push_back({from, from == x - platform ? platform : x - from, z, z - h});
     }
     if (!plan.first_riser) plan.first_riser = x;
   }
@@ -122,12 +123,12 @@ DisturbanceKind stepKind() {
       .meaning = "one box step on the ground: `height` > 0 an up-step `length` long from "
                  "`x_start` (its far end is a step down of the same height: a walk meant to meet "
                  "one step ends before it); `height` < 0 a down-step: the robot starts on a "
-                 "platform |height| high, `length` long (and reaching at least 5 m behind the "
-                 "start), that ends at `x_start` (the ground plane stays where it is). "
+                 "platform |height| high, `length` long but at least 20 m (and reaching at least "
+                 "5 m behind the start), that ends at `x_start` (the ground plane stays where it is). "
                  "[plant.step] is this entry written under [plant]",
       .keys = {numberKey("x_start", -5.0, 50.0, "m", "the step edge", 0.5),
                numberKey("height", -0.1, 0.1, "m", "up (> 0) or down (< 0)", 0.02),
-               numberKey("length", 0.0, 200.0, "m", "an up-step's tread, a down-step's platform", 5.0, true)},
+               numberKey("length", 0.0, 200.0, "m", "an up-step's tread, a down-step's platform (at least 20 m)", 5.0, true)},
       .rules = [](DisturbanceSpec& d) {
         requireRule(d.number("height") != 0.0, fmt::format("{} = 0 is no step", d.whereOf("height")));
       }};
