@@ -25,7 +25,11 @@ struct CardError : std::runtime_error {
 
 /// The keys every family's scenario gets before its own (overridable).
 inline constexpr int kCardMaxSteps = 30;
-inline constexpr double kCardDuration = 25.0;  ///< s
+/// s: about three times the 17-21 s that 30 touchdowns take on the committed
+/// gaits, so that a probe settling on a slower cycle is not failed by the
+/// clock (a family measures its disturbance, not the walking speed); a
+/// probe without 30 touchdowns by then has all but stalled.
+inline constexpr double kCardDuration = 60.0;
 /// The relative ζ0 band of "re-converged" (the convergence front's 2 %).
 inline constexpr double kCardTolerance = 0.02;
 
