@@ -1,4 +1,4 @@
-// `fivelink run SCENARIO.toml --out DIR [--render] [--quiet] [--json]`
+// `fivelink run SCENARIO.toml --out DIR [--render] [--quiet] [--json] [--strict]`
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "command_registry.h"
+#include "controllers/gait_prediction.h"
 #include "harness/output/output_files.h"
 #include "harness/run/runner.h"
 
@@ -13,8 +14,19 @@ namespace {
 
 struct RunArgs {
   std::string scenario, out;
-  bool render = false, quiet = false, json = false, no_plots = false;
+  bool render = false, quiet = false, json = false, no_plots = false, strict = false;
 };
+
+/// One warning line each: the gait fails its analysis; the plant departs
+/// from the analysis's predictions (the audit's quantities outside their band).
+void printAuditWarnings(const std::string& scenario, const fivelink::harness::RunResult& r) {
+  if (!r.audit) return;
+  if (!r.audit->analysis_failures.empty())
+    std::fprintf(stderr, "fivelink: warning: %s: the gait fails its analysis on the plant's model: %s\n",
+                 scenario.c_str(), fivelink::controllers::gaitFailureText(r.audit->analysis_failures).c_str());
+  const std::string departs = fivelink::harness::auditWarning(*r.audit);
+  if (!departs.empty()) std::fprintf(stderr, "fivelink: warning: %s: %s\n", scenario.c_str(), departs.c_str());
+}
 
 std::function<int()> setupRun(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
@@ -25,6 +37,8 @@ std::function<int()> setupRun(CLI::App& app) {
   sub->add_flag("--quiet", args->quiet, "No progress or plot messages on stderr");
   sub->add_flag("--json", args->json, "Print summary.json to stdout");
   sub->add_flag("--no-plots", args->no_plots, "Skip the matplotlib plots");
+  sub->add_flag("--strict", args->strict,
+                "Refuse (exit 1) a walking gait that fails its analysis on the plant's model (gait analyze)");
   return [args]() {
     const fivelink::harness::Scenario s = fivelink::harness::loadScenario(args->scenario);
     namespace fs = std::filesystem;
@@ -39,6 +53,7 @@ std::function<int()> setupRun(CLI::App& app) {
     opt.render = args->render;
     opt.quiet = args->quiet;
     opt.plots = !args->no_plots;
+    opt.strict = args->strict;
     // A run refused at set-up (a bad gait file, say) leaves no output folder
     // behind: the one prepareOutputFolder made is removed while still empty.
     const fivelink::harness::RunResult r = [&] {
@@ -60,6 +75,7 @@ std::function<int()> setupRun(CLI::App& app) {
       if (!r.fall_detail.empty()) std::fprintf(stderr, "  %s\n", r.fall_detail.c_str());
       if (!r.error.empty()) std::fprintf(stderr, "  %s\n", r.error.c_str());
     }
+    printAuditWarnings(args->scenario, r);
     // A fall or divergence is a result (outputs are written) but the run did
     // not succeed: one line on stderr and exit code 3.
     if (r.status != fivelink::harness::RunStatus::kCompleted) {

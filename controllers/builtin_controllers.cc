@@ -10,6 +10,7 @@
 #include "controllers/dsp_factory.h"
 #include "controllers/dsp_harness_controller.h"
 #include "controllers/gait_fixed_point.h"
+#include "controllers/gait_prediction.h"
 #include "controllers/time_scale_replay.h"
 #include "controllers/walking_harness_controller.h"
 
@@ -172,6 +173,9 @@ ControllerBuild buildLaw40(const BuildInputs& in) {
   b.initial.dtheta = x0.dtheta;
   b.initial.v_W_base.setZero();
   b.evaluation.add(GaitFixedPoint{predictedZeta0(gait, in.truth, in.initial.stance)});
+  // What the gait's analysis on the plant's model predicts, for the audit.
+  b.evaluation.add(timeScalePrediction(
+      gait::analyzeGait(in.truth, gait.trajectory, {200, gait.mu}, in.initial.stance), gait.mu));
   if (analytic_steps > 0) {
     TimeScaleReplay r;
     r.tracker = std::make_shared<TimeScaleTracker>(in.believed, gait.trajectory, w.gains, w.past_end);

@@ -23,6 +23,7 @@
 #include "controllers/controller.h"
 #include "controllers/controller_registry.h"
 #include "controllers/gait_fixed_point.h"
+#include "controllers/gait_prediction.h"
 #include "controllers/hzd_output_law.h"
 #include "controllers/walking_signals.h"
 #include "gait/gait_robot.h"
@@ -150,6 +151,7 @@ ControllerBuild buildHzd(const BuildInputs& in) {
   b.initial.dtheta = p.dq * (sigma0 / inertia);
   b.initial.v_W_base.setZero();
   b.evaluation.add(GaitFixedPoint{a.sigma_plus_star});
+  b.evaluation.add(hzdPrediction(a, file.mu));
   b.controller = std::make_unique<HzdController>(in.believed, file.gait, in.initial.stance, h, limit);
   return b;
 }

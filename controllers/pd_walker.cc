@@ -30,6 +30,7 @@
 #include "controllers/controller.h"
 #include "controllers/controller_registry.h"
 #include "controllers/gait_fixed_point.h"
+#include "controllers/gait_prediction.h"
 #include "controllers/walking_signals.h"
 #include "gait/gait_file.h"
 #include "gait/gait_start.h"
@@ -146,6 +147,24 @@ std::vector<OptionKey> pdWalkerOptions() {
   return out;
 }
 
+/// The gait's analysis on the plant's model, kept to what a PD tracker
+/// inherits from the gait: its geometry (step length, swing clearance), ζ0*
+/// and, with the phase advanced in time, the step time 1/ṡ. The orbit's
+/// forces, torques and the rate Δζ² are law (40)'s (its time scaling and
+/// zero dynamics), which a PD tracker does not keep: left unpredicted.
+GaitPrediction pdWalkPrediction(const gait::GaitFile& gait, const BuildInputs& in, const PdWalkerOptions& w) {
+  const GaitPrediction full =
+      timeScalePrediction(gait::analyzeGait(in.truth, gait.trajectory, {200, gait.mu}, in.initial.stance), gait.mu);
+  GaitPrediction p;
+  p.analysis = "seed 002 time-scale gait analysis on the plant's model, its geometry only (a PD tracker)";
+  p.step_length = full.step_length;
+  p.swing_clearance = full.swing_clearance;
+  p.zeta0_star = full.zeta0_star;
+  if (w.time_phase && w.sdot > 0.0) p.step_time = 1.0 / w.sdot;
+  p.failures = full.failures;
+  return p;
+}
+
 ControllerBuild buildPdWalker(const BuildInputs& in) {
   if (!in.gait_start.gait)
     throw BuildError(fmt::format("{}: controller.type = \"pd_walk\" needs initial.gait (a gait JSON file)",
@@ -170,6 +189,7 @@ ControllerBuild buildPdWalker(const BuildInputs& in) {
   // The gait's fixed point ζ0* on the true model, for the harness's ζ0 per step.
   if (gait.record.contains("predicted") && gait.record["predicted"].contains("zeta0_star"))
     b.evaluation.add(GaitFixedPoint{gait.record["predicted"]["zeta0_star"].get<double>()});
+  b.evaluation.add(pdWalkPrediction(gait, in, w));
   b.controller = std::make_unique<PdWalker>(in.believed, gait, in.initial.stance, w);
   return b;
 }

@@ -13,6 +13,7 @@
 #include "common/parallel_for.h"
 #include "config/config_error.h"
 #include "config/toml_reader.h"
+#include "gait/return_map_fit.h"
 #include "gait/steps_to_converge.h"
 #include "harness/output/output_files.h"
 #include "harness/run/runner.h"
@@ -106,7 +107,8 @@ nlohmann::json outcomeJson(const ProbeOutcome& o) {
           {"steps", o.steps},
           {"survived", o.survived},
           {"steps_to_recover", o.steps_to_recover ? nlohmann::json(*o.steps_to_recover) : nlohmann::json()},
-          {"reason", o.reason}};
+          {"reason", o.reason},
+          {"audit_outside", o.audit_outside}};
 }
 
 /// The family's table with the riser placed (stair families) from the
@@ -260,6 +262,8 @@ ProbeOutcome runProbe(const toml::table& table, const KeyValues& keys, const std
   p.fall_category = harness::toString(r.fall_category);
   p.steps = r.steps;
   if (zeta0) *zeta0 = zeta0Of(r);
+  if (r.audit)
+    for (const harness::AuditRow* row : r.audit->outside()) p.audit_outside.push_back(row->quantity);
   if (x_touchdown && r.walk)
     for (const auto& s : r.walk->steps) x_touchdown->push_back(s.x_touchdown);
   const int need = sc.stop.max_steps;
@@ -296,7 +300,7 @@ ProbeOutcome runProbe(const toml::table& table, const KeyValues& keys, const std
     else p.reason = "zeta0 not back within 2 % of the undisturbed fixed point by the end";
   } else {
     if (r.walk->steps_to_converge) p.steps_to_recover = *r.walk->steps_to_converge;
-    else p.reason = "zeta0 does not settle on a cycle (within 2 %) by the end";
+    else p.reason = "zeta0 does not settle on a cycle (within 2 %) by the end: " + r.walk->convergence.reason;
   }
   p.survived = p.steps_to_recover.has_value();
   return p;
@@ -318,9 +322,9 @@ Undisturbed runUndisturbed(const toml::table& t, const Family& f, const std::str
     }
   }
   u.outcome = runProbe(ut, f.undisturbed, source, f, nullptr, controller, &u.zeta0, &u.x_touchdown);
-  // The fixed point: the mean of the last three ζ0 (walking_metrics.h), only of a surviving walk.
-  const size_t n = u.zeta0.size();
-  if (u.outcome.survived && n >= 4) u.fixed = (u.zeta0[n - 1] + u.zeta0[n - 2] + u.zeta0[n - 3]) / 3.0;
+  // The fixed point: the measured return map's (gait/return_map_fit.h, as
+  // summary.json's zeta0_converged), only of a surviving walk.
+  if (u.outcome.survived) u.fixed = gait::fitReturnMap(u.zeta0).fixed_point;
   return u;
 }
 

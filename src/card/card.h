@@ -67,6 +67,8 @@ struct ProbeOutcome {
   bool survived = false;
   std::optional<int> steps_to_recover;  ///< touchdowns until back in the band
   std::string reason;                   ///< why it did not survive ("" if it did)
+  /// The run's audit quantities outside their band (summary.json metrics.audit.outside).
+  std::vector<std::string> audit_outside;
 };
 
 /// The undisturbed walk of a family: its ζ0 sequence and fixed point.

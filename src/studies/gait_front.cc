@@ -16,6 +16,7 @@
 #include "common/parallel_for.h"
 #include "gait/gait_design.h"
 #include "gait/posture_spec.h"
+#include "gait/return_map_fit.h"
 #include "gait/steps_to_converge.h"
 #include "harness/config/scenario.h"
 #include "harness/output/output_files.h"
@@ -234,10 +235,16 @@ nlohmann::json engineJson(const FrontOptions& o, const RunResult& r) {
     e["settled"] = w.zeta0_settled;
     if (w.zeta0_converged) e["zeta0_converged"] = *w.zeta0_converged;
     if (w.zeta0_offset) e["zeta0_offset"] = *w.zeta0_offset;
-    const bool ok = r.status == RunStatus::kCompleted && w.zeta0_settled && w.zeta0_converged;
-    for (double tol : o.tolerances)
-      by_tol[tolKey(tol)] = nullable(ok ? gait::stepsToConverge(w.zeta0, *w.zeta0_converged, tol) : -1);
-    if (ok) named = gait::stepsToConverge(w.zeta0, *w.zeta0_converged, o.tolerance);
+    // The run's measured return map (gait/return_map_fit.h), counted at each tolerance.
+    const bool ok = r.status == RunStatus::kCompleted;
+    auto count = [&w](double tol) {
+      gait::ReturnMapOptions fo;
+      fo.band = tol;
+      return gait::fitReturnMap(w.zeta0, fo).steps_to_converge.value_or(-1);
+    };
+    for (double tol : o.tolerances) by_tol[tolKey(tol)] = nullable(ok ? count(tol) : -1);
+    if (ok) named = count(o.tolerance);
+    if (w.convergence.rate) e["rate"] = *w.convergence.rate;
   }
   e["steps_by_tol"] = by_tol;
   e["steps"] = nullable(named);

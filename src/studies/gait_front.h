@@ -6,7 +6,8 @@
 /// optimisation warm-started from its neighbour), then walks every gait on
 /// MuJoCo with law (40) from ζ0 = zeta_scale·ζ0* and counts the touchdowns to
 /// converge with the same rule as the Poincaré prediction
-/// (gait/steps_to_converge.h).
+/// (gait/steps_to_converge.h), against the run's measured fixed point
+/// (gait/return_map_fit.h, the definition of summary.json's steps_to_converge).
 ///
 /// Outputs in out_dir: front.json (one object per feasible gait in `points`,
 /// the attempts that failed per mode, the answer), gaits/<mode>_NN.json

@@ -6,9 +6,10 @@
 namespace fivelink::harness {
 
 WalkingMetrics::WalkingMetrics(const model::FiveLinkModel& truth, const ContactMetrics& contact,
-                               std::optional<double> zeta0_predicted, std::optional<double> stair_x,
-                               int phase_signal, int max_steps)
-    : truth_(truth), contact_(contact), zeta0_predicted_(zeta0_predicted), stair_x_(stair_x),
+                               std::optional<double> zeta0_predicted, std::optional<double> rate_predicted,
+                               std::optional<double> stair_x, int phase_signal, int max_steps)
+    : truth_(truth), contact_(contact), zeta0_predicted_(zeta0_predicted), rate_predicted_(rate_predicted),
+      stair_x_(stair_x),
       phase_signal_(phase_signal), joint_map_(model::jointTorqueMap()) {
   const size_t n = max_steps > 0 ? static_cast<size_t>(max_steps) + 1 : 4096;
   steps_.reserve(n);
@@ -73,24 +74,28 @@ WalkingResult WalkingMetrics::result(bool fell) const {
   r.zeta0 = zeta0_;
   r.s_at_touchdown = s_at_touchdown_;
   r.zeta0_predicted = zeta0_predicted_;
-  // Converged = mean of the last 3 ζ0; steps_to_converge = the first index
-  // after which ζ0 stays within 2 % of it. Settled: the last 3 agree within
-  // 0.5 % (a drifting tail makes "converged" a moving target, and
-  // steps_to_converge is then null). Null with fewer than 3 touchdowns.
-  const size_t n = zeta0_.size();
-  if (n >= 4 && !fell) {
-    const double conv = (zeta0_[n - 1] + zeta0_[n - 2] + zeta0_[n - 3]) / 3.0;
-    const double lo = std::min({zeta0_[n - 1], zeta0_[n - 2], zeta0_[n - 3]});
-    const double hi = std::max({zeta0_[n - 1], zeta0_[n - 2], zeta0_[n - 3]});
-    r.zeta0_settled = hi - lo <= 0.005 * std::abs(conv);
-    r.zeta0_converged = conv;
-    if (zeta0_predicted_) r.zeta0_offset = (conv - *zeta0_predicted_) / *zeta0_predicted_;
-    const int k = r.zeta0_settled ? stepsToConverge(zeta0_, conv, 0.02) : -1;
-    if (k >= 0) r.steps_to_converge = k;
+  // Convergence: the return map ζ(k+1) = a + b ζ(k) fitted over the tail
+  // (gait/return_map_fit.h), from the first touchdown, or from the first
+  // touchdown past a stair (the map after it is the one the run settles on).
+  // steps_to_converge counts against the fitted fixed point; a run that did
+  // not complete makes no convergence claim.
+  r.rate_predicted = rate_predicted_;
+  if (fell) {
+    r.convergence.state = "not_completed";
+    r.convergence.reason = "the run did not complete";
+  } else {
+    gait::ReturnMapOptions o;
+    o.band = kConvergenceBand;
+    if (stair_touchdown_ > 0) o.first = stair_touchdown_;
+    r.convergence = gait::fitReturnMap(zeta0_, o);
   }
-  // The first touchdown past the stair edge: zeta0 index k_s.
-  // steps_to_reconverge counts touchdowns from it until ζ0 stays within 2 %
-  // of zeta0_converged (0 if it never left).
+  r.zeta0_converged = r.convergence.fixed_point;
+  r.steps_to_converge = r.convergence.steps_to_converge;
+  r.zeta0_settled = r.steps_to_converge.has_value();
+  if (r.zeta0_converged && zeta0_predicted_)
+    r.zeta0_offset = (*r.zeta0_converged - *zeta0_predicted_) / *zeta0_predicted_;
+  // steps_to_reconverge: touchdowns from the first past the stair edge
+  // (zeta0 index k_s) until ζ0 stays in the band (0 if it never left).
   r.stair = stair_x_.has_value();
   if (stair_touchdown_ > 0) r.stair_touchdown = stair_touchdown_;
   if (stair_touchdown_ > 0 && r.steps_to_converge) r.steps_to_reconverge = std::max(0, *r.steps_to_converge - stair_touchdown_);

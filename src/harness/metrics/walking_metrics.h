@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "gait/return_map_fit.h"
 #include "gait/steps_to_converge.h"
 #include "harness/core/step_observer.h"
 #include "harness/metrics/contact_metrics.h"
@@ -43,10 +44,14 @@ struct WalkingResult {
   std::vector<double> zeta0;
   std::vector<double> s_at_touchdown;  ///< the controller's phase at each touchdown (if it has one)
   std::optional<double> zeta0_predicted;  ///< ζ0* of the gait's Poincaré map
-  /// Mean of the last 3 ζ0 (needs >= 3 touchdowns and no fall).
+  std::optional<double> rate_predicted;   ///< the map's slope at ζ0* (Δζ², δ²_zero), if predicted
+  /// The measured return map of ζ0 (gait/return_map_fit.h): fixed point,
+  /// rate, their standard errors, steps_to_converge or why it is null.
+  gait::ReturnMapFit convergence;
+  /// convergence.fixed_point, and (converged − predicted)/predicted.
   std::optional<double> zeta0_converged, zeta0_offset;
-  bool zeta0_settled = false;           ///< the last 3 ζ0 within 0.5 %
-  std::optional<int> steps_to_converge; ///< first index after which ζ0 stays within 2 %
+  bool zeta0_settled = false;           ///< steps_to_converge exists
+  std::optional<int> steps_to_converge; ///< convergence.steps_to_converge
   bool stair = false;                   ///< the scenario has a stair
   std::optional<int> stair_touchdown;   ///< first touchdown past the stair edge
   std::optional<int> steps_to_reconverge;
@@ -59,12 +64,20 @@ struct WalkingResult {
 /// The counting rule shared with the Poincaré prediction (gait/steps_to_converge.h).
 using gait::stepsToConverge;
 
+/// The relative band of steps_to_converge and steps_to_reconverge (and the
+/// card's recovery counts): |ζ0 − ζ0*| ≤ 2 % of the measured fixed point,
+/// the tolerance of seed 002's "converges in about 4 steps" as this project
+/// reads it (docs/metrics.md "Convergence").
+inline constexpr double kConvergenceBand = 0.02;
+
 class WalkingMetrics final : public StepObserver {
  public:
   /// `truth`: the plant's own parameters (ζ0 is measured, not believed).
   /// `stair_x`: x of the stair edge, or nullopt. `max_steps` sizes buffers.
+  /// `rate_predicted`: the gait's predicted return-map slope, or nullopt.
   WalkingMetrics(const model::FiveLinkModel& truth, const ContactMetrics& contact, std::optional<double> zeta0_predicted,
-                 std::optional<double> stair_x, int phase_signal, int max_steps);
+                 std::optional<double> rate_predicted, std::optional<double> stair_x, int phase_signal,
+                 int max_steps);
   void onStart(const StepSample& initial) override;
   void onStep(const StepSample& sample) override;
   void onTouchdown(const TouchdownEvent& event) override;
@@ -75,7 +88,7 @@ class WalkingMetrics final : public StepObserver {
  private:
   const model::FiveLinkModel& truth_;  // owned by the session, which outlives its observers
   const ContactMetrics& contact_;
-  std::optional<double> zeta0_predicted_, stair_x_;
+  std::optional<double> zeta0_predicted_, rate_predicted_, stair_x_;
   int phase_signal_;  ///< index of the controller's phase signal, -1 if none
   std::vector<StepRecord> steps_;
   std::vector<double> zeta0_, s_at_touchdown_;

@@ -10,6 +10,7 @@
 #include "harness/core/run_status.h"
 #include "harness/metrics/analytic_replay.h"
 #include "harness/metrics/contact_metrics.h"
+#include "harness/metrics/gait_audit.h"
 #include "harness/metrics/observer_block.h"
 #include "harness/metrics/stop_rules.h"
 #include "harness/metrics/tracking_metrics.h"
@@ -48,6 +49,8 @@ struct RunSummary {
   StopResult stop;
   TrackingResult tracking;
   std::optional<WalkingResult> walk;
+  /// Walking runs: the gait's predictions beside the plant's values.
+  std::optional<GaitAudit> audit;
   /// The blocks of the registered observers that applied to the run
   /// (metrics/observer_registry.h), in the registry's order: summary.json
   /// writes each as "metrics.<name>".

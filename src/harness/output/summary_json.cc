@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "harness/config/disturbance_kind.h"
+#include "harness/output/audit_json.h"
 #include "harness/metrics/observer_registry.h"
 #include "harness/output/output_schema.h"
 
@@ -68,6 +69,7 @@ void addWalking(json& m, const WalkingResult& w, const TrackingResult& t) {
   m["zeta0_offset"] = orNull(w.zeta0_offset);
   m["steps_to_converge"] = orNull(w.steps_to_converge);
   m["zeta0_settled"] = w.zeta0_settled;
+  m["convergence"] = convergenceJson(w);
   m["actuator_work_per_step"] = orNull(w.actuator_work_per_step);
   m["cost_of_transport"] = orNull(w.cost_of_transport);
   m["peak_torque"] = orNull(w.peak_torque);
@@ -165,6 +167,7 @@ json metricsJson(const RunSummary& r) {
     m["rms_error"][e.coordinate] = e.rms;
   }
   if (r.walk) addWalking(m, *r.walk, t);
+  if (r.audit) m["audit"] = auditJson(*r.audit);
   if (r.replay) {
     m["zeta0_analytic"] = r.replay->zeta0_analytic;
     m["zeta0_engine_vs_analytic_max_rel"] = r.replay->max_rel;

@@ -10,6 +10,7 @@
 
 #include "common/data_paths.h"
 #include "config/toml_writer.h"
+#include "controllers/gait_prediction.h"
 #include "controllers/time_scale_replay.h"
 #include "harness/output/output_files.h"
 #include "harness/output/output_schema.h"
@@ -39,6 +40,14 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+/// RunOptions::strict: a gait that fails its analysis is refused input.
+void refuseFailingGait(const Session& session) {
+  const auto* p = session.evaluationFacts().find<controllers::GaitPrediction>();
+  if (!p || p->failures.empty()) return;
+  throw ScenarioError(fmt::format("{}: the gait fails its analysis on the plant's model ({}), refused by --strict",
+                                  session.scenario().source, gaitFailureText(p->failures)));
+}
+
 
 }  // namespace
 
@@ -46,6 +55,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   const bool write = !options.out_dir.empty();
   auto t0 = Clock::now();
   Session session(scenario, write || options.record_trace, write && options.render, options.controller);
+  if (options.strict) refuseFailingGait(session);
   while (session.step()) {
   }
   if (options.on_finished) options.on_finished(session);

@@ -20,6 +20,9 @@ struct RunOptions {
   bool video = true;      ///< with render: walk.mp4 (or walk.gif) of the frames, scripts/video.py
   bool plots = true;      ///< run scripts/plots.py when out_dir is set
   bool quiet = false;     ///< no progress on stderr
+  /// Refuse (ScenarioError, before the first step) a walking controller whose
+  /// gait fails its analysis on the plant's model (controllers/gait_prediction.h).
+  bool strict = false;
   /// Builds the controller instead of the scenario's controller.type (the
   /// Python module's controllers); empty = the controller factory.
   ControllerSource controller;

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "controllers/gait_fixed_point.h"
+#include "controllers/gait_prediction.h"
 #include "controllers/signal_quantities.h"
 #include "harness/run/controller_factory.h"
 
@@ -71,8 +72,10 @@ Session::Session(const Scenario& s, bool record_trace, bool record_snapshots,
       if (signal_info_[i].quantity == "phase") phase = static_cast<int>(i);
     std::optional<double> zeta0_star;  // the gait's fixed point, when the builder gave it
     if (const auto* fp = evaluation_.find<controllers::GaitFixedPoint>()) zeta0_star = fp->zeta0;
-    walking_ = std::make_unique<WalkingMetrics>(setup_.truth, *contact_, zeta0_star, setup_.terrain.first_riser,
-                                                phase, s.stop.max_steps);
+    std::optional<double> rate;  // the gait's predicted return-map slope
+    if (const auto* p = evaluation_.find<controllers::GaitPrediction>()) rate = p->rate;
+    walking_ = std::make_unique<WalkingMetrics>(setup_.truth, *contact_, zeta0_star, rate,
+                                                setup_.terrain.first_riser, phase, s.stop.max_steps);
     evaluators_.push_back(walking_.get());
   }
   registered_ = std::make_unique<RegisteredObservers>(
@@ -301,6 +304,7 @@ RunSummary Session::summary() const {
   r.contact = contact_->result();
   r.tracking = tracking_->result();
   if (walking_) r.walk = walking_->result(status_ != RunStatus::kCompleted);
+  if (walking_) r.audit = auditWalk(*r.walk, evaluation_.find<controllers::GaitPrediction>());
   r.observed = registered_->blocks();
   for (const auto& d : disturbances_)  // [plant.step]'s entry is reported as those keys, not as an entry
     if (d->spec().name != kPlantStepEntry) r.disturbances.push_back(d->record());
