@@ -52,6 +52,7 @@ import urllib.parse
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
+import report_audit  # noqa: E402
 import report_cards  # noqa: E402
 import report_claims  # noqa: E402
 import report_docs_check  # noqa: E402
@@ -378,6 +379,7 @@ def run_card(out_dir, r):
         links += "; wall time per phase: " + ", ".join(
             f"{esc(k)} {sig(v, 2)} s" for k, v in phases.items() if isinstance(v, (int, float)))
     parts.append(f"<p>files: {links}</p>")
+    parts.append(report_audit.audit_table(s))
     stick = os.path.join(d, "stick.png")
     if os.path.isfile(stick):
         parts.append(f'<figure class="media"><img src="{href(out_dir, stick)}" alt="stick diagram of {esc(r["name"])}">'

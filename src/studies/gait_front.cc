@@ -435,7 +435,7 @@ FrontOutcome runGaitFront(const FrontOptions& options) {
       "seed 002 gait design with delta_zeta_sq <= C (max_delta_zeta_sq), C from the unconstrained "
       "optimum down to the lowest feasible value; each gait walked on MuJoCo (law 40) from "
       "initial.zeta_scale = zeta_scale; steps = touchdowns until zeta0 stays within the tolerance "
-      "of the fixed point (map: zeta0*, engine: the run's converged zeta0 = mean of its last 3)";
+      "of the fixed point (map: zeta0*, engine: the run's measured fixed point, gait/return_map_fit.h)";
   front["params"] = o.params;
   front["postures_file"] = fs::path(o.postures_file).filename().string();
   front["scenario"] = fs::path(o.scenario).filename().string();

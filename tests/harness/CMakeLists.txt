@@ -11,4 +11,6 @@ if(TARGET fivelink_harness)
     LIBS fivelink_harness fivelink_studies)
   # HZD walking on the rigid plant (scenarios/*_hzd.toml), 4 runs of 25 steps.
   fivelink_add_test(hzd_walk_tests SOURCES hzd_walk_test.cc LIBS fivelink_harness)
+  # The measured return map and the audit on the committed nominal walks (2 runs of 25 steps).
+  fivelink_add_test(convergence_audit_tests SOURCES convergence_audit_test.cc LIBS fivelink_harness)
 endif()

@@ -149,7 +149,7 @@ touchdowns after the disturbance first shows in ζ0 until ζ0 is back, to stay,
 within 2 % of ζ0_u (null when the run fell or is not back by its end).
 It is a map's own count, not the run's `steps_to_reconverge` of
 `summary.json` (counted from the first touchdown past a stair edge, against
-the run's own converged ζ0), so the two have two names.
+the run's own measured fixed point), so the two have two names.
 `fivelink map FILE --out DIR` writes `DIR/NAME/` (the sweep), `DIR/NAME.json`
 (axes, cells, `points`) and `DIR/NAME.png`.
 
@@ -183,11 +183,13 @@ splits it (stepping, replay, outputs, plots, renders). The walking keys
 | --- | --- |
 | `zeta0` | ζ0 = B⊥Dθ̇ about the stance foot: [0] the start, [k] just after touchdown k |
 | `zeta0_predicted` | the gait's Poincaré fixed point ζ0* (`fivelink gait analyze`) |
-| `zeta0_converged`, `zeta0_offset` | mean of the last 3 ζ0, and (converged − predicted)/predicted; null if the run did not complete or has < 3 touchdowns |
+| `zeta0_converged`, `zeta0_offset` | the measured fixed point (`convergence.fixed_point`), and (converged − predicted)/predicted; null when the return map has no fixed point or the run did not complete |
 | `actuator_work_per_step`, `cost_of_transport`, `peak_torque` | over the walked steps: mean `per_step[].actuator_work` (J), Σ work / (m g Σ length) with m the plant's mass, the largest \|τ\| of any joint (N·m); null without a step |
-| `zeta0_settled` | the last 3 ζ0 agree within 0.5 % |
-| `steps_to_converge` | first index after which ζ0 stays within 2 % of `zeta0_converged`; null if not settled |
-| `stair_touchdown`, `steps_to_reconverge` | with a step: the ζ0 index of the first touchdown past the edge, and the touchdowns from it until ζ0 stays within 2 % |
+| `convergence` | the return map ζ(k+1) = a + b·ζ(k) fitted by least squares over the tail ([metrics.md](metrics.md#convergence-a-fixed-point-and-a-rate)): `state`, `fixed_point` and `rate` with their standard errors, `rate_predicted` (Δζ² or δ²_zero), `remaining_drift`, `steps_more`, `reason` |
+| `zeta0_settled` | `steps_to_converge` is not null |
+| `steps_to_converge` | first index after which ζ0 stays within 2 % of the measured fixed point; null, with `convergence.reason`, when the run ends outside the band or there is no fixed point |
+| `audit` | each quantity the gait's analysis predicts beside the plant's value, the ratio and a verdict against its band ([metrics.md](metrics.md#audit-prediction-against-engine)); `outside` names those outside, `analysis_failures` the analysis's failed conditions |
+| `stair_touchdown`, `steps_to_reconverge` | with a step: the ζ0 index of the first touchdown past the edge (the fit's tail starts one touchdown later), and the touchdowns from it until ζ0 stays within 2 % of the fixed point |
 | `zeta0_analytic`, `zeta0_engine_vs_analytic_max_rel` | the analytic hybrid replay from the same start (`analytic_steps`) |
 | `max_friction_ratio` | over the run: \|F_t\|/F_n in the contact frames of a loaded foot (> 5 % of the weight), after `settle_time`; `metrics` adds `max_friction_ratio_single_support` and `max_friction_ratio_steady` (5 ms after a contact event left out) |
 | `min_normal_force` | per foot: the stance foot in single support when walking, both feet in double support (DSP); `metrics` adds `min_normal_force_steady` |

@@ -16,16 +16,19 @@ struct RatioBand {
   double lo, hi;
 };
 
-/// The measured values over the settled steps (every step after the first).
+/// The measured values over the settled steps: those starting at or after
+/// the ζ0 index steps_to_converge (the orbit, not the transient to it), and
+/// never the first step; without convergence every step after the first.
 struct Measured {
   std::optional<double> step_time, step_length, min_normal_force, max_friction_ratio, peak_torque, swing_clearance;
 };
 
 Measured measure(const WalkingResult& w) {
   Measured m;
-  if (w.steps.size() < 2) return m;
+  const size_t first = std::max<size_t>(1, static_cast<size_t>(w.steps_to_converge.value_or(1)));
+  if (w.steps.size() <= first) return m;
   double t = 0.0, len = 0.0, clear = 0.0, fn = kInf, ratio = 0.0, torque = 0.0;
-  for (size_t k = 1; k < w.steps.size(); ++k) {
+  for (size_t k = first; k < w.steps.size(); ++k) {
     const StepRecord& s = w.steps[k];
     t += s.duration;
     len += s.length;
@@ -34,7 +37,7 @@ Measured measure(const WalkingResult& w) {
     ratio = std::max(ratio, s.max_friction_ratio);
     for (double p : s.peak_torque) torque = std::max(torque, p);
   }
-  const double n = static_cast<double>(w.steps.size() - 1);
+  const double n = static_cast<double>(w.steps.size() - first);
   m.step_time = t / n;
   m.step_length = len / n;
   m.swing_clearance = clear / n;

@@ -3,8 +3,9 @@
 /// (controllers/gait_prediction.h) beside its value measured on the plant in
 /// a walking run, their ratio and a verdict against the quantity's band
 /// (docs/metrics.md "Audit" says why each band is what it is). Measured over
-/// the settled steps: every step after the first (the first leaves the
-/// start, which initial.zeta_scale may set off the orbit).
+/// the settled steps, from the ζ0 index steps_to_converge on (the orbit, not
+/// the transient to it) and never the first step (it leaves the start,
+/// which initial.zeta_scale may set off the orbit).
 #include <optional>
 #include <string>
 #include <vector>

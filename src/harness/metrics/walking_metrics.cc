@@ -75,8 +75,10 @@ WalkingResult WalkingMetrics::result(bool fell) const {
   r.s_at_touchdown = s_at_touchdown_;
   r.zeta0_predicted = zeta0_predicted_;
   // Convergence: the return map ζ(k+1) = a + b ζ(k) fitted over the tail
-  // (gait/return_map_fit.h), from the first touchdown, or from the first
-  // touchdown past a stair (the map after it is the one the run settles on).
+  // (gait/return_map_fit.h), from the first touchdown; with a stair, from
+  // the touchdown after the first one past the edge (the step from that
+  // one still starts with the swing foot below: only then do both feet walk
+  // the upper level, on the map the run settles on).
   // steps_to_converge counts against the fitted fixed point; a run that did
   // not complete makes no convergence claim.
   r.rate_predicted = rate_predicted_;
@@ -86,7 +88,7 @@ WalkingResult WalkingMetrics::result(bool fell) const {
   } else {
     gait::ReturnMapOptions o;
     o.band = kConvergenceBand;
-    if (stair_touchdown_ > 0) o.first = stair_touchdown_;
+    if (stair_touchdown_ > 0) o.first = stair_touchdown_ + 1;
     r.convergence = gait::fitReturnMap(zeta0_, o);
   }
   r.zeta0_converged = r.convergence.fixed_point;

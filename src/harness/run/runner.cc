@@ -45,7 +45,7 @@ void refuseFailingGait(const Session& session) {
   const auto* p = session.evaluationFacts().find<controllers::GaitPrediction>();
   if (!p || p->failures.empty()) return;
   throw ScenarioError(fmt::format("{}: the gait fails its analysis on the plant's model ({}), refused by --strict",
-                                  session.scenario().source, gaitFailureText(p->failures)));
+                                  session.scenario().source, controllers::gaitFailureText(p->failures)));
 }
 
 
