@@ -1,28 +1,42 @@
 #include "controllers/gait_prediction.h"
 
 #include <cmath>
+#include <utility>
 
 namespace fivelink::controllers {
 namespace {
 
-std::optional<double> finite(double x) { return std::isfinite(x) ? std::optional<double>(x) : std::nullopt; }
+std::optional<double> finiteOrNone(double x) { return std::isfinite(x) ? std::optional<double>(x) : std::nullopt; }
+
+/// The orbit's values in the order of GaitPrediction's fields, NaN = not predicted.
+struct Orbit {
+  double step_time, step_length, zeta0_star, rate, min_normal_force, max_friction_ratio, peak_torque, clearance;
+};
+
+GaitPrediction fromOrbit(std::string analysis, const Orbit& o, std::vector<std::string> failures) {
+  GaitPrediction p;
+  p.analysis = std::move(analysis);
+  p.step_time = finiteOrNone(o.step_time);
+  p.step_length = finiteOrNone(o.step_length);
+  p.zeta0_star = finiteOrNone(o.zeta0_star);
+  p.rate = finiteOrNone(o.rate);
+  p.min_normal_force = finiteOrNone(o.min_normal_force);
+  p.max_friction_ratio = finiteOrNone(o.max_friction_ratio);
+  p.peak_torque = finiteOrNone(o.peak_torque);
+  p.swing_clearance = finiteOrNone(o.clearance);
+  p.failures = std::move(failures);
+  return p;
+}
 
 }  // namespace
 
 GaitPrediction timeScalePrediction(const gait::GaitAnalysis& a, double mu) {
-  GaitPrediction p;
-  p.analysis = "seed 002 time-scale gait analysis on the plant's model (gait analyze)";
-  p.step_time = finite(a.step_time);
-  if (!a.samples.empty()) p.step_length = finite(a.samples.back().geo.swing_foot.x());
-  p.zeta0_star = finite(a.zeta0_star);
+  const double length = a.samples.empty() ? std::nan("") : a.samples.back().geo.swing_foot.x();
   // The map on ζ0: ζ0'² = Δζ²(ζ0² − φ2(1)) (eq. 18), slope Δζ² at ζ0*.
-  p.rate = finite(a.delta_zeta_sq);
-  p.min_normal_force = finite(a.min_normal_force);
-  p.max_friction_ratio = finite(a.max_friction_ratio);
-  p.peak_torque = finite(a.max_abs_torque);
-  p.swing_clearance = finite(a.peak_clearance);
-  p.failures = gait::gaitFailures(a, mu);
-  return p;
+  return fromOrbit("seed 002 time-scale gait analysis on the plant's model (gait analyze)",
+                   {a.step_time, length, a.zeta0_star, a.delta_zeta_sq, a.min_normal_force, a.max_friction_ratio,
+                    a.max_abs_torque, a.peak_clearance},
+                   gait::gaitFailures(a, mu));
 }
 
 std::string gaitFailureText(const std::vector<std::string>& failures) {
@@ -32,19 +46,11 @@ std::string gaitFailureText(const std::vector<std::string>& failures) {
 }
 
 GaitPrediction hzdPrediction(const gait::HzdAnalysis& a, double mu) {
-  GaitPrediction p;
-  p.analysis = "HZD restricted Poincaré map on the plant's model (gait analyze)";
-  p.step_time = finite(a.step_time);
-  p.step_length = finite(a.step_length);
-  p.zeta0_star = finite(a.sigma_plus_star);
   // σ⁺'² = δ²_zero(σ⁺² − 2V_zero(θ⁻)): slope δ²_zero at σ⁺* (docs/hzd.md).
-  p.rate = finite(a.delta_sq_zero);
-  p.min_normal_force = finite(a.min_normal_force);
-  p.max_friction_ratio = finite(a.max_friction_ratio);
-  p.peak_torque = finite(a.max_abs_torque);
-  p.swing_clearance = finite(a.peak_clearance);
-  p.failures = gait::hzdFailures(a, mu);
-  return p;
+  return fromOrbit("HZD restricted Poincaré map on the plant's model (gait analyze)",
+                   {a.step_time, a.step_length, a.sigma_plus_star, a.delta_sq_zero, a.min_normal_force,
+                    a.max_friction_ratio, a.max_abs_torque, a.peak_clearance},
+                   gait::hzdFailures(a, mu));
 }
 
 }  // namespace fivelink::controllers
