@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -72,6 +73,23 @@ void countSteps(const std::vector<double>& z, const ReturnMapOptions& o, ReturnM
   else f.reason = "zeta0 is not inside the band at the last touchdown";
 }
 
+/// The settled tail: the longest suffix from `first` (at least min_pairs + 2
+/// pairs) whose residual variance is within 9× (RMS within 3×) of the
+/// best-fitting such suffix's. A push, a riser or the onset of a slope puts
+/// pairs off the map; a suffix holding them fits far worse, and is left out.
+int settledFirst(const std::vector<double>& z, int first, const ReturnMapOptions& o) {
+  const int last = static_cast<int>(z.size()) - 1 - (o.min_pairs + 2);  // the shortest candidate's start
+  if (last <= first) return first;
+  std::vector<double> s2(static_cast<size_t>(last - first + 1));
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = first; k <= last; ++k) best = std::min(best, s2[k - first] = regress(z, k).s2);
+  const double floor = 1e-12 * std::abs(z.back());  // rounding: an exact sequence keeps its whole tail
+  const double limit = std::max(9.0 * best, floor * floor);
+  for (int k = first; k <= last; ++k)
+    if (s2[k - first] <= limit) return k;
+  return first;
+}
+
 }  // namespace
 
 ReturnMapFit fitReturnMap(const std::vector<double>& z, const ReturnMapOptions& o) {
@@ -83,6 +101,8 @@ ReturnMapFit fitReturnMap(const std::vector<double>& z, const ReturnMapOptions& 
     f.reason = fmt::format("{} touchdown pairs after index {}, the fit needs {}", f.pairs, f.first, o.min_pairs);
     return f;
   }
+  f.first = settledFirst(z, f.first, o);
+  f.pairs = static_cast<int>(z.size()) - 1 - f.first;
   const auto [lo, hi] = std::minmax_element(z.begin() + f.first, z.end());
   const Regression r = regress(z, f.first);
   const double scale = std::max(std::abs(r.xbar), 1e-300);

@@ -23,10 +23,13 @@ namespace fivelink::gait {
 struct ReturnMapOptions {
   /// Relative band |ζ − ζ*| ≤ band·|ζ*| of steps_to_converge.
   double band = 0.02;
-  /// First index of the tail: zeta0[first] .. zeta0[n−1] are fitted as the
-  /// pairs (ζ_k, ζ_{k+1}). Index 0 is the start (set by initial.zeta_scale,
-  /// not by an impact); a step or a stair moves it to the touchdown after
-  /// which the map is the one to measure.
+  /// Earliest index of the tail: zeta0[first] .. zeta0[n−1] are fitted as
+  /// the pairs (ζ_k, ζ_{k+1}). Index 0 is the start (set by
+  /// initial.zeta_scale, not by an impact); a stair moves it to the
+  /// touchdown after which the map is the one to measure. The tail then
+  /// starts at the latest index after it that a disturbance left off the
+  /// map: the longest suffix (of at least min_pairs + 2 pairs) whose
+  /// residual variance is within 9× of the best-fitting suffix's.
   int first = 1;
   /// Fewest pairs in the tail: 2 parameters and at least 2 residual degrees
   /// of freedom for the standard errors.
@@ -50,7 +53,7 @@ struct ReturnMapOptions {
 ///  - "too_few_touchdowns": fewer than min_pairs pairs in the tail.
 struct ReturnMapFit {
   std::string state;
-  int first = 0, pairs = 0;  ///< the tail: its first index and its number of pairs
+  int first = 0, pairs = 0;  ///< the settled tail: its first index and its number of pairs
   std::optional<double> a, rate, rate_se;         ///< ζ(k+1) = a + b ζ(k), b = rate
   std::optional<double> fixed_point, fixed_point_se;  ///< a/(1 − b) (or the tail's mean)
   std::optional<double> residual_rms;             ///< RMS of the fit's residuals

@@ -134,5 +134,26 @@ TEST(ReturnMapFit, TheTailStartsWhereTheOptionsSay) {
   EXPECT_NEAR(*f.fixed_point, 12.0, 1e-9);
 }
 
+TEST(ReturnMapFit, APushMidRunIsLeftOutOfTheSettledTail) {
+  // Converged at 10 with measurement noise, then pushed to 16 at index 4,
+  // recovering at rate 0.8: the pair across the push is not a sample of the
+  // map, and the tail starts after it.
+  std::vector<double> z = {10.0, 10.001, 9.999, 10.0};
+  const std::vector<double> after = geometric(10.0, 16.0, 0.8, 22);
+  z.insert(z.end(), after.begin(), after.end());
+  for (size_t k = 0; k < z.size(); ++k) z[k] += (k % 3 == 0 ? 1e-3 : -5e-4);
+  const ReturnMapFit f = fitReturnMap(z);
+  ASSERT_TRUE(f.rate && f.fixed_point);
+  EXPECT_GE(f.first, 4);
+  EXPECT_NEAR(*f.rate, 0.8, 0.01);
+  EXPECT_NEAR(*f.fixed_point, 10.0, 0.01);
+  // The whole run as one map would be far off.
+  ReturnMapOptions whole;
+  whole.min_pairs = static_cast<int>(z.size()) - 3;  // no room to choose a later start
+  const ReturnMapFit g = fitReturnMap(z, whole);
+  ASSERT_TRUE(g.rate);
+  EXPECT_GT(std::abs(*g.rate - 0.8), 0.05);
+}
+
 }  // namespace
 }  // namespace fivelink::gait

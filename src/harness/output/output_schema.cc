@@ -88,7 +88,7 @@ const std::vector<SummaryKey>& harnessKeys() {
        "converging (0 <= b < 1), oscillating (-1 < b < 0), constant, rate_not_measurable, "
        "oscillating_not_converging (b <= -1), diverging (b >= 1), too_few_touchdowns, not_completed"},
       {"metrics.convergence.band", "", "relative band of steps_to_converge"},
-      {"metrics.convergence.first", "", "first zeta0 index of the fitted tail (1, or stair_touchdown + 1)"},
+      {"metrics.convergence.first", "", "first zeta0 index of the settled tail: from 1 (or stair_touchdown + 1), after any pairs a disturbance left off the map"},
       {"metrics.convergence.pairs", "", "pairs (zeta0[k], zeta0[k+1]) in the fit"},
       {"metrics.convergence.fixed_point", "kg·m²/s", "a / (1 - b); the tail's mean when the rate is not measurable"},
       {"metrics.convergence.fixed_point_se", "kg·m²/s", "its standard error (delta method on the regression)"},
