@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "controllers/gait_fixed_point.h"
+#include "controllers/gait_prediction.h"
 #include "controllers/time_scale_replay.h"
 #include "gait/gait_start.h"
 #include "harness/harness_fixture.h"
@@ -33,7 +34,13 @@ TEST(BuilderFacts, Law40GivesTheFixedPointAndTheReplayStartAtTheScaledGaitStart)
                                        "controller.options.analytic_steps = 5\ninitial.zeta_scale = 0.8\n");
   const Session session(s, false, false);
   const controllers::EvaluationFacts& facts = session.evaluationFacts();
-  EXPECT_EQ(facts.size(), 2u);
+  EXPECT_EQ(facts.size(), 3u);  // the fixed point, the replay and the gait's prediction (the audit's)
+  const controllers::GaitPrediction* p = facts.find<controllers::GaitPrediction>();
+  ASSERT_NE(p, nullptr);
+  ASSERT_TRUE(p->rate && p->min_normal_force && p->step_time);
+  EXPECT_GT(*p->rate, 0.0);  // Δζ² of a stable gait
+  EXPECT_LT(*p->rate, 1.0);
+  EXPECT_TRUE(p->failures.empty());
   const GaitFixedPoint* fp = facts.find<GaitFixedPoint>();
   ASSERT_NE(fp, nullptr);
   EXPECT_EQ(fp->zeta0, recordedFixedPoint(s));  // copied from the file, not computed again
@@ -58,7 +65,8 @@ TEST(BuilderFacts, Law40WithoutAnalyticStepsGivesNoReplay) {
   const Session session(s, false, false);
   EXPECT_EQ(session.evaluationFacts().find<TimeScaleReplay>(), nullptr);
   ASSERT_NE(session.evaluationFacts().find<GaitFixedPoint>(), nullptr);
-  EXPECT_EQ(session.evaluationFacts().size(), 1u);
+  ASSERT_NE(session.evaluationFacts().find<controllers::GaitPrediction>(), nullptr);
+  EXPECT_EQ(session.evaluationFacts().size(), 2u);
 }
 
 TEST(BuilderFacts, PdWalkGivesTheGaitFileFixedPointOnly) {
