@@ -24,10 +24,12 @@
 #include "gait/hzd_report.h"
 #include "gait/hzd_zero_dynamics.h"
 #include "cli_options.h"
+#include "gait_simulate_gains.h"
 #include "gait/inverse_kinematics.h"
 #include "gait/gait_design.h"
 #include "gait/optimize.h"
 #include "gait/posture_spec.h"
+#include "gait/report_value.h"
 #include "studies/gait_front.h"
 #include "model/five_link_model.h"
 #include "model/params.h"
@@ -90,16 +92,58 @@ struct AnalyzeArgs {
   int panels = 200;
   int simulate = 10;
   double tol = 1e-2;
+  std::string scenario;              ///< --scenario: the gains of its [controller.options]
+  std::vector<std::string> options;  ///< --option KEY=VALUE
 };
+
+/// Relative |simulated − predicted| / predicted of the cycle measure (ζ0 of
+/// a time-scale gait, σ⁺ of an HZD gait) over the simulated steps within
+/// which `--simulate` says ok (docs/cli.md "gait analyze"): the map is exact
+/// for the zero dynamics of a gait that the law keeps on its orbit, so what
+/// the simulation adds is the integration error (RK4, ~1e-6) and the
+/// tracking error the finite gains leave after each impact.
+constexpr double kSimulateBand = 0.01;
+
+/// "ok": the simulation ran all its steps and stayed within kSimulateBand.
+void judgeSimulation(nlohmann::json& j, bool ran, double max_rel) {
+  j["band"] = kSimulateBand;
+  j["max_rel_difference"] = gait::reportNumber(max_rel);
+  j["ok"] = ran && std::isfinite(max_rel) && max_rel <= kSimulateBand;
+  if (ran && !(max_rel <= kSimulateBand)) j["failure"] = fmt::format("beyond the band {}", kSimulateBand);
+}
+
+/// {"from": SOURCE, KEY: value...} of the gains the simulation used.
+nlohmann::json simulateGainsJson(const apps::SimulateGains& g, const std::vector<std::string>& keys) {
+  nlohmann::json j;
+  j["from"] = g.source;
+  for (const std::string& k : keys) j[k] = g.options.number(k);
+  return j;
+}
+
+/// The text line of the two simulations: relative difference, band and verdict of each.
+std::string simulationText(const nlohmann::json& h, const char* first, const char* second, const char* what) {
+  auto one = [&](const nlohmann::json& r) {
+    if (!r.contains("ok")) return std::string("n/a (no periodic orbit)");
+    return fmt::format("{} ({})", gait::ratioText(r, "max_rel_difference", "{:.1e}"),
+                       r["ok"].get<bool>() ? "ok" : "NOT ok: " + r.value("failure", std::string()));
+  };
+  std::string gains;
+  for (const auto& [k, v] : h["gains"].items())
+    if (k != "from") gains += fmt::format(" {} {}", k, v.get<double>());
+  return fmt::format("  hybrid sim vs map  {} {} / {}  (band {}; gains{}, {})\n", what, one(h[first]), one(h[second]),
+                     kSimulateBand, gains, h["gains"]["from"].get<std::string>());
+}
 
 /// ζ0 sequence of the analytic hybrid simulation (RK4 + law 40 + impact map)
 /// started on the gait at η0 = factor·η*, next to the Poincaré prediction.
-nlohmann::json hybridCheck(const model::FiveLinkModel& m, const gait::GaitFile& g,
-                           const gait::GaitAnalysis& a, double factor, int steps) {
+nlohmann::json hybridCheck(const model::FiveLinkModel& m, const gait::GaitFile& g, const gait::GaitAnalysis& a,
+                           const controllers::Options& gains, double factor, int steps) {
   nlohmann::json j;
   j["eta0_over_eta_star"] = factor;
   if (!std::isfinite(a.eta_star)) return j;
-  const controllers::TimeScaleTracker tracker(m, g.trajectory);
+  const controllers::TimeScaleTracker tracker(
+      m, g.trajectory, {.kv = gains.number("kv"), .kp = gains.number("kp")},
+      gains.string("late_touchdown") == "quintic" ? controllers::PastEnd::kQuintic : controllers::PastEnd::kQuadratic);
   const double zeta0 = std::sqrt(a.delta_zeta_sq * factor * a.eta_star);
   const gait::TrajectoryPoint p0 = g.trajectory.eval(0.0);
   const double b0 = (m.chain(g.stance).massMatrix(p0.q) * p0.dq).sum();
@@ -109,19 +153,20 @@ nlohmann::json hybridCheck(const model::FiveLinkModel& m, const gait::GaitFile& 
   opt.steps = steps;
   const auto r = controllers::simulateHybrid(m, tracker, x0, g.stance, {0.0, sdot}, opt);
   nlohmann::json sim = nlohmann::json::array(), pred = nlohmann::json::array();
-  double z_pred = zeta0, max_diff = 0.0;
+  double z_pred = zeta0, max_diff = 0.0, max_rel = 0.0;
   for (size_t k = 0; k < r.zeta_after.size(); ++k) {
     z_pred = std::sqrt(a.delta_zeta_sq * (z_pred * z_pred - a.phi2_1));
     sim.push_back(r.zeta_after[k]);
     pred.push_back(z_pred);
     max_diff = std::max(max_diff, std::abs(z_pred - r.zeta_after[k]));
+    max_rel = std::max(max_rel, std::abs(z_pred - r.zeta_after[k]) / std::abs(z_pred));
   }
-  j["ok"] = r.ok;
-  if (!r.ok) j["failure"] = r.failure;
   j["zeta0_start"] = zeta0;
   j["zeta0_simulated"] = sim;
   j["zeta0_predicted"] = pred;
   j["max_abs_difference"] = max_diff;
+  judgeSimulation(j, r.ok, max_rel);
+  if (!r.ok) j["failure"] = r.failure;
   return j;
 }
 
@@ -274,12 +319,13 @@ model::RobotDescription analysisRobot(const AnalyzeArgs& args, const gait::GaitF
 
 /// σ after each impact of the analytic hybrid simulation under the HZD law
 /// (exact model) started on the manifold at σ⁺ = factor·σ⁺*, next to the map's prediction.
-nlohmann::json hzdHybridCheck(const model::FiveLinkModel& m, const gait::HzdGaitFile& g,
-                              const gait::HzdAnalysis& a, double factor, int steps) {
+nlohmann::json hzdHybridCheck(const model::FiveLinkModel& m, const gait::HzdGaitFile& g, const gait::HzdAnalysis& a,
+                              const controllers::Options& gains, double factor, int steps) {
   nlohmann::json j;
   j["sigma_plus_over_star"] = factor;
   if (!a.exists) return j;
-  const controllers::HzdOutputLaw law(m, g.gait);
+  const controllers::HzdOutputLaw law(
+      m, g.gait, {.kp = gains.number("kp"), .kd = gains.number("kd"), .epsilon = gains.number("epsilon")});
   const gait::TrajectoryPoint p = g.gait.manifold(g.gait.thetaPlus());
   const double sigma0 = factor * a.sigma_plus_star;
   const double inertia = (m.chain(g.stance).massMatrix(p.q) * p.dq).sum();
@@ -296,11 +342,10 @@ nlohmann::json hzdHybridCheck(const model::FiveLinkModel& m, const gait::HzdGait
     pred.push_back(predicted);
     max_rel = std::max(max_rel, std::abs(r.zeta_after[k] - predicted) / predicted);
   }
-  j["ok"] = r.ok;
-  if (!r.ok) j["failure"] = r.failure;
   j["sigma_plus_simulated"] = sim;
   j["sigma_plus_predicted"] = pred;
-  j["max_rel_difference"] = max_rel;
+  judgeSimulation(j, r.ok, max_rel);
+  if (!r.ok) j["failure"] = r.failure;
   return j;
 }
 
@@ -316,9 +361,12 @@ int runAnalyzeHzd(const AnalyzeArgs& args, const nlohmann::json& doc) {
   nlohmann::json j = gait::hzdAnalysisJson(a, g.mu, args.tol);
   j["file"] = args.file;
   j["robot"] = {{"name", robot.params.name}, {"file", robot.path}, {"hash", model::robotHash(robot)}};
-  if (args.simulate > 0)
-    j["hybrid_sim"] = {{"from_0.8_sigma_plus_star", hzdHybridCheck(m, g, a, 0.8, args.simulate)},
-                       {"from_1.2_sigma_plus_star", hzdHybridCheck(m, g, a, 1.2, args.simulate)}};
+  if (args.simulate > 0) {
+    const apps::SimulateGains gains = apps::simulateGains("hzd", args.scenario, args.options);
+    j["hybrid_sim"] = {{"gains", simulateGainsJson(gains, {"kp", "kd", "epsilon"})},
+                       {"from_0.8_sigma_plus_star", hzdHybridCheck(m, g, a, gains.options, 0.8, args.simulate)},
+                       {"from_1.2_sigma_plus_star", hzdHybridCheck(m, g, a, gains.options, 1.2, args.simulate)}};
+  }
   if (args.json) {
     std::cout << j.dump(2) << "\n";
   } else {
@@ -326,9 +374,8 @@ int runAnalyzeHzd(const AnalyzeArgs& args, const nlohmann::json& doc) {
                              robot.path, g.gait.degree())
               << gait::hzdAnalysisText(j);
     if (j.contains("hybrid_sim"))
-      std::cout << fmt::format("  hybrid sim vs map  max relative |dsigma+| {} / {}\n",
-                               j["hybrid_sim"]["from_0.8_sigma_plus_star"].value("max_rel_difference", -1.0),
-                               j["hybrid_sim"]["from_1.2_sigma_plus_star"].value("max_rel_difference", -1.0));
+      std::cout << simulationText(j["hybrid_sim"], "from_0.8_sigma_plus_star", "from_1.2_sigma_plus_star",
+                                  "max relative |dsigma+|");
     for (const auto& f : j["failures"]) std::cout << "  FAILED: " << f.get<std::string>() << "\n";
   }
   return j["failures"].empty() ? 0 : 3;  // 3: a condition fails (docs/cli.md)
@@ -353,8 +400,10 @@ int runAnalyze(const AnalyzeArgs& args) {
         "zeta0_star: angular momentum about the stance foot just after impact, our sign (forward rotation "
         "positive, model::ChainModel::zeta); zeta0_star_seed_sign is the same with seed 002's sign";
   if (args.simulate > 0) {
-    j["hybrid_sim"] = {{"from_0.5_eta_star", hybridCheck(m, g, a, 0.5, args.simulate)},
-                       {"from_1.5_eta_star", hybridCheck(m, g, a, 1.5, args.simulate)}};
+    const apps::SimulateGains gains = apps::simulateGains("law40", args.scenario, args.options);
+    j["hybrid_sim"] = {{"gains", simulateGainsJson(gains, {"kv", "kp"})},
+                       {"from_0.5_eta_star", hybridCheck(m, g, a, gains.options, 0.5, args.simulate)},
+                       {"from_1.5_eta_star", hybridCheck(m, g, a, gains.options, 1.5, args.simulate)}};
   }
   if (!args.plots.empty()) {
     gait::writeGaitCsv(args.plots, a);
@@ -377,8 +426,8 @@ int runAnalyze(const AnalyzeArgs& args) {
         "  eta*               {:.6f}  domain ({:.4f}, {:.4f})\n"
         "  zeta0*             {:.6f}  (seed sign {:.6f}{})\n"
         "  domain margin      {:.6f}\n"
-        "  max |Ft|/Fn        {:.4f}  (mu {})\n"
-        "  impact |Lt|/Ln     {:.4f}  (mu {})\n"
+        "  max |Ft|/Fn        {}  (mu {})\n"
+        "  impact |Lt|/Ln     {}  (mu {})\n"
         "  Fn range           [{:.2f}, {:.2f}] N\n"
         "  forward margin     {:.4f} kg m^2\n"
         "  swing clearance    min interior {:.4f} m, peak {:.4f} m at s = {:.3f}\n"
@@ -387,15 +436,14 @@ int runAnalyze(const AnalyzeArgs& args) {
         "  steps to converge  {} from 0.5 eta*, {} from 1.5 eta* (tol {})\n",
         args.file, robot.params.name, robot.path, a.delta_zeta_sq, a.stable, a.phi2_1, a.phi2_1_error,
         a.eta_star, a.domain_lo, a.domain_hi, a.zeta0_star, -a.zeta0_star,
-        seed002 ? "; seed 002 reports -8.01" : "", a.domain_margin, a.max_friction_ratio, g.mu,
-        a.impact_friction_ratio, g.mu, a.min_normal_force, a.max_normal_force, a.forward_margin,
+        seed002 ? "; seed 002 reports -8.01" : "", a.domain_margin, gait::ratioText(a.max_friction_ratio, "{:.4f}"), g.mu,
+        gait::ratioText(a.impact_friction_ratio, "{:.4f}"), g.mu, a.min_normal_force, a.max_normal_force, a.forward_margin,
         a.min_interior_clearance, a.peak_clearance, a.s_peak_clearance, a.work,
         a.actuator_work, a.step_time, a.sdot0, sc["from_0.5_eta_star"]["steps"].dump(),
         sc["from_1.5_eta_star"]["steps"].dump(), args.tol);
     if (j.contains("hybrid_sim"))
-      std::cout << fmt::format("  hybrid sim vs map  max |dzeta0| {} / {}\n",
-                               j["hybrid_sim"]["from_0.5_eta_star"].value("max_abs_difference", -1.0),
-                               j["hybrid_sim"]["from_1.5_eta_star"].value("max_abs_difference", -1.0));
+      std::cout << simulationText(j["hybrid_sim"], "from_0.5_eta_star", "from_1.5_eta_star",
+                                  "max relative |dzeta0|");
     for (const auto& f : j["failures"]) std::cout << "  FAILED: " << f.get<std::string>() << "\n";
   }
   return j["failures"].empty() ? 0 : 3;  // 3: a condition fails (docs/cli.md)
@@ -461,6 +509,12 @@ std::function<int()> setupGait(CLI::App& parent) {
   an->add_option("--panels", aa->panels, "quadrature panels, even, [4, 1e5]")->capture_default_str();
   an->add_option("--simulate", aa->simulate, "hybrid-sim steps to cross-check (0: off)")
       ->capture_default_str();
+  an->add_option("--scenario", aa->scenario,
+                 "--simulate with the gains of this scenario's [controller.options] (controller.type law40 for a "
+                 "time-scale gait, hzd for an HZD gait); default: that type's defaults");
+  an->add_option("--option", aa->options,
+                 "--simulate gain KEY=VALUE of the controller's [controller.options] (kv, kp for law40; kp, kd, "
+                 "epsilon for hzd), after --scenario; repeatable");
   an->add_option("--tol", aa->tol, "relative zeta0 tolerance for steps-to-converge")
       ->capture_default_str();
   return [opt, an, fr, oa, aa, fa]() -> int {

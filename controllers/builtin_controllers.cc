@@ -114,10 +114,8 @@ ControllerBuild buildDsp(const BuildInputs& in) {
   const model::DspModel true_dsp(in.robot_nominal.chain(lead), ref->footOffset());
   const model::ChainState x0 = initialDspState(true_dsp, *ref);
   ControllerBuild b;
-  b.initial = in.initial;
-  b.initial.theta = x0.theta;
-  b.initial.dtheta = x0.dtheta;
-  b.initial.v_W_base.setZero();
+  startOnOwnState(b, in, x0, "dsp", "on its reference p_d(0) in double support",
+                  "controller.options.reference and hold_p set where it starts");
   b.controller = std::make_unique<DspHarnessController>(in.believed, lead, std::move(ref), kind, cfg);
   return b;
 }
@@ -166,11 +164,9 @@ ControllerBuild buildLaw40(const BuildInputs& in) {
   const gait::GaitFile& gait = *in.gait_start.gait;
   auto c = std::make_unique<WalkingHarnessController>(in.believed, gait, in.initial.stance, w);
   ControllerBuild b;
-  b.initial = in.initial;
   const model::ChainState x0 = c->initialState();
-  b.initial.theta = x0.theta;
-  b.initial.dtheta = x0.dtheta;
-  b.initial.v_W_base.setZero();
+  startOnOwnState(b, in, x0, "law40", "on its gait at s = 0 (initial.gait)",
+                  "initial.zeta_scale scales the start's speed; a disturbance perturbs the walk");
   b.evaluation.add(GaitFixedPoint{predictedZeta0(gait, in.truth, in.initial.stance)});
   if (analytic_steps > 0) {
     TimeScaleReplay r;

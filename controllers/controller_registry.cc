@@ -92,4 +92,24 @@ bool registerController(ControllerType type) {
   return true;
 }
 
+std::string initialStateRefusal(const std::string& theta_where, const std::string& dtheta_where,
+                                const std::string& who, const std::string& how, const std::string& instead) {
+  const std::string& where = theta_where.empty() ? dtheta_where : theta_where;
+  if (where.empty()) return "";
+  return fmt::format("{}: {} starts {}, never at a given initial.theta/initial.dtheta; remove the key ({})", where,
+                     who, how, instead);
+}
+
+void startOnOwnState(ControllerBuild& b, const BuildInputs& in, const model::ChainState& x0, const std::string& type,
+                     const std::string& how, const std::string& instead) {
+  const std::string refusal = initialStateRefusal(in.theta_where, in.dtheta_where,
+                                                  fmt::format("controller.type = \"{}\"", type), how, instead);
+  if (!refusal.empty()) throw BuildError(refusal);
+  b.initial = in.initial;
+  b.initial.theta = x0.theta;
+  b.initial.dtheta = x0.dtheta;
+  b.initial.v_W_base.setZero();
+  b.own_start = true;
+}
+
 }  // namespace fivelink::controllers

@@ -46,6 +46,10 @@ struct ControllerBuild {
   /// dependent default (std::monostate, e.g. pd_walk's sdot = the gait's
   /// sdot0): scenario.resolved.toml writes them, so that it holds every key.
   std::map<std::string, double> derived_options;
+  /// The controller starts from its own state (on its gait, on its
+  /// reference), not from initial.theta / initial.dtheta: the run leaves
+  /// those keys out of scenario.resolved.toml. Set by startOnOwnState().
+  bool own_start = false;
 };
 
 /// A set-up error of a builder; the harness reports it as a scenario error.
@@ -119,6 +123,9 @@ struct BuildInputs {
   /// initial.zeta_scale (gait/gait_start.h).
   gait::GaitStart gait_start;
   model::FloatingState initial;          ///< from [initial]
+  /// "FILE:LINE: key 'initial.theta'" (resp. 'initial.dtheta') when the
+  /// scenario sets the key, else "" (startOnOwnState() refuses a given one).
+  std::string theta_where, dtheta_where;
   double duration = 0.0;                 ///< stop.duration, s
   std::string duration_where;            ///< "FILE:LINE: key 'stop.duration'"
   std::string source;                    ///< the scenario file
@@ -126,6 +133,20 @@ struct BuildInputs {
 };
 
 using Builder = std::function<ControllerBuild(const BuildInputs&)>;
+
+/// The one-line refusal of a given initial.theta / initial.dtheta by a
+/// controller that starts from its own state: "WHERE: WHO starts HOW, never
+/// at a given initial.theta/initial.dtheta; remove the key (INSTEAD)", or ""
+/// when neither key is set (the *_where of BuildInputs / InitialSpec).
+std::string initialStateRefusal(const std::string& theta_where, const std::string& dtheta_where,
+                                const std::string& who, const std::string& how, const std::string& instead);
+
+/// A builder's start on its own state x0 (its gait, its reference): throws
+/// BuildError with initialStateRefusal() when the scenario sets
+/// initial.theta or initial.dtheta; else b.initial = in.initial at x0 with the
+/// base at rest, and b.own_start = true. `type` is the controller.type.
+void startOnOwnState(ControllerBuild& b, const BuildInputs& in, const model::ChainState& x0, const std::string& type,
+                     const std::string& how, const std::string& instead);
 
 struct ControllerType {
   std::string name;     ///< controller.type

@@ -145,10 +145,11 @@ ControllerBuild buildHzd(const BuildInputs& in) {
   const gait::TrajectoryPoint p = file.gait.manifold(file.gait.thetaPlus());
   const double inertia = (in.truth.chain(in.initial.stance).massMatrix(p.q) * p.dq).sum();
   ControllerBuild b;
-  b.initial = in.initial;
-  b.initial.theta = p.q;
-  b.initial.dtheta = p.dq * (sigma0 / inertia);
-  b.initial.v_W_base.setZero();
+  // Starting on the gait's manifold is the design (the law keeps y = 0 from
+  // there): a given initial.theta/initial.dtheta is refused, not ignored.
+  startOnOwnState(b, in, {p.q, p.dq * (sigma0 / inertia)}, "hzd",
+                  "on its gait's zero-dynamics manifold at theta+ with sigma = initial.zeta_scale * sigma+*",
+                  "initial.zeta_scale scales the start's speed; a disturbance perturbs the walk");
   b.evaluation.add(GaitFixedPoint{a.sigma_plus_star});
   b.controller = std::make_unique<HzdController>(in.believed, file.gait, in.initial.stance, h, limit);
   return b;

@@ -163,10 +163,8 @@ ControllerBuild buildPdWalker(const BuildInputs& in) {
   if (!o.given("sdot")) b.derived_options["sdot"] = w.sdot;
   // Start on the gait: θ = q_d(0), θ̇ = q_d'(0)·k·ṡ0 (k = initial.zeta_scale).
   const model::ChainState x0 = gait::gaitStartState(gait, in.gait_start.zeta_scale);
-  b.initial = in.initial;
-  b.initial.theta = x0.theta;
-  b.initial.dtheta = x0.dtheta;
-  b.initial.v_W_base.setZero();
+  startOnOwnState(b, in, x0, "pd_walk", "on its gait at s = 0 (initial.gait)",
+                  "initial.zeta_scale scales the start's speed; a disturbance perturbs the walk");
   // The gait's fixed point ζ0* on the true model, for the harness's ζ0 per step.
   if (gait.record.contains("predicted") && gait.record["predicted"].contains("zeta0_star"))
     b.evaluation.add(GaitFixedPoint{gait.record["predicted"]["zeta0_star"].get<double>()});

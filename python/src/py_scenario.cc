@@ -75,10 +75,15 @@ harness::ControllerSource controllerSource(const py::object& controller) {
     b.initial = initial;
     if (const auto gait = harness::scenarioGait(s)) {
       // As law (40) and pd_walk start: on the gait at s = 0, base at rest.
+      const std::string refusal = controllers::initialStateRefusal(
+          s.initial.theta_where, s.initial.dtheta_where, "a Python controller with initial.gait",
+          "on the gait at s = 0", "initial.zeta_scale scales the start's speed; or drop initial.gait to start there");
+      if (!refusal.empty()) throw harness::ScenarioError(refusal);
       const model::ChainState x0 = gait::gaitStartState(*gait, s.initial.zeta_scale);
       b.initial.theta = x0.theta;
       b.initial.dtheta = x0.dtheta;
       b.initial.v_W_base.setZero();
+      b.own_start = true;
     }
     return b;
   };

@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 
+#include "gait/report_value.h"
+
 #include "model/impact.h"
 
 namespace fivelink::gait {
@@ -211,7 +213,7 @@ std::vector<std::string> gaitFailures(const GaitAnalysis& a, double mu) {
         fmt::format("eta* = {:.6g} is outside the domain D_p = ({:.6g}, {:.6g})", a.eta_star,
                     a.domain_lo, a.domain_hi));
   check(a.max_friction_ratio < mu,
-        fmt::format("slip: max |Ft|/Fn = {:.6g} is not < mu = {}", a.max_friction_ratio, mu));
+        fmt::format("slip: max |Ft|/Fn = {} is not < mu = {}", ratioText(a.max_friction_ratio, "{:.6g}"), mu));
   check(a.min_normal_force > 0.0,
         fmt::format("lift-off: min Fn = {:.6g} N is not > 0", a.min_normal_force));
   check(a.forward_margin > 0.0,
@@ -223,8 +225,8 @@ std::vector<std::string> gaitFailures(const GaitAnalysis& a, double mu) {
         fmt::format("knee flexion range [{:.6g}, {:.6g}] rad is not inside (0, pi)",
                     a.min_knee_flexion, a.max_knee_flexion));
   check(a.impact_friction_ratio < mu,
-        fmt::format("foot slips at impact: |impulse_t|/impulse_n = {:.6g} is not < mu = {}",
-                    a.impact_friction_ratio, mu));
+        fmt::format("foot slips at impact: |impulse_t|/impulse_n = {} is not < mu = {}",
+                    ratioText(a.impact_friction_ratio, "{:.6g}"), mu));
   check(a.liftoff_velocity > 0.0,
         fmt::format("old stance foot does not lift off: vertical velocity {:.6g} m/s after impact",
                     a.liftoff_velocity));

@@ -8,6 +8,8 @@
 #include <Eigen/LU>
 #include <fmt/format.h>
 
+#include "gait/report_value.h"
+
 #include "gait/hzd_invariance.h"
 
 namespace fivelink::gait {
@@ -235,11 +237,11 @@ std::vector<std::string> hzdFailures(const HzdAnalysis& a, double mu) {
   check(a.min_inertia > 0.0,
         fmt::format("the phase does not advance: min I(theta) = {:.6g} kg m^2 is not > 0", a.min_inertia));
   check(a.max_friction_ratio < mu,
-        fmt::format("slip: max |Ft|/Fn = {:.6g} is not < mu = {}", a.max_friction_ratio, mu));
+        fmt::format("slip: max |Ft|/Fn = {} is not < mu = {}", ratioText(a.max_friction_ratio, "{:.6g}"), mu));
   check(a.min_normal_force > 0.0, fmt::format("lift-off: min Fn = {:.6g} N is not > 0", a.min_normal_force));
-  check(a.impact_friction_ratio < mu, fmt::format("foot slips at impact: |impulse_t|/impulse_n = {:.6g} is not "
+  check(a.impact_friction_ratio < mu, fmt::format("foot slips at impact: |impulse_t|/impulse_n = {} is not "
                                                   "< mu = {}",
-                                                  a.impact_friction_ratio, mu));
+                                                  ratioText(a.impact_friction_ratio, "{:.6g}"), mu));
   check(a.liftoff_velocity > 0.0, fmt::format("old stance foot does not lift off: vertical velocity {:.6g} m/s",
                                               a.liftoff_velocity));
   check(a.min_interior_clearance > 0.0,

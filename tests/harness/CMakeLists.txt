@@ -7,7 +7,7 @@ if(TARGET fivelink_harness)
     SOURCES scenario_errors_test.cc resolved_roundtrip_test.cc baseline_runs_test.cc
             run_outputs_test.cc walking_test.cc dsp_engine_test.cc divergence_test.cc
             output_schema_test.cc gait_front_test.cc timestep_frontier_test.cc robot_keys_test.cc
-            robustness_map_test.cc plot_script_test.cc
+            robustness_map_test.cc plot_script_test.cc run_endings_test.cc
     LIBS fivelink_harness fivelink_studies)
   # HZD walking on the rigid plant (scenarios/*_hzd.toml), 4 runs of 25 steps.
   fivelink_add_test(hzd_walk_tests SOURCES hzd_walk_test.cc LIBS fivelink_harness)

@@ -1,7 +1,8 @@
 """fivelink.Session: stepped from Python on run()'s loop. The same summary and
 zeta0 sequence as run(); a restored state continues the same way twice;
 step(tau) and its errors; a Python controller starts on initial.gait as the
-built-in law (40) does (Gait.start_state and the C++ run's first trace row)."""
+built-in law (40) does (Gait.start_state and the C++ run's first trace row)
+and refuses initial.theta beside it; status is "running" until the run ends."""
 import json
 import unittest
 
@@ -38,6 +39,20 @@ class SessionMatchesRun(unittest.TestCase):
         self.assertEqual(n, sim.engine_steps)
         for name, col in ref.trace.items():
             np.testing.assert_array_equal(got.trace[name], col, err_msg=name)
+
+    def test_status_is_running_until_the_run_ends(self):
+        for path, end in ((STAND, "completed"), ("scenarios/baseline_dehghani_collapse.toml", "fell")):
+            sim = fivelink.Session(path)
+            self.assertEqual(sim.status, "running", "before the first step")
+            sim.step()
+            self.assertFalse(sim.done)
+            self.assertEqual(sim.status, "running", "during the run")
+            while not sim.done:
+                sim.step()
+            self.assertEqual(sim.status, end, "after the run")
+            self.assertEqual(sim.result().status, end)
+            sim.reset()
+            self.assertEqual(sim.status, "running", "after reset()")
 
     def test_result_before_done_is_an_error(self):
         sim = fivelink.Session(STAND)
@@ -170,6 +185,15 @@ class GaitStart(unittest.TestCase):
         sim = fivelink.Session(NOMINAL, controller=Zero())
         obs = sim.reset()
         np.testing.assert_array_equal(obs.theta, theta)
+        # Starting on the gait, it refuses a given initial.theta (one line: the key and what to use).
+        d = {"name": "both", "plant": {"robot": "dehghani"},
+             "initial": {"gait": "models/gaits/dehghani_step035.json", "theta": list(theta)},
+             "stop": {"duration": 0.01}}
+        with self.assertRaises(ValueError) as cm:
+            fivelink.Session(d, controller=Zero())
+        self.assertIn("key 'initial.theta'", str(cm.exception))
+        self.assertIn("initial.zeta_scale", str(cm.exception))
+        self.assertNotIn("\n", str(cm.exception))
 
     def test_gait_evaluation(self):
         g = fivelink.Gait("models/gaits/dehghani_step035.json")

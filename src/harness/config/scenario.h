@@ -91,6 +91,9 @@ struct InitialSpec {
   std::string stance = "left";  ///< left | right: the chain-base leg
   model::Vec5 theta = model::Vec5::Zero();   ///< rad, absolute angles
   model::Vec5 dtheta = model::Vec5::Zero();  ///< rad/s
+  /// "FILE:LINE: key 'initial.theta'" when the file sets the key, else "":
+  /// a controller that starts from its own state refuses a given one.
+  std::string theta_where, dtheta_where;
   double base_x = 0.0;                       ///< m, world x of the base foot
   std::string gait;                          ///< optional gait file (start on gait G)
   double zeta_scale = 1.0;                   ///< ζ0 scaled by k, [0.1, 3]
@@ -102,6 +105,12 @@ struct StopSpec {
   double min_hip_height = 0.25;   ///< m above the base-foot ground, [0, 2]
   double max_torso_angle = 1.0;   ///< rad from upright, (0, 3.2]
   bool non_foot_contact = true;   ///< a fall when any non-foot geom touches ground
+  /// Walking stance-foot lift-off (harness/metrics/stop_rules.h): normal
+  /// force below lift_off_force·m·g for longer than lift_off_time, or the
+  /// foot out of contact and lift_off_height above its lowest point.
+  double lift_off_force = 0.05;   ///< fraction of the robot's weight, [0, 1]; 0 = no force rule
+  double lift_off_time = 0.02;    ///< s, [0, 1]
+  double lift_off_height = 0.002; ///< m, (0, 1]
   std::string duration_where;     ///< "FILE:LINE: key 'stop.duration'" for messages
 };
 

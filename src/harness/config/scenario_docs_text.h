@@ -17,6 +17,11 @@ absolute; an option whose default comes from other inputs, such as
 `pd_walk`'s `sdot`, with the value the controller derived; every number in
 the shortest text that reads back to the same double), so
 `fivelink run DIR/scenario.resolved.toml --out X` reruns it from any folder.
+`initial.theta` and `initial.dtheta` are listed only when the controller
+started there (`passive`, `posture_ct`): `dsp`, `hzd`, `law40`, `pd_walk`
+and a Python controller with `initial.gait` start from their own state (the
+gait, the reference) and refuse the two keys with one line naming the
+file, the key and what to use instead (`initial.zeta_scale`).
 
 **Misspelt keys.** Every reader of input files (scenarios, controller
 options, disturbances, sweeps, maps, robot files, posture files) names an
@@ -168,14 +173,50 @@ run over a bound does not survive; its cell says which key (`limit_exceeded`)
 and is drawn with an "L" (orange in a survival map). An unquoted dotted key
 (`foot_lift_mm.left = 2.0`) means the same as the quoted one.
 
+## Stop rules
+
+A run ends `completed` at `stop.duration` or after `stop.max_steps`
+touchdowns, and `fell` when a fall rule fires; `fall_category` names what
+fell and `fall_detail` gives the time and the measured value:
+
+| `fall_category` | rule |
+| --- | --- |
+| `hip_low` | the hip is less than `stop.min_hip_height` above the lower foot |
+| `torso_tilt` | \|θ3\| exceeds `stop.max_torso_angle` |
+| `non_foot_contact` | a geom other than a foot touches the ground (`stop.non_foot_contact`) |
+| `stance_lift_off` | walking, in single support (the swing foot touches nothing): the stance foot's normal force stays below `stop.lift_off_force`·m g for longer than `stop.lift_off_time`, or the stance foot, out of contact, is more than `stop.lift_off_height` above its lowest point since its touchdown |
+
+`diverged` is kept for numerical divergence (a MuJoCo warning, a non-finite
+state or torque). A walking controller models the stance foot as a pin (the
+base of its chain); once that foot leaves the ground its torques grow
+without bound (law (40) reached 22.8 kN·m at the knee within 10 ms of a
+lift-off, and that run used to end `hip_low` after the blow-up), so the
+lift-off rule ends the run first, with the foot, the time and the force.
+The defaults are measured, not guessed. The floor, 5 % of m g, is the load
+below which the contact metrics already call a foot unloaded (its friction
+ratio is touch-down/lift-off noise there). Every committed walk, run with
+the rule off and a trace row per engine step, either keeps its stance foot
+above 36 % of m g in single support or drops to 0 N in short stretches: a
+single-step contact dropout (0.25 ms; `dehghani_fast_converging`,
+`dehghani_stairdown20`), 4 ms during the 60 N push of `dehghani_push`, and
+5.5 ms (11.5 ms below 10 % of m g) in a bounce 11 ms after one touchdown of
+`rabbit_hzd` and `rabbit_hzd_perturbed`; the foot then rose 0.6 mm at most.
+`stop.lift_off_time` = 20 ms is 3.6 times the longest of these and
+`stop.lift_off_height` = 2 mm 3.3 times the highest, so no committed walk
+trips them, while a real lift-off does within 20 ms: a 400 N backward push
+on the HZD walk of RABBIT unloads the stance foot at once and ends the run
+20 ms later at 162 N·m (the walk's own peak is 100 N·m); with the rule off
+the same run goes on for another 220 ms, until the law's torques reach 17.7 kN·m and
+then 9.1 MN·m, and ends `hip_low` (`tests/harness/run_endings_test.cc`).
+
 ## Keys of `summary.json`
 
 Every run folder holds `schema.json`, which lists every `summary.json` key
 and every `trace.csv` column with its unit and meaning (written from
 `src/harness/output/output_schema.cc` and the trace recorder). Every run has
 `status` (`completed`, `fell`, `diverged`, `error`); a fall adds
-`fall_category` (`hip_low`, `torso_tilt`, `non_foot_contact`) and
-`fall_detail`; `wall_time_s` is the whole run and `wall_time_per_phase_s`
+`fall_category` (`hip_low`, `torso_tilt`, `non_foot_contact`,
+`stance_lift_off`: see "Stop rules" above) and `fall_detail`; `wall_time_s` is the whole run and `wall_time_per_phase_s`
 splits it (stepping, replay, outputs, plots, renders). The walking keys
 (law40):
 

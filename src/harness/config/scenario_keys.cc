@@ -100,14 +100,17 @@ ScenarioKey optionalNumber(std::string key, double lo, double hi, std::string un
 
 ScenarioKey vector5(std::string key, std::vector<double> fallback, double lo, double hi,
                     std::string unit, std::string default_doc, std::string meaning,
-                    model::Vec5 InitialSpec::*member) {
+                    model::Vec5 InitialSpec::*member, std::string InitialSpec::*where) {
   ScenarioKey k{config::KeySpec{.key = std::move(key), .type = KeyType::kNumberList, .unit = std::move(unit), .lo = lo,
                 .hi = hi, .count = 5, .fallback = std::move(fallback), .default_doc = std::move(default_doc),
                 .meaning = std::move(meaning)}};
-  k.store = [member](Scenario& s, const KeyRead& r) {
+  k.store = [member, where](Scenario& s, const KeyRead& r) {
     const auto& v = std::get<std::vector<double>>(r.value);
     for (int i = 0; i < 5; ++i) (s.initial.*member)(i) = v[i];
+    s.initial.*where = r.given ? r.where : std::string();
   };
+  // Written as read: a controller that starts from its own state refuses a
+  // given value, and the run leaves the key out of scenario.resolved.toml.
   k.resolved = [member](const Scenario& s) -> ScenarioValue {
     std::vector<double> v(5);
     for (int i = 0; i < 5; ++i) v[i] = (s.initial.*member)(i);
@@ -388,9 +391,10 @@ std::vector<ScenarioKey> buildKeys() {
   add(text("initial.stance", std::string("left"), {"left", "right"}, "the chain's base leg",
            [](auto& s) -> auto& { return s.initial.stance; }));
   add(vector5("initial.theta", {0.0, 0.0, 0.0, M_PI, M_PI}, -10.0, 10.0, "rad", "[0, 0, 0, π, π] (upright)",
-              "absolute link angles (torso, thighs, shanks)", &InitialSpec::theta));
-  add(vector5("initial.dtheta", {0, 0, 0, 0, 0}, -50.0, 50.0, "rad/s", "0", "absolute link rates",
-              &InitialSpec::dtheta));
+              "absolute link angles (torso, thighs, shanks); a controller that starts from its own state "
+              "(on its gait or reference: dsp, hzd, law40, pd_walk) refuses it", &InitialSpec::theta, &InitialSpec::theta_where));
+  add(vector5("initial.dtheta", {0, 0, 0, 0, 0}, -50.0, 50.0, "rad/s", "0",
+              "absolute link rates; as `initial.theta`", &InitialSpec::dtheta, &InitialSpec::dtheta_where));
   add(number("initial.base_x", 0.0, -50.0, 50.0, "m", "the base foot's x",
              [](auto& s) -> auto& { return s.initial.base_x; }));
   add(path("initial.gait", "\"\"",
@@ -418,6 +422,15 @@ std::vector<ScenarioKey> buildKeys() {
              [](auto& s) -> auto& { return s.stop.max_torso_angle; }, true));
   add(boolean("stop.non_foot_contact", true, "fall: a link other than a foot touches the ground",
               [](auto& s) -> auto& { return s.stop.non_foot_contact; }));
+  add(number("stop.lift_off_force", 0.05, 0.0, 1.0, "(fraction of m g)",
+             "walking fall: the stance foot's normal force below this share of the weight for longer than "
+             "`stop.lift_off_time` (single support; 0 = off)",
+             [](auto& s) -> auto& { return s.stop.lift_off_force; }));
+  add(number("stop.lift_off_time", 0.02, 0.0, 1.0, "s", "see `stop.lift_off_force`",
+             [](auto& s) -> auto& { return s.stop.lift_off_time; }));
+  add(number("stop.lift_off_height", 0.002, 0.0, 1.0, "m",
+             "walking fall: the stance foot out of contact this far above its lowest point since its touchdown",
+             [](auto& s) -> auto& { return s.stop.lift_off_height; }, true));
 
   // ---- [record]
   add(integer("record.trace_every", 10, 1, 100000, "engine steps per `trace.csv` row",

@@ -4,6 +4,7 @@ namespace fivelink::harness {
 
 const char* toString(RunStatus status) {
   switch (status) {
+    case RunStatus::kRunning: return "running";
     case RunStatus::kCompleted: return "completed";
     case RunStatus::kFell: return "fell";
     case RunStatus::kDiverged: return "diverged";
@@ -18,6 +19,7 @@ const char* toString(FallCategory category) {
     case FallCategory::kHipLow: return "hip_low";
     case FallCategory::kTorsoTilt: return "torso_tilt";
     case FallCategory::kNonFootContact: return "non_foot_contact";
+    case FallCategory::kStanceLiftOff: return "stance_lift_off";
   }
   return "";
 }

@@ -14,7 +14,7 @@ const std::vector<SummaryKey>& harnessKeys() {
   static const std::vector<SummaryKey> keys = {
       {"scenario", "", "scenario name"},
       {"status", "", "completed | fell | diverged | error"},
-      {"fall_category", "", "hip_low | torso_tilt | non_foot_contact; null unless status = fell"},
+      {"fall_category", "", "hip_low | torso_tilt | non_foot_contact | stance_lift_off; null unless status = fell"},
       {"fall_detail", "", "the stop rule that fired, with the time and the measured values"},
       {"error", "", "why a diverged or failed run stopped"},
       {"plant_model_differences", "",

@@ -69,6 +69,8 @@ ControllerBuild buildController(const Scenario& s, const RunSetup& setup) {
                                     .gait_start = {.gait = gait ? &*gait : nullptr,
                                                    .zeta_scale = s.initial.zeta_scale},
                                     .initial = setup.start,
+                                    .theta_where = s.initial.theta_where,
+                                    .dtheta_where = s.initial.dtheta_where,
                                     .duration = s.stop.duration,
                                     .duration_where = s.stop.duration_where,
                                     .source = s.source,

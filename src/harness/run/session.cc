@@ -12,7 +12,7 @@ namespace fivelink::harness {
 
 Session::Session(const Scenario& s, bool record_trace, bool record_snapshots,
                  const ControllerSource& controller)
-    : scenario_(s), setup_(resolveRunSetup(s)), stop_(s.stop, setup_.plant) {
+    : scenario_(s), setup_(resolveRunSetup(s)), stop_(s.stop, setup_.plant, s.record.settle_time) {
   // Seed 002 eqs. (41)-(42), Table 3: the harness computes the ground force of
   // each foot and applies it through xfrc_applied; MuJoCo's foot contact is off.
   if (s.plant.contact == "hunt_crossley")
@@ -33,6 +33,7 @@ Session::Session(const Scenario& s, bool record_trace, bool record_snapshots,
   controller_ = std::move(build.controller);
   evaluation_ = std::move(build.evaluation);
   derived_options_ = std::move(build.derived_options);
+  own_start_ = build.own_start;
   setup_.plant.setState(build.initial);
   signal_info_ = controller_->signals();
   try {
@@ -256,7 +257,7 @@ bool Session::stepUnguarded(const model::Vec5* command) {
   for (StepObserver* o : recorders_) o->onStep(after);
   if (stop_.check(after, touchdowns())) {
     finished_ = true;
-    if (stop_.result().fell) status_ = RunStatus::kFell;
+    status_ = stop_.result().fell ? RunStatus::kFell : RunStatus::kCompleted;
   }
   return !finished_;
 }
@@ -300,6 +301,7 @@ RunSummary Session::summary() const {
   r.walking = controller_->walks();
   r.contact = contact_->result();
   r.tracking = tracking_->result();
+  // A run still going makes no convergence claim yet either.
   if (walking_) r.walk = walking_->result(status_ != RunStatus::kCompleted);
   r.observed = registered_->blocks();
   for (const auto& d : disturbances_)  // [plant.step]'s entry is reported as those keys, not as an entry

@@ -78,7 +78,9 @@ class Session {
   bool step(const model::Vec5* command = nullptr);
   bool finished() const { return finished_; }
   std::string controllerName() const { return controller_->name(); }
-  /// How the run stands: kCompleted until it ends otherwise.
+  /// How the run stands: kRunning from construction until the run ends, then
+  /// kCompleted (stop.duration or stop.max_steps reached), kFell, kDiverged
+  /// or kError.
   RunStatus status() const { return status_; }
   /// The divergence or error text ("" while running).
   const std::string& error() const { return error_; }
@@ -103,6 +105,9 @@ class Session {
   const controllers::EvaluationFacts& evaluationFacts() const { return evaluation_; }
   /// Controller options the builder derived (ControllerBuild::derived_options).
   const std::map<std::string, double>& derivedOptions() const { return derived_options_; }
+  /// The controller started from its own state (ControllerBuild::own_start),
+  /// not from initial.theta / initial.dtheta.
+  bool ownStart() const { return own_start_; }
   int touchdowns() const { return walking_ ? walking_->touchdowns() : 0; }
   /// nullptr unless recording.
   const TraceRecorder* trace() const { return trace_.get(); }
@@ -139,6 +144,7 @@ class Session {
   std::unique_ptr<controllers::Controller> controller_;
   controllers::EvaluationFacts evaluation_;
   std::map<std::string, double> derived_options_;
+  bool own_start_ = false;
   std::vector<controllers::SignalInfo> signal_info_;
   std::vector<std::string> actuators_;
 
@@ -163,7 +169,7 @@ class Session {
   engine::TouchdownDetector touchdown_{20.0, 3};
   long engine_steps_ = 0;
   bool finished_ = false;
-  RunStatus status_ = RunStatus::kCompleted;
+  RunStatus status_ = RunStatus::kRunning;
   std::string error_;
   std::string error_detail_;
   double diverged_at_ = -1.0;  ///< s, end time of a diverged run (MuJoCo resets its data)

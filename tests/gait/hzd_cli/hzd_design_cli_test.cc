@@ -128,3 +128,84 @@ TEST(HzdDesignOptions, BadValuesExitOneNamingTheOption) {
 }
 
 }  // namespace
+
+namespace {
+
+/// A RABBIT whose torso weighs 20 kg instead of 12 (the other public set of
+/// its table): the committed HZD gait is not hybrid invariant on it.
+fs::path heavyTorsoRabbit() {
+  std::string text = slurp(fs::path(FIVELINK_TEST_SOURCE_DIR) / "models/robots/rabbit.toml");
+  const std::string mass = "mass = 12.0 ";
+  text.replace(text.find(mass), mass.size(), "mass = 20.0 ");
+  const std::string name = "name = \"rabbit\"";
+  text.replace(text.find(name), name.size(), "name = \"rabbit_heavy_torso\"");
+  const fs::path p = scratch() / "rabbit_heavy_torso.toml";
+  std::ofstream(p) << text;
+  return p;
+}
+
+const std::string kRabbitGait = (fs::path(FIVELINK_TEST_SOURCE_DIR) / "models/gaits/rabbit_hzd.json").string();
+
+}  // namespace
+
+// `gait analyze --simulate` walks with the controller's gains: the declared
+// hzd / law40 option rows at their defaults, a scenario's, or --option; and
+// "ok" means the simulation stays within the documented band (0.01 relative)
+// of the map.
+TEST(GaitAnalyzeSimulate, UsesTheControllersGainsAndJudgesAgainstTheBand) {
+  Result r = fivelink("gait analyze '" + kRabbitGait + "' --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  nlohmann::json h = nlohmann::json::parse(r.out)["hybrid_sim"];
+  EXPECT_EQ(h["gains"]["from"], "hzd defaults");
+  EXPECT_EQ(h["gains"]["kp"], 1.0);
+  EXPECT_EQ(h["gains"]["kd"], 2.0);
+  EXPECT_EQ(h["gains"]["epsilon"], 0.05);
+  for (const char* start : {"from_0.8_sigma_plus_star", "from_1.2_sigma_plus_star"}) {
+    EXPECT_EQ(h[start]["band"], 0.01) << start;
+    EXPECT_TRUE(h[start]["ok"].get<bool>()) << start;
+  }
+  const std::string scenario = (fs::path(FIVELINK_TEST_SOURCE_DIR) / "scenarios/rabbit_hzd.toml").string();
+  r = fivelink("gait analyze '" + kRabbitGait + "' --json --scenario '" + scenario + "' --option kd=3");
+  ASSERT_EQ(r.code, 0) << r.err;
+  h = nlohmann::json::parse(r.out)["hybrid_sim"];
+  EXPECT_EQ(h["gains"]["from"], "scenario " + scenario + " + --option");
+  EXPECT_EQ(h["gains"]["kd"], 3.0);
+
+  // On the heavy-torso robot the gait is not invariant; with soft gains
+  // (epsilon 0.2 s) the walk leaves the map by 1.1 % and 1.6 %: NOT ok.
+  const std::string heavy = " --robot '" + heavyTorsoRabbit().string() + "' --option epsilon=0.2";
+  r = fivelink("gait analyze '" + kRabbitGait + "' --json" + heavy);
+  EXPECT_EQ(r.code, 3) << r.err;  // not hybrid invariant
+  h = nlohmann::json::parse(r.out)["hybrid_sim"];
+  for (const char* start : {"from_0.8_sigma_plus_star", "from_1.2_sigma_plus_star"}) {
+    EXPECT_FALSE(h[start]["ok"].get<bool>()) << start;
+    EXPECT_GT(h[start]["max_rel_difference"].get<double>(), 0.01) << start;
+    EXPECT_EQ(h[start]["failure"], "beyond the band 0.01") << start;
+  }
+  r = fivelink("gait analyze '" + kRabbitGait + "'" + heavy);
+  EXPECT_NE(r.out.find("(NOT ok: beyond the band 0.01)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("gains epsilon 0.2 kd 2 kp 1, hzd defaults + --option"), std::string::npos) << r.out;
+
+  // law (40)'s rows for a time-scale gait
+  const std::string ts = (fs::path(FIVELINK_TEST_SOURCE_DIR) / "models/gaits/dehghani_step035.json").string();
+  r = fivelink("gait analyze '" + ts + "' --json --option kv=30");
+  ASSERT_EQ(r.code, 0) << r.err;
+  h = nlohmann::json::parse(r.out)["hybrid_sim"];
+  EXPECT_EQ(h["gains"]["kv"], 30.0);
+  EXPECT_EQ(h["gains"]["kp"], 350.0);
+  EXPECT_TRUE(h["from_0.5_eta_star"]["ok"].get<bool>());
+}
+
+TEST(GaitAnalyzeSimulate, BadGainsAreOneLineErrorsNamingTheKey) {
+  Result r = fivelink("gait analyze '" + kRabbitGait + "' --option epsilon=2");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("key 'controller.options.epsilon' = 2 is outside (0, 1] s"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  r = fivelink("gait analyze '" + kRabbitGait + "' --option kv=2");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("unknown key 'controller.options.kv'"), std::string::npos) << r.err;
+  const std::string law40 = (fs::path(FIVELINK_TEST_SOURCE_DIR) / "scenarios/dehghani_nominal.toml").string();
+  r = fivelink("gait analyze '" + kRabbitGait + "' --scenario '" + law40 + "'");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("controller.type = \"law40\", but this gait is walked by \"hzd\""), std::string::npos) << r.err;
+}
