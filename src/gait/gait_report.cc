@@ -10,6 +10,12 @@
 #include "gait/report_value.h"
 
 namespace fivelink::gait {
+namespace {
+
+/// JSON has no NaN/inf: write them as null.
+nlohmann::json num(double x) { return reportNumber(x); }
+
+}  // namespace
 
 nlohmann::json convergenceJson(const GaitAnalysis& a, double factor, double rel_tol) {
   nlohmann::json j;
@@ -31,45 +37,45 @@ nlohmann::json convergenceJson(const GaitAnalysis& a, double factor, double rel_
 
 nlohmann::json analysisJson(const GaitAnalysis& a, double mu, double rel_tol) {
   nlohmann::json j;
-  j["delta_zeta"] = reportNumber(a.delta_zeta);
-  j["delta_zeta_sq"] = reportNumber(a.delta_zeta_sq);
+  j["delta_zeta"] = num(a.delta_zeta);
+  j["delta_zeta_sq"] = num(a.delta_zeta_sq);
   j["stable"] = a.stable;
-  j["eta_star"] = reportNumber(a.eta_star);
-  j["zeta0_star"] = reportNumber(a.zeta0_star);
-  j["zeta0_star_seed_sign"] = reportNumber(-a.zeta0_star);
-  j["zeta1_star"] = reportNumber(a.zeta1_star);
+  j["eta_star"] = num(a.eta_star);
+  j["zeta0_star"] = num(a.zeta0_star);
+  j["zeta0_star_seed_sign"] = num(-a.zeta0_star);
+  j["zeta1_star"] = num(a.zeta1_star);
   j["zeta_sign_note"] =
       "zeta0_star: angular momentum about the stance foot just after impact, our sign "
       "(forward rotation positive, model::ChainModel::zeta); the seed's zeta = B_perp M qdot "
       "has the opposite sign, so compare zeta0_star_seed_sign with its -8.01";
-  j["phi2_1"] = reportNumber(a.phi2_1);
-  j["phi2_1_error_estimate"] = reportNumber(a.phi2_1_error);
-  j["phi2_max"] = reportNumber(a.phi2_max);
-  j["s_phi2_max"] = reportNumber(a.s_phi2_max);
+  j["phi2_1"] = num(a.phi2_1);
+  j["phi2_1_error_estimate"] = num(a.phi2_1_error);
+  j["phi2_max"] = num(a.phi2_max);
+  j["s_phi2_max"] = num(a.s_phi2_max);
   j["eta_star_in_domain"] = a.eta_star_in_domain;
-  j["domain_margin"] = reportNumber(a.domain_margin);
-  j["domain_eta"] = {reportNumber(a.domain_lo), reportNumber(a.domain_hi)};
+  j["domain_margin"] = num(a.domain_margin);
+  j["domain_eta"] = {num(a.domain_lo), num(a.domain_hi)};
   j["mu"] = mu;
   putRatio(j, "max_friction_ratio", a.max_friction_ratio);
-  j["min_normal_force"] = reportNumber(a.min_normal_force);
-  j["max_normal_force"] = reportNumber(a.max_normal_force);
-  j["forward_margin"] = reportNumber(a.forward_margin);
-  j["min_interior_clearance"] = reportNumber(a.min_interior_clearance);
-  j["peak_clearance"] = reportNumber(a.peak_clearance);
-  j["s_peak_clearance"] = reportNumber(a.s_peak_clearance);
-  j["min_knee_flexion"] = reportNumber(a.min_knee_flexion);
-  j["max_knee_flexion"] = reportNumber(a.max_knee_flexion);
-  j["work"] = reportNumber(a.work);
-  j["actuator_work"] = reportNumber(a.actuator_work);
-  j["max_abs_torque"] = reportNumber(a.max_abs_torque);
-  j["impact_impulse"] = {reportNumber(a.impact_impulse.x()), reportNumber(a.impact_impulse.y())};
+  j["min_normal_force"] = num(a.min_normal_force);
+  j["max_normal_force"] = num(a.max_normal_force);
+  j["forward_margin"] = num(a.forward_margin);
+  j["min_interior_clearance"] = num(a.min_interior_clearance);
+  j["peak_clearance"] = num(a.peak_clearance);
+  j["s_peak_clearance"] = num(a.s_peak_clearance);
+  j["min_knee_flexion"] = num(a.min_knee_flexion);
+  j["max_knee_flexion"] = num(a.max_knee_flexion);
+  j["work"] = num(a.work);
+  j["actuator_work"] = num(a.actuator_work);
+  j["max_abs_torque"] = num(a.max_abs_torque);
+  j["impact_impulse"] = {num(a.impact_impulse.x()), num(a.impact_impulse.y())};
   putRatio(j, "impact_friction_ratio", a.impact_friction_ratio);
-  j["liftoff_velocity"] = reportNumber(a.liftoff_velocity);
-  j["sdot0"] = reportNumber(a.sdot0);
-  j["sdot1"] = reportNumber(a.sdot1);
-  j["step_time"] = reportNumber(a.step_time);
-  j["relabel_residual"] = reportNumber(a.relabel_residual);
-  j["impact_velocity_residual"] = reportNumber(a.impact_velocity_residual);
+  j["liftoff_velocity"] = num(a.liftoff_velocity);
+  j["sdot0"] = num(a.sdot0);
+  j["sdot1"] = num(a.sdot1);
+  j["step_time"] = num(a.step_time);
+  j["relabel_residual"] = num(a.relabel_residual);
+  j["impact_velocity_residual"] = num(a.impact_velocity_residual);
   j["steps_to_converge"] = {{"rel_tol", rel_tol},
                             {"from_0.5_eta_star", convergenceJson(a, 0.5, rel_tol)},
                             {"from_1.5_eta_star", convergenceJson(a, 1.5, rel_tol)}};

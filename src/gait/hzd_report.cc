@@ -9,6 +9,8 @@
 namespace fivelink::gait {
 namespace {
 
+nlohmann::json num(double x) { return reportNumber(x); }
+
 double get(const nlohmann::json& j, const char* key) {
   return j.contains(key) && j.at(key).is_number() ? j.at(key).get<double>() : std::nan("");
 }
@@ -36,44 +38,44 @@ nlohmann::json hzdConvergenceJson(const HzdAnalysis& a, double factor, double re
 nlohmann::json hzdAnalysisJson(const HzdAnalysis& a, double mu, double rel_tol) {
   nlohmann::json j;
   j["method"] = "hzd";
-  j["delta_zero"] = reportNumber(a.delta_zero);
-  j["delta_sq_zero"] = reportNumber(a.delta_sq_zero);
+  j["delta_zero"] = num(a.delta_zero);
+  j["delta_sq_zero"] = num(a.delta_sq_zero);
   j["stable"] = a.stable;
-  j["v_zero_minus"] = reportNumber(a.v_zero_minus);
-  j["v_zero_minus_error_estimate"] = reportNumber(a.v_zero_minus_error);
-  j["v_max"] = reportNumber(a.v_max);
-  j["theta_v_max"] = reportNumber(a.theta_v_max);
-  j["zeta2_minus_star"] = reportNumber(a.zeta2_minus_star);
-  j["zeta2_plus_star"] = reportNumber(a.zeta2_plus_star);
-  j["sigma_plus_star"] = reportNumber(a.sigma_plus_star);
-  j["sigma_minus_star"] = reportNumber(a.sigma_minus_star);
+  j["v_zero_minus"] = num(a.v_zero_minus);
+  j["v_zero_minus_error_estimate"] = num(a.v_zero_minus_error);
+  j["v_max"] = num(a.v_max);
+  j["theta_v_max"] = num(a.theta_v_max);
+  j["zeta2_minus_star"] = num(a.zeta2_minus_star);
+  j["zeta2_plus_star"] = num(a.zeta2_plus_star);
+  j["sigma_plus_star"] = num(a.sigma_plus_star);
+  j["sigma_minus_star"] = num(a.sigma_minus_star);
   j["fixed_point_exists"] = a.exists;
-  j["stability_margin"] = reportNumber(a.stability_margin);
-  j["domain_zeta2_minus"] = {reportNumber(a.domain_lo), reportNumber(a.domain_hi)};
+  j["stability_margin"] = num(a.stability_margin);
+  j["domain_zeta2_minus"] = {num(a.domain_lo), num(a.domain_hi)};
   j["fixed_point_in_domain"] = a.star_in_domain;
   j["sign_note"] =
       "sigma: angular momentum about the stance foot, forward rotation positive (model::ChainModel::zeta); "
       "zeta2 = sigma^2 / 2; the map acts on zeta2 just before impact";
-  j["min_inertia"] = reportNumber(a.min_inertia);
-  j["theta_dot_plus"] = reportNumber(a.theta_dot_plus);
-  j["theta_dot_minus"] = reportNumber(a.theta_dot_minus);
-  j["step_time"] = reportNumber(a.step_time);
-  j["step_length"] = reportNumber(a.step_length);
-  j["speed"] = reportNumber(a.step_length / a.step_time);
-  j["torque_sq_integral"] = reportNumber(a.torque_sq_integral);
-  j["cost"] = reportNumber(a.cost);
-  j["max_abs_torque"] = reportNumber(a.max_abs_torque);
+  j["min_inertia"] = num(a.min_inertia);
+  j["theta_dot_plus"] = num(a.theta_dot_plus);
+  j["theta_dot_minus"] = num(a.theta_dot_minus);
+  j["step_time"] = num(a.step_time);
+  j["step_length"] = num(a.step_length);
+  j["speed"] = num(a.step_length / a.step_time);
+  j["torque_sq_integral"] = num(a.torque_sq_integral);
+  j["cost"] = num(a.cost);
+  j["max_abs_torque"] = num(a.max_abs_torque);
   j["mu"] = mu;
-  j["min_normal_force"] = reportNumber(a.min_normal_force);
-  j["max_normal_force"] = reportNumber(a.max_normal_force);
+  j["min_normal_force"] = num(a.min_normal_force);
+  j["max_normal_force"] = num(a.max_normal_force);
   putRatio(j, "max_friction_ratio", a.max_friction_ratio);
   putRatio(j, "impact_friction_ratio", a.impact_friction_ratio);
-  j["liftoff_velocity"] = reportNumber(a.liftoff_velocity);
-  j["min_interior_clearance"] = reportNumber(a.min_interior_clearance);
-  j["peak_clearance"] = reportNumber(a.peak_clearance);
-  j["min_knee_flexion"] = reportNumber(a.min_knee_flexion);
-  j["max_knee_flexion"] = reportNumber(a.max_knee_flexion);
-  j["invariance_residual"] = reportNumber(a.invariance_residual);
+  j["liftoff_velocity"] = num(a.liftoff_velocity);
+  j["min_interior_clearance"] = num(a.min_interior_clearance);
+  j["peak_clearance"] = num(a.peak_clearance);
+  j["min_knee_flexion"] = num(a.min_knee_flexion);
+  j["max_knee_flexion"] = num(a.max_knee_flexion);
+  j["invariance_residual"] = num(a.invariance_residual);
   j["steps_to_converge"] = {{"rel_tol", rel_tol},
                             {"from_0.8_sigma_plus_star", hzdConvergenceJson(a, 0.8, rel_tol)},
                             {"from_1.2_sigma_plus_star", hzdConvergenceJson(a, 1.2, rel_tol)}};
