@@ -109,7 +109,6 @@ void startOnOwnState(ControllerBuild& b, const BuildInputs& in, const model::Cha
   b.initial.theta = x0.theta;
   b.initial.dtheta = x0.dtheta;
   b.initial.v_W_base.setZero();
-  b.own_start = true;
 }
 
 }  // namespace fivelink::controllers

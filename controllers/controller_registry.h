@@ -46,10 +46,6 @@ struct ControllerBuild {
   /// dependent default (std::monostate, e.g. pd_walk's sdot = the gait's
   /// sdot0): scenario.resolved.toml writes them, so that it holds every key.
   std::map<std::string, double> derived_options;
-  /// The controller starts from its own state (on its gait, on its
-  /// reference), not from initial.theta / initial.dtheta: the run leaves
-  /// those keys out of scenario.resolved.toml. Set by startOnOwnState().
-  bool own_start = false;
 };
 
 /// A set-up error of a builder; the harness reports it as a scenario error.
@@ -144,7 +140,7 @@ std::string initialStateRefusal(const std::string& theta_where, const std::strin
 /// A builder's start on its own state x0 (its gait, its reference): throws
 /// BuildError with initialStateRefusal() when the scenario sets
 /// initial.theta or initial.dtheta; else b.initial = in.initial at x0 with the
-/// base at rest, and b.own_start = true. `type` is the controller.type.
+/// base at rest. `type` is the controller.type.
 void startOnOwnState(ControllerBuild& b, const BuildInputs& in, const model::ChainState& x0, const std::string& type,
                      const std::string& how, const std::string& instead);
 

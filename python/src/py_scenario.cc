@@ -83,7 +83,6 @@ harness::ControllerSource controllerSource(const py::object& controller) {
       b.initial.theta = x0.theta;
       b.initial.dtheta = x0.dtheta;
       b.initial.v_W_base.setZero();
-      b.own_start = true;
     }
     return b;
   };

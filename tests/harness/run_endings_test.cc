@@ -139,17 +139,17 @@ std::string readText(const fs::path& p) {
   return ss.str();
 }
 
-// scenario.resolved.toml holds initial.theta / initial.dtheta only when the
-// controller started there (posture_ct), not for one that starts on its gait
-// (hzd); the hzd file reruns as written.
+// scenario.resolved.toml holds initial.theta / initial.dtheta only where the
+// run started there (the passive collapse sets them), not for a controller
+// that starts on its gait (hzd); each file reruns as written.
 TEST(RunEndings, ResolvedScenarioRecordsOnlyTheStartItUsed) {
   for (const auto& [file, used] : {std::pair<const char*, bool>{"scenarios/rabbit_hzd.toml", false},
-                                   {"bench/scenarios/dehghani_stand.toml", true}}) {
+                                   {"scenarios/baseline_dehghani_collapse.toml", true}}) {
     const Scenario s = loadWithOverrides(sourcePath(file), "stop.duration = 0.01");
     RunOptions o;
     o.quiet = true;
     o.plots = false;
-    o.out_dir = scratchDir(std::string("resolved_") + (used ? "posture" : "hzd")).string();
+    o.out_dir = scratchDir(std::string("resolved_") + (used ? "passive" : "hzd")).string();
     const RunResult r = runScenario(s, o);
     ASSERT_EQ(r.status, RunStatus::kCompleted) << file;
     const fs::path resolved = fs::path(o.out_dir) / "scenario.resolved.toml";

@@ -41,7 +41,8 @@ class SessionMatchesRun(unittest.TestCase):
             np.testing.assert_array_equal(got.trace[name], col, err_msg=name)
 
     def test_status_is_running_until_the_run_ends(self):
-        for path, end in ((STAND, "completed"), ("scenarios/baseline_dehghani_collapse.toml", "fell")):
+        for path, end in (("scenarios/baseline_muwu_stand.toml", "completed"),
+                          ("scenarios/baseline_dehghani_collapse.toml", "fell")):
             sim = fivelink.Session(path)
             self.assertEqual(sim.status, "running", "before the first step")
             sim.step()

@@ -110,7 +110,7 @@ struct StopSpec {
   /// foot out of contact and lift_off_height above its lowest point.
   double lift_off_force = 0.05;   ///< fraction of the robot's weight, [0, 1]; 0 = no force rule
   double lift_off_time = 0.02;    ///< s, [0, 1]
-  double lift_off_height = 0.002; ///< m, (0, 1]
+  double lift_off_height = 0.01;  ///< m, (0, 1]
   std::string duration_where;     ///< "FILE:LINE: key 'stop.duration'" for messages
 };
 

@@ -17,11 +17,12 @@ absolute; an option whose default comes from other inputs, such as
 `pd_walk`'s `sdot`, with the value the controller derived; every number in
 the shortest text that reads back to the same double), so
 `fivelink run DIR/scenario.resolved.toml --out X` reruns it from any folder.
-`initial.theta` and `initial.dtheta` are listed only when the controller
-started there (`passive`, `posture_ct`): `dsp`, `hzd`, `law40`, `pd_walk`
-and a Python controller with `initial.gait` start from their own state (the
-gait, the reference) and refuse the two keys with one line naming the
-file, the key and what to use instead (`initial.zeta_scale`).
+`initial.theta` and `initial.dtheta` are listed only when the file sets
+them, so only where the run started there (`passive`, `posture_ct`):
+`dsp`, `hzd`, `law40`, `pd_walk` and a Python controller with
+`initial.gait` start from their own state (the gait, the reference) and
+refuse the two keys with one line naming the file, the key and what to use
+instead (`initial.zeta_scale`).
 
 **Misspelt keys.** Every reader of input files (scenarios, controller
 options, disturbances, sweeps, maps, robot files, posture files) names an
@@ -201,9 +202,13 @@ single-step contact dropout (0.25 ms; `dehghani_fast_converging`,
 `dehghani_stairdown20`), 4 ms during the 60 N push of `dehghani_push`, and
 5.5 ms (11.5 ms below 10 % of m g) in a bounce 11 ms after one touchdown of
 `rabbit_hzd` and `rabbit_hzd_perturbed`; the foot then rose 0.6 mm at most.
-`stop.lift_off_time` = 20 ms is 3.6 times the longest of these and
-`stop.lift_off_height` = 2 mm 3.3 times the highest, so no committed walk
-trips them, while a real lift-off does within 20 ms: a 400 N backward push
+The highest rise a walk recovers from is a bounce of 3.1-4 mm just after
+law (40) lands on a 30 mm step down (`dehghani_stairdown20` with
+`plant.step.height = -0.03`, `tests/harness/walking_test.cc`); from 40 mm
+on, the foot rises 10 mm within 6 ms and the run falls.
+`stop.lift_off_time` = 20 ms is 3.6 times the longest unloading and
+`stop.lift_off_height` = 10 mm 2.5 times the highest recovered rise, so no
+committed walk trips them, while a real lift-off does within 20 ms: a 400 N backward push
 on the HZD walk of RABBIT unloads the stance foot at once and ends the run
 20 ms later at 162 N·m (the walk's own peak is 100 N·m); with the rule off
 the same run goes on for another 220 ms, until the law's torques reach 17.7 kN·m and

@@ -109,9 +109,11 @@ ScenarioKey vector5(std::string key, std::vector<double> fallback, double lo, do
     for (int i = 0; i < 5; ++i) (s.initial.*member)(i) = v[i];
     s.initial.*where = r.given ? r.where : std::string();
   };
-  // Written as read: a controller that starts from its own state refuses a
-  // given value, and the run leaves the key out of scenario.resolved.toml.
-  k.resolved = [member](const Scenario& s) -> ScenarioValue {
+  // Written only when the file sets it: a controller that starts from its
+  // own state refuses a given value, so the resolved file holds the start
+  // state only where the run used it (and a default start stays the default).
+  k.resolved = [member, where](const Scenario& s) -> ScenarioValue {
+    if ((s.initial.*where).empty()) return {};
     std::vector<double> v(5);
     for (int i = 0; i < 5; ++i) v[i] = (s.initial.*member)(i);
     return v;
@@ -428,7 +430,7 @@ std::vector<ScenarioKey> buildKeys() {
              [](auto& s) -> auto& { return s.stop.lift_off_force; }));
   add(number("stop.lift_off_time", 0.02, 0.0, 1.0, "s", "see `stop.lift_off_force`",
              [](auto& s) -> auto& { return s.stop.lift_off_time; }));
-  add(number("stop.lift_off_height", 0.002, 0.0, 1.0, "m",
+  add(number("stop.lift_off_height", 0.01, 0.0, 1.0, "m",
              "walking fall: the stance foot out of contact this far above its lowest point since its touchdown",
              [](auto& s) -> auto& { return s.stop.lift_off_height; }, true));
 

@@ -21,19 +21,11 @@
 namespace fivelink::harness {
 namespace {
 
-/// The resolved table as the run used it: the options the controller's
-/// builder derived (pd_walk's sdot from the gait) written into
-/// [controller.options], and without initial.theta / initial.dtheta when the
-/// controller started from its own state (ControllerBuild::own_start).
-toml::table usedResolvedTable(const toml::table& resolved, const Session& session) {
+/// The resolved table with the options the controller's builder derived
+/// (pd_walk's sdot from the gait) written into [controller.options].
+toml::table withDerivedOptions(const toml::table& resolved, const std::map<std::string, double>& derived) {
   toml::table out = resolved;
-  for (const auto& [key, value] : session.derivedOptions())
-    setKey(out, "controller.options." + key, toml::value<double>(value));
-  if (session.ownStart())
-    if (toml::table* initial = out["initial"].as_table()) {
-      initial->erase("theta");
-      initial->erase("dtheta");
-    }
+  for (const auto& [key, value] : derived) setKey(out, "controller.options." + key, toml::value<double>(value));
   return out;
 }
 
@@ -85,7 +77,7 @@ RunResult finishRun(const Session& session, const RunOptions& options, double st
   writeJsonAtomic((dir / "schema.json").string(), schemaJson(session.trace()->columns()));
   std::ostringstream toml;
   toml << "# Fully resolved scenario, from " << scenario.source << "\n"
-       << config::tomlText(usedResolvedTable(scenario.resolved, session));
+       << config::tomlText(withDerivedOptions(scenario.resolved, session.derivedOptions()));
   writeFileAtomic((dir / "scenario.resolved.toml").string(), toml.str());
   if (result.status == RunStatus::kError) {
     const std::string& detail = session.errorDetail();

@@ -33,7 +33,6 @@ Session::Session(const Scenario& s, bool record_trace, bool record_snapshots,
   controller_ = std::move(build.controller);
   evaluation_ = std::move(build.evaluation);
   derived_options_ = std::move(build.derived_options);
-  own_start_ = build.own_start;
   setup_.plant.setState(build.initial);
   signal_info_ = controller_->signals();
   try {

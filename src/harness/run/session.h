@@ -105,9 +105,6 @@ class Session {
   const controllers::EvaluationFacts& evaluationFacts() const { return evaluation_; }
   /// Controller options the builder derived (ControllerBuild::derived_options).
   const std::map<std::string, double>& derivedOptions() const { return derived_options_; }
-  /// The controller started from its own state (ControllerBuild::own_start),
-  /// not from initial.theta / initial.dtheta.
-  bool ownStart() const { return own_start_; }
   int touchdowns() const { return walking_ ? walking_->touchdowns() : 0; }
   /// nullptr unless recording.
   const TraceRecorder* trace() const { return trace_.get(); }
@@ -144,7 +141,6 @@ class Session {
   std::unique_ptr<controllers::Controller> controller_;
   controllers::EvaluationFacts evaluation_;
   std::map<std::string, double> derived_options_;
-  bool own_start_ = false;
   std::vector<controllers::SignalInfo> signal_info_;
   std::vector<std::string> actuators_;
 
