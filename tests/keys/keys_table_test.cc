@@ -51,6 +51,8 @@ TEST(ScenarioKeyTable, ResolvedWritesEveryFixedDefault) {
     if (std::holds_alternative<std::monostate>(k.fallback) || k.key.find("hunt_crossley") != std::string::npos)
       continue;
     if (k.key == "record.compare_with") continue;  // "" (none) is not written
+    // written only when the file sets them (a controller starting on its gait refuses them)
+    if (k.key == "initial.theta" || k.key == "initial.dtheta") continue;
     const bool is_all_factor = k.key.rfind("plant.scale.", 0) == 0 || k.key.rfind("controller.mismatch.", 0) == 0;
     if (is_all_factor && k.key.find('_') == std::string::npos) continue;  // folded into <link>_<field>
     const toml::node* n = s.resolved.at_path(k.key).node();
