@@ -59,10 +59,8 @@ ControllerBuild buildDsp(const BuildInputs& in) {
   const model::DspModel true_dsp(in.robot_nominal.chain(lead), ref->footOffset());
   const model::ChainState x0 = initialDspState(true_dsp, *ref);
   ControllerBuild b;
-  b.initial = in.initial;
-  b.initial.theta = x0.theta;
-  b.initial.dtheta = x0.dtheta;
-  b.initial.v_W_base.setZero();
+  startOnOwnState(b, in, x0, "dsp", "on its reference p_d(0) in double support",
+                  "controller.options.reference and hold_p set where it starts");
   b.controller = std::make_unique<DspHarnessController>(in.believed, lead, std::move(ref), kind, cfg);
   return b;
 }

@@ -50,11 +50,9 @@ ControllerBuild buildLaw40(const BuildInputs& in) {
   const gait::GaitFile& gait = *in.gait_start.gait;
   auto c = std::make_unique<WalkingHarnessController>(in.believed, gait, in.initial.stance, w);
   ControllerBuild b;
-  b.initial = in.initial;
   const model::ChainState x0 = c->initialState();
-  b.initial.theta = x0.theta;
-  b.initial.dtheta = x0.dtheta;
-  b.initial.v_W_base.setZero();
+  startOnOwnState(b, in, x0, "law40", "on its gait at s = 0 (initial.gait)",
+                  "initial.zeta_scale scales the start's speed; a disturbance perturbs the walk");
   b.evaluation.add(GaitFixedPoint{predictedZeta0(gait, in.truth, in.initial.stance)});
   // What the gait's analysis on the plant's model predicts, for the audit.
   b.evaluation.add(timeScalePrediction(

@@ -1,5 +1,5 @@
 // `fivelink run` on a gait that fails its analysis on the plant's model
-// (gait/gait_analysis.h gaitFailures, as `gait analyze` prints them): one
+// (gait/timescale/gait_analysis.h gaitFailures, as `gait analyze` prints them): one
 // warning line and the run goes ahead; with --strict the run is refused as
 // bad input (exit code 1, docs/cli.md) before any output is written.
 #include <gmock/gmock.h>

@@ -4,10 +4,12 @@
 
 #include <fmt/format.h>
 
+#include "gait/report_value.h"
+
 namespace fivelink::gait {
 namespace {
 
-nlohmann::json num(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+nlohmann::json num(double x) { return reportNumber(x); }
 
 double get(const nlohmann::json& j, const char* key) {
   return j.contains(key) && j.at(key).is_number() ? j.at(key).get<double>() : std::nan("");
@@ -66,8 +68,8 @@ nlohmann::json hzdAnalysisJson(const HzdAnalysis& a, double mu, double rel_tol) 
   j["mu"] = mu;
   j["min_normal_force"] = num(a.min_normal_force);
   j["max_normal_force"] = num(a.max_normal_force);
-  j["max_friction_ratio"] = num(a.max_friction_ratio);
-  j["impact_friction_ratio"] = num(a.impact_friction_ratio);
+  putRatio(j, "max_friction_ratio", a.max_friction_ratio);
+  putRatio(j, "impact_friction_ratio", a.impact_friction_ratio);
   j["liftoff_velocity"] = num(a.liftoff_velocity);
   j["min_interior_clearance"] = num(a.min_interior_clearance);
   j["peak_clearance"] = num(a.peak_clearance);
@@ -98,7 +100,7 @@ std::string hzdAnalysisText(const nlohmann::json& j) {
       "  step               {:.4f} m in {:.4f} s ({:.4f} m/s)\n"
       "  int |u|^2 dt       {:.3f} N^2 m^2 s   per metre {:.3f}   max |u| {:.3f} N m\n"
       "  Fn range           [{:.2f}, {:.2f}] N\n"
-      "  max |Ft|/Fn        {:.4f}  impact |Lt|/Ln {:.4f}  (mu {})\n"
+      "  max |Ft|/Fn        {}  impact |Lt|/Ln {}  (mu {})\n"
       "  swing clearance    min interior {:.4f} m, peak {:.4f} m\n"
       "  invariance         residual {:.2e}\n"
       "  steps to converge  {} from 0.8 sigma+*, {} from 1.2 sigma+* (tol {})\n",
@@ -107,8 +109,8 @@ std::string hzdAnalysisText(const nlohmann::json& j) {
       j["fixed_point_in_domain"].get<bool>(), get(j, "zeta2_plus_star"), get(j, "stability_margin"),
       j["fixed_point_exists"].get<bool>(), get(j, "sigma_plus_star"), get(j, "sigma_minus_star"),
       get(j, "step_length"), get(j, "step_time"), get(j, "speed"), get(j, "torque_sq_integral"), get(j, "cost"),
-      get(j, "max_abs_torque"), get(j, "min_normal_force"), get(j, "max_normal_force"), get(j, "max_friction_ratio"),
-      get(j, "impact_friction_ratio"), get(j, "mu"), get(j, "min_interior_clearance"), get(j, "peak_clearance"),
+      get(j, "max_abs_torque"), get(j, "min_normal_force"), get(j, "max_normal_force"), ratioText(j, "max_friction_ratio", "{:.4f}"),
+      ratioText(j, "impact_friction_ratio", "{:.4f}"), get(j, "mu"), get(j, "min_interior_clearance"), get(j, "peak_clearance"),
       get(j, "invariance_residual"), sc["from_0.8_sigma_plus_star"]["steps"].dump(),
       sc["from_1.2_sigma_plus_star"]["steps"].dump(), sc["rel_tol"].get<double>());
 }

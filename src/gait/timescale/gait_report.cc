@@ -7,11 +7,13 @@
 
 #include <fmt/format.h>
 
+#include "gait/report_value.h"
+
 namespace fivelink::gait {
 namespace {
 
 /// JSON has no NaN/inf: write them as null.
-nlohmann::json num(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+nlohmann::json num(double x) { return reportNumber(x); }
 
 }  // namespace
 
@@ -54,7 +56,7 @@ nlohmann::json analysisJson(const GaitAnalysis& a, double mu, double rel_tol) {
   j["domain_margin"] = num(a.domain_margin);
   j["domain_eta"] = {num(a.domain_lo), num(a.domain_hi)};
   j["mu"] = mu;
-  j["max_friction_ratio"] = num(a.max_friction_ratio);
+  putRatio(j, "max_friction_ratio", a.max_friction_ratio);
   j["min_normal_force"] = num(a.min_normal_force);
   j["max_normal_force"] = num(a.max_normal_force);
   j["forward_margin"] = num(a.forward_margin);
@@ -67,7 +69,7 @@ nlohmann::json analysisJson(const GaitAnalysis& a, double mu, double rel_tol) {
   j["actuator_work"] = num(a.actuator_work);
   j["max_abs_torque"] = num(a.max_abs_torque);
   j["impact_impulse"] = {num(a.impact_impulse.x()), num(a.impact_impulse.y())};
-  j["impact_friction_ratio"] = num(a.impact_friction_ratio);
+  putRatio(j, "impact_friction_ratio", a.impact_friction_ratio);
   j["liftoff_velocity"] = num(a.liftoff_velocity);
   j["sdot0"] = num(a.sdot0);
   j["sdot1"] = num(a.sdot1);

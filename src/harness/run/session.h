@@ -78,7 +78,9 @@ class Session {
   bool step(const model::Vec5* command = nullptr);
   bool finished() const { return finished_; }
   std::string controllerName() const { return controller_->name(); }
-  /// How the run stands: kCompleted until it ends otherwise.
+  /// How the run stands: kRunning from construction until the run ends, then
+  /// kCompleted (stop.duration or stop.max_steps reached), kFell, kDiverged
+  /// or kError.
   RunStatus status() const { return status_; }
   /// The divergence or error text ("" while running).
   const std::string& error() const { return error_; }
@@ -163,7 +165,7 @@ class Session {
   engine::TouchdownDetector touchdown_{20.0, 3};
   long engine_steps_ = 0;
   bool finished_ = false;
-  RunStatus status_ = RunStatus::kCompleted;
+  RunStatus status_ = RunStatus::kRunning;
   std::string error_;
   std::string error_detail_;
   double diverged_at_ = -1.0;  ///< s, end time of a diverged run (MuJoCo resets its data)
