@@ -115,6 +115,14 @@ ReturnMapFit fitReturnMap(const std::vector<double>& z, const ReturnMapOptions& 
   }
   const double rate_se = std::sqrt(r.s2 / r.sxx);
   f.residual_rms = std::sqrt(r.s2 * (r.n - 2) / r.n);
+  if (*hi - *lo <= o.noise_floor_rel * scale) {
+    f.state = "rate_not_measurable";
+    meanFixedPoint(z, f.first, f);
+    f.reason = fmt::format("the tail's spread ({:.2g} relative) is at the engine's resolution of zeta0 (below {:.2g})",
+                           (*hi - *lo) / scale, o.noise_floor_rel);
+    countSteps(z, o, f);
+    return f;
+  }
   if (rate_se > o.max_rate_se) {
     f.state = "rate_not_measurable";
     meanFixedPoint(z, f.first, f);

@@ -37,6 +37,13 @@ struct ReturnMapOptions {
   /// A tail whose range is below this, relative to its mean, is constant:
   /// the slope is not identifiable (Sxx = 0 to rounding).
   double constant_rel = 1e-9;
+  /// A tail whose range is below this, relative to its mean, is settled at
+  /// the engine's resolution of ζ0: its touchdown-to-touchdown jitter on a
+  /// settled walk is about 1e-5 relative (the HZD walk on the dehghani robot
+  /// alternates within 4e-5 over its last 8 touchdowns), where a fit finds
+  /// any slope, even a "growing 2-cycle". 1e-4 is about three times that
+  /// jitter and 200 times below the 2 % band: "rate_not_measurable".
+  double noise_floor_rel = 1e-4;
   /// The rate is reported only when its standard error is below this (a
   /// tail at the noise floor gives any slope): else "rate_not_measurable".
   double max_rate_se = 0.2;
@@ -46,8 +53,9 @@ struct ReturnMapOptions {
 ///  - "converging": 0 ≤ b < 1, the fixed point attracts monotonically;
 ///  - "oscillating": −1 < b < 0, it attracts with alternating sign;
 ///  - "constant": the tail is constant (fixed point = its mean, no rate);
-///  - "rate_not_measurable": the tail's spread is at the noise level of the
-///    fit (rate standard error above max_rate_se): fixed point = its mean;
+///  - "rate_not_measurable": the tail's spread is at the engine's
+///    resolution (below noise_floor_rel) or at the noise level of the fit
+///    (rate standard error above max_rate_se): fixed point = its mean;
 ///  - "oscillating_not_converging": b ≤ −1 (a 2-cycle or a growing one);
 ///  - "diverging": b ≥ 1 (no attracting fixed point);
 ///  - "too_few_touchdowns": fewer than min_pairs pairs in the tail.

@@ -20,23 +20,23 @@ using fivelink::testing::fivelinkIn;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-const std::string kSource = FIVELINK_TEST_SOURCE_DIR;
+const std::string kStrictGaitSource = FIVELINK_TEST_SOURCE_DIR;
 
 /// The committed law (40) gait with μ_s = 0.05 written into it: the orbit
 /// needs more (max |F_t|/F_n about 0.3), so its analysis fails (eq. 30),
 /// while the plant's own ground (plant.friction) is unchanged.
 fs::path writeLowFrictionGait(const fs::path& dir) {
-  std::ifstream in(kSource + "/models/gaits/dehghani_step035.json");
+  std::ifstream in(kStrictGaitSource + "/models/gaits/dehghani_step035.json");
   nlohmann::json g = nlohmann::json::parse(in);
   g["mu"] = 0.05;
-  g["robot"]["file"] = kSource + "/models/robots/dehghani.toml";
+  g["robot"]["file"] = kStrictGaitSource + "/models/robots/dehghani.toml";
   const fs::path path = dir / "low_mu.json";
   std::ofstream(path) << g.dump(1);
   return path;
 }
 
 fs::path writeScenario(const fs::path& dir, const fs::path& gait) {
-  std::ifstream in(kSource + "/scenarios/dehghani_nominal.toml");
+  std::ifstream in(kStrictGaitSource + "/scenarios/dehghani_nominal.toml");
   std::string text((std::istreambuf_iterator<char>(in)), {});
   const std::string from = "gait = \"models/gaits/dehghani_step035.json\"";
   text.replace(text.find(from), from.size(), "gait = \"" + gait.string() + "\"");
@@ -70,7 +70,7 @@ TEST(StrictGait, AFailingGaitRunsWithOneWarningLineAndStrictRefusesIt) {
   EXPECT_FALSE(fs::exists(cwd / "refused"));
 
   // The committed gait passes its analysis: --strict runs it, without a failure warning.
-  const auto ok = fivelinkIn(cwd, "run '" + kSource + "/scenarios/dehghani_nominal.toml' --out ok --strict" + keys +
+  const auto ok = fivelinkIn(cwd, "run '" + kStrictGaitSource + "/scenarios/dehghani_nominal.toml' --out ok --strict" + keys +
                                       " 2>&1");
   EXPECT_EQ(ok.code, 0) << ok.err;
   EXPECT_THAT(ok.err, Not(HasSubstr("fails its analysis")));

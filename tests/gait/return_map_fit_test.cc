@@ -112,6 +112,24 @@ TEST(ReturnMapFit, NoiseFloorTailGivesNoRateButTheMeanAsFixedPoint) {
   EXPECT_EQ(*f.steps_to_converge, 0);
 }
 
+TEST(ReturnMapFit, AnAlternationAtTheEnginesResolutionIsSettledNotDiverging) {
+  // The last 14 touchdowns of the HZD walk on the dehghani robot (30 steps):
+  // a consistent, slowly growing alternation of 4e-5 relative, which a fit
+  // reads as rate -1.29 ("no attracting fixed point") with a small standard
+  // error. It is the engine's resolution of zeta0, far inside the 2 % band.
+  const std::vector<double> z = {9.816635, 9.816527, 9.816512, 9.816465, 9.816497, 9.816444, 9.816507,
+                                 9.816423, 9.816530, 9.816392, 9.816569, 9.816342, 9.816634, 9.816259};
+  const ReturnMapFit f = fitReturnMap(z);
+  EXPECT_EQ(f.state, "rate_not_measurable") << f.reason;
+  EXPECT_FALSE(f.rate);
+  ASSERT_TRUE(f.fixed_point && f.steps_to_converge);
+  EXPECT_NEAR(*f.fixed_point, 9.8165, 1e-3);
+  EXPECT_EQ(*f.steps_to_converge, 0);
+  ReturnMapOptions no_floor;
+  no_floor.noise_floor_rel = 0.0;
+  EXPECT_EQ(fitReturnMap(z, no_floor).state, "oscillating_not_converging");
+}
+
 TEST(ReturnMapFit, TooFewTouchdownsSayHowMany) {
   const ReturnMapFit f = fitReturnMap({8.0, 9.0, 9.5, 9.8});
   EXPECT_EQ(f.state, "too_few_touchdowns");
